@@ -1,0 +1,54 @@
+cmake_minimum_required(VERSION 3.25)
+project(ssao VERSION 0.1.0 LANGUAGES CXX)
+
+option(SSAO_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SSAO_BUILD_BENCH "Build the benchmark" ON)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(OpenCL REQUIRED)
+find_package(OpenEXR REQUIRED)
+find_package(PNG REQUIRED)
+find_package(glm REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+
+# Kernels are cl/*.cl files; their #include "*.h" lines are inlined and the result embedded
+# as string constants, so the library never reads kernels from the working directory.
+file(GLOB SSAO_CL_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cl/*.cl ${CMAKE_SOURCE_DIR}/cl/*.h)
+set(SSAO_EMBEDDED ${CMAKE_BINARY_DIR}/generated/embedded_kernels.cpp)
+add_custom_command(
+  OUTPUT ${SSAO_EMBEDDED}
+  COMMAND ${CMAKE_COMMAND} -DCL_DIR=${CMAKE_SOURCE_DIR}/cl -DOUTPUT=${SSAO_EMBEDDED}
+          -P ${CMAKE_SOURCE_DIR}/cmake/EmbedKernels.cmake
+  DEPENDS ${SSAO_CL_FILES} ${CMAKE_SOURCE_DIR}/cmake/EmbedKernels.cmake
+  COMMENT "Embedding OpenCL kernels")
+
+file(GLOB SSAO_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/host/src/*.cpp)
+add_library(ssao STATIC ${SSAO_LIB_SOURCES} ${SSAO_EMBEDDED})
+target_include_directories(ssao PUBLIC ${CMAKE_SOURCE_DIR}/host/include
+                                PRIVATE ${CMAKE_SOURCE_DIR}/host/src ${CMAKE_SOURCE_DIR}/cl)
+target_compile_definitions(ssao PUBLIC CL_HPP_TARGET_OPENCL_VERSION=120
+                                       CL_HPP_MINIMUM_OPENCL_VERSION=120 CL_HPP_ENABLE_EXCEPTIONS)
+target_link_libraries(ssao PUBLIC OpenCL::OpenCL glm::glm
+                           PRIVATE OpenEXR::OpenEXR PNG::PNG nlohmann_json::nlohmann_json
+                                   Threads::Threads)
+
+add_executable(ssao_cli host/cli/main.cpp host/cli/report.cpp host/cli/options.cpp)
+set_target_properties(ssao_cli PROPERTIES OUTPUT_NAME ssao)
+target_include_directories(ssao_cli PRIVATE ${CMAKE_SOURCE_DIR}/host/cli)
+target_link_libraries(ssao_cli PRIVATE ssao nlohmann_json::nlohmann_json)
+
+if(SSAO_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SSAO_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,2 @@
+add_executable(ssao_bench bench_effect.cpp)
+target_link_libraries(ssao_bench PRIVATE ssao ssao_analytic_scene)

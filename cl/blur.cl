@@ -1,0 +1,57 @@
+// One 1-D pass of the depth-aware separable blur (BlurSSAO runs it horizontally, then
+// vertically, BlurPassCount times). Tap i is weighted by
+//   spatial[|i|]                        a Gaussian with sigma = TAPS / 2 pixels (host table)
+// * max(0, 1 - S * |d_i - (d_0 + i * slope)| / d_0)
+// where S = BlurDepthSensitivity and slope is the centre's one-sided depth slope along the pass
+// (from the neighbour nearer in depth). Measuring the distance to that plane instead of to d_0
+// lets sloped surfaces blur like flat ones, while a depth discontinuity (more than 1/S of the
+// depth away from the plane) stops the blur: occlusion does not leak onto unrelated geometry.
+// Taps outside the image or on sky get weight 0. Result: mix(ao_0, weighted mean, strength).
+#include "screen.h"
+
+#ifndef TAPS
+#define TAPS 4
+#endif
+
+__kernel void ssao_blur(__global const float* ao_in, __global const float* depth,
+                        __constant float* spatial, __global float* ao_out, int width, int height,
+                        float sky_depth, int step_x, int step_y, float strength,
+                        float depth_sensitivity) {
+  const int gx = get_global_id(0);
+  const int gy = get_global_id(1);
+  const int x = min(gx, width - 1), y = min(gy, height - 1);
+  const int idx = y * width + x;
+  const float a0 = ao_in[idx];
+  const float d_raw = depth[idx];
+  const int surface = is_surface(d_raw, sky_depth);
+  const float d0 = surface ? d_raw : 1.0f;
+  const int extent = step_x ? width : height;  // along the pass
+  const int pos = step_x ? x : y;
+  const int stride = step_x ? 1 : width;
+
+  const float d_lo = depth[idx - (pos > 0 ? stride : 0)];
+  const float d_hi = depth[idx + (pos + 1 < extent ? stride : 0)];
+  const int ok_lo = pos > 0 && is_surface(d_lo, sky_depth);
+  const int ok_hi = pos + 1 < extent && is_surface(d_hi, sky_depth);
+  const float g_lo = d0 - d_lo, g_hi = d_hi - d0;
+  const int use_hi = ok_hi && (!ok_lo || fabs(g_hi) < fabs(g_lo));
+  const float slope = use_hi ? g_hi : (ok_lo ? g_lo : 0.0f);
+
+  const float sensitivity = depth_sensitivity / d0;
+  float sum = a0 * spatial[0], weight_sum = spatial[0];
+#pragma unroll
+  for (int i = -TAPS; i <= TAPS; ++i) {
+    if (i == 0) continue;  // resolved at compile time: the loop is unrolled
+    const int p = pos + i;
+    const int valid = p >= 0 && p < extent;
+    const int j = idx + (valid ? i * stride : 0);
+    const float di = depth[j];
+    const float off_plane = fabs(di - (d0 + slope * (float)i));
+    const float w_depth = fmax(0.0f, 1.0f - sensitivity * off_plane);
+    const float w = (valid && is_surface(di, sky_depth)) ? spatial[i < 0 ? -i : i] * w_depth : 0.0f;
+    sum += w * ao_in[j];
+    weight_sum += w;
+  }
+  const float out = surface ? a0 + (sum / weight_sum - a0) * strength : a0;
+  if (gx < width && gy < height) ao_out[idx] = out;
+}

@@ -1,0 +1,83 @@
+// View-space normals for the ray-casting pass: either the renderer's normal buffer rotated into
+// view space, or, where there is none (or a pixel's normal is unusable), reconstructed from
+// the depth buffer. Output: float4 per pixel (xyz = unit normal facing the camera, w = 0).
+//
+// Scalar arithmetic and a single masked store, like raycast.cl, so PoCL vectorises it.
+#include "screen.h"
+
+// View-space position of pixel centre (x, y) at depth d, per component (screen.h convention).
+#define VIEW_X(x, d) ((2.0f * ((x) + 0.5f) / width - 1.0f) * scale_x * (ortho ? 1.0f : (d)))
+#define VIEW_Y(y, d) ((1.0f - 2.0f * ((y) + 0.5f) / height) * scale_y * (ortho ? 1.0f : (d)))
+
+__kernel void ssao_normals(__global const float* depth, __global const float* normals_in,
+                           __global float* normals_out, int width, int height, float scale_x,
+                           float scale_y, int ortho, float sky_depth, int has_input,
+                           float4 rot_row0, float4 rot_row1, float4 rot_row2) {
+  const int gx = get_global_id(0);
+  const int gy = get_global_id(1);
+  const int x = min(gx, width - 1), y = min(gy, height - 1);
+  const int idx = y * width + x;
+  const float d_raw = depth[idx];
+  const int surface = is_surface(d_raw, sky_depth);
+  const float d0 = surface ? d_raw : 1.0f;
+  const float px = VIEW_X(x, d0), py = VIEW_Y(y, d0), pz = -d0;
+
+  // Direction to the eye: +Z for orthographic cameras, -p normalised for perspective ones.
+  const float inv_p = 1.0f / sqrt(px * px + py * py + pz * pz);
+  const float ex = ortho ? 0.0f : -px * inv_p;
+  const float ey = ortho ? 0.0f : -py * inv_p;
+  const float ez = ortho ? 1.0f : -pz * inv_p;
+
+  // The renderer's normal rotated into view space, where usable (false for zero and NaN).
+  const int in_idx = has_input ? idx : 0;
+  const float mx = normals_in[4 * in_idx], my = normals_in[4 * in_idx + 1];
+  const float mz = normals_in[4 * in_idx + 2];
+  const float vx = rot_row0.x * mx + rot_row0.y * my + rot_row0.z * mz;
+  const float vy = rot_row1.x * mx + rot_row1.y * my + rot_row1.z * mz;
+  const float vz = rot_row2.x * mx + rot_row2.y * my + rot_row2.z * mz;
+  const float v_len2 = vx * vx + vy * vy + vz * vz;
+  const int have_input = has_input && v_len2 > 1e-12f && v_len2 < 1e30f;
+
+  // Reconstruction from one-sided differences, towards the neighbour whose depth is closer to
+  // the centre's: across a silhouette the other side belongs to another surface, and a central
+  // difference would tilt the normal into a black line. Rows grow downwards and view +Y
+  // upwards, so the vertical tangent points from row y + 1 to row y - 1.
+  const float dl = depth[y * width + max(x - 1, 0)];
+  const float dr = depth[y * width + min(x + 1, width - 1)];
+  const float dd = depth[min(y + 1, height - 1) * width + x];
+  const float du = depth[max(y - 1, 0) * width + x];
+  const int ok_l = x > 0 && is_surface(dl, sky_depth);
+  const int ok_r = x + 1 < width && is_surface(dr, sky_depth);
+  const int ok_d = y + 1 < height && is_surface(dd, sky_depth);
+  const int ok_u = y > 0 && is_surface(du, sky_depth);
+  const int use_r = ok_r && (!ok_l || fabs(dr - d0) < fabs(dl - d0));
+  const int use_u = ok_u && (!ok_d || fabs(du - d0) < fabs(dd - d0));
+  const float dh = use_r ? dr : (ok_l ? dl : d0);  // horizontal neighbour used
+  const float dv = use_u ? du : (ok_d ? dd : d0);  // vertical neighbour used
+  const float hs = use_r ? 1.0f : -1.0f;           // tangent = sign * (neighbour - centre)
+  const float vs = use_u ? 1.0f : -1.0f;
+  const int hx = use_r ? x + 1 : x - 1, vy_row = use_u ? y - 1 : y + 1;
+  const float tx = hs * (VIEW_X(hx, dh) - px), ty = hs * (VIEW_Y(y, dh) - py), tz = hs * (d0 - dh);
+  const float ux = vs * (VIEW_X(x, dv) - px), uy = vs * (VIEW_Y(vy_row, dv) - py);
+  const float uz = vs * (d0 - dv);
+  const float cx = ty * uz - tz * uy, cy = tz * ux - tx * uz, cz = tx * uy - ty * ux;
+  const float c_len2 = cx * cx + cy * cy + cz * cz;
+  const int rebuilt = (ok_l || ok_r) && (ok_d || ok_u) && c_len2 > 0.0f;
+
+  // Preference: input normal, else reconstruction, else (isolated pixel) facing the camera.
+  const float inv_v = 1.0f / sqrt(have_input ? v_len2 : 1.0f);
+  const float inv_c = 1.0f / sqrt(rebuilt ? c_len2 : 1.0f);
+  float nx = have_input ? vx * inv_v : (rebuilt ? cx * inv_c : ex);
+  float ny = have_input ? vy * inv_v : (rebuilt ? cy * inv_c : ey);
+  float nz = have_input ? vz * inv_v : (rebuilt ? cz * inv_c : ez);
+  const float facing = nx * ex + ny * ey + nz * ez < 0.0f ? -1.0f : 1.0f;  // only front faces
+  nx = surface ? facing * nx : 0.0f;
+  ny = surface ? facing * ny : 0.0f;
+  nz = surface ? facing * nz : 1.0f;
+  if (gx < width && gy < height) {
+    normals_out[4 * idx] = nx;
+    normals_out[4 * idx + 1] = ny;
+    normals_out[4 * idx + 2] = nz;
+    normals_out[4 * idx + 3] = 0.0f;
+  }
+}

@@ -1,0 +1,97 @@
+// The SSAO ray-casting pass. For each pixel, RAY_COUNT directions from a cosine-distributed
+// table (tangent space, z along the normal) are rotated by a per-pixel random angle, and each is
+// marched in STEP_COUNT steps against the depth buffer. A ray is blocked when a step lands
+// behind the visible surface by less than the occluder thickness; AO is the unblocked fraction,
+// which with neutral settings estimates the cosine-weighted visibility within Radius.
+//
+// Written for PoCL's work-item loop vectoriser as much as for GPUs: scalar float arithmetic
+// only (LLVM does not vectorise across work-items instructions of vector type), no calls to
+// transcendental functions in the body (the rotation comes from a table), fully unrolled
+// inner loops, and no branch but the final masked store. Brightness/Contrast are applied
+// through a table indexed by the number of blocked rays (built on the host: tone_table[b] =
+// clamp(Brightness * (1 - b / RAY_COUNT)^Contrast, 0, 1)), which is exact and costs no pow().
+#include "hash.h"
+#include "screen.h"
+
+#ifndef RAY_COUNT
+#define RAY_COUNT 8
+#endif
+#ifndef STEP_COUNT
+#define STEP_COUNT 4
+#endif
+
+__kernel void ssao_raycast(__global const float* depth, __global const float* normals,
+                           __constant float* directions, __constant float* rotations,
+                           __constant float* tone_table, __global float* ao_out, int width,
+                           int height, float scale_x, float scale_y, int ortho, float sky_depth,
+                           float radius, float depth_range, float expand_start,
+                           float expand_coef, float thickness_scale, float normal_bias,
+                           float depth_epsilon, uint seed) {
+  const int gx = get_global_id(0);
+  const int gy = get_global_id(1);
+  const int x = min(gx, width - 1), y = min(gy, height - 1);
+  const int idx = y * width + x;
+  const float d_raw = depth[idx];
+  const int surface = is_surface(d_raw, sky_depth);
+  const float d = surface ? d_raw : 1.0f;
+
+  // View-space position (see screen.h for the convention), written out per component.
+  const float persp = ortho ? 1.0f : d;
+  const float px = (2.0f * (x + 0.5f) / width - 1.0f) * scale_x * persp;
+  const float py = (1.0f - 2.0f * (y + 0.5f) / height) * scale_y * persp;
+  const float pz = -d;
+  const float nx = normals[4 * idx], ny = normals[4 * idx + 1], nz = normals[4 * idx + 2];
+
+  // Orthonormal basis (t, b, n) without branches on n (Duff et al., 2017).
+  const float sign = nz >= 0.0f ? 1.0f : -1.0f;
+  const float ba = -1.0f / (sign + nz);
+  const float bc = nx * ny * ba;
+  const float tx = 1.0f + sign * nx * nx * ba, ty = sign * bc, tz = -sign * nx;
+  const float bx = bc, by = sign + ny * ny * ba, bz = -ny;
+
+  const float r = radius * (1.0f + expand_coef * fmax(0.0f, d - expand_start));
+  const float thickness = thickness_scale * r;
+  const float ox = px + nx * normal_bias * r;
+  const float oy = py + ny * normal_bias * r;
+  const float oz = pz + nz * normal_bias * r;
+
+  // Per-pixel rotation of the direction set and jitter of the step positions.
+  const uint h = ssao_pixel_hash((uint)x, (uint)y, seed);
+  const int rot = (int)(h >> 24);  // 256 (cos, sin) pairs: see rotationTable()
+  const float ca = rotations[2 * rot], sa = rotations[2 * rot + 1];
+  const float jitter = ((float)(ssao_hash(h) >> 8) + 0.5f) * (1.0f / 16777216.0f);
+
+  // Projection to pixels: pixel = offset + ndc * half_size, ndc = v.xy / (scale * w).
+  const float half_w = 0.5f * width, half_h = 0.5f * height;
+  const float kx = half_w / scale_x, ky = half_h / scale_y;
+
+  int blocked = 0;
+#pragma unroll
+  for (int i = 0; i < RAY_COUNT; ++i) {
+    const float u = directions[4 * i], v = directions[4 * i + 1], w = directions[4 * i + 2];
+    const float ru = ca * u - sa * v, rv = sa * u + ca * v;
+    const float dx = (tx * ru + bx * rv + nx * w) * r;
+    const float dy = (ty * ru + by * rv + ny * w) * r;
+    const float dz = (tz * ru + bz * rv + nz * w) * r * depth_range;
+    int hit = 0;
+#pragma unroll
+    for (int k = 0; k < STEP_COUNT; ++k) {
+      const float s = ((float)k + jitter) * (1.0f / STEP_COUNT);
+      const float qx = ox + dx * s, qy = oy + dy * s, qz = oz + dz * s;
+      const float inv_w = ortho ? 1.0f : 1.0f / -qz;
+      const float fx = half_w + qx * inv_w * kx;
+      const float fy = half_h - qy * inv_w * ky;
+      // Off-screen steps carry no evidence either way: counted as open. The float test comes
+      // first so the int conversion never sees an out-of-range value.
+      const int inside = fx >= 0.0f && fx < width && fy >= 0.0f && fy < height && qz < 0.0f;
+      const int ix = inside ? (int)fx : x, iy = inside ? (int)fy : y;
+      const float db = depth[iy * width + ix];
+      const float gap = -qz - db;  // > 0: the step is behind the visible surface
+      hit |= inside & is_surface(db, sky_depth) & (gap > depth_epsilon * -qz) &
+             (gap < thickness);
+    }
+    blocked += hit;
+  }
+  const float ao = surface ? tone_table[blocked] : 1.0f;  // sky: open, exactly
+  if (gx < width && gy < height) ao_out[idx] = ao;
+}

@@ -1,0 +1,20 @@
+// Conventions shared by the kernels (and mirrored by host/src/reference.cpp).
+//
+// View space follows Blender: the camera looks down -Z, +X is right, +Y is up; depth is planar
+// (distance along the camera axis), so z = -depth. Pixel (x, y) has its centre at
+// (x + 0.5, y + 0.5); row 0 is the top of the image. With scale = (tan(fov_x/2), tan(fov_y/2))
+// for perspective cameras, or the half extents in world units for orthographic ones:
+//   view.x = (2 (x + 0.5) / width - 1) * scale.x * (ortho ? 1 : depth)
+//   view.y = (1 - 2 (y + 0.5) / height) * scale.y * (ortho ? 1 : depth)
+//
+// The kernels are written in scalar arithmetic with one masked store at the end: LLVM (and so
+// PoCL) does not vectorise the work-item loop over instructions of vector type, over calls to
+// most builtins, or over early returns; GPUs do not mind either way.
+#ifndef SSAO_CL_SCREEN_H
+#define SSAO_CL_SCREEN_H
+
+// A depth that shows geometry: finite, positive, nearer than the sky threshold.
+// Comparisons only (no isfinite), so it survives any math flags: NaN fails both.
+inline int is_surface(float d, float sky_depth) { return d > 0.0f && d < sky_depth; }
+
+#endif

@@ -1,0 +1,135 @@
+#include "options.hpp"
+
+#include <cmath>
+#include <cstdlib>
+
+#include "ssao/error.hpp"
+#include "ssao/method.hpp"
+#include "ssao/pass_args.hpp"
+
+namespace ssao::cli {
+
+const char* kUsage =
+    "usage: ssao render IN.exr -o OUT.exr [options]\n"
+    "       ssao devices\n"
+    "render options:\n"
+    "  --png FILE              8-bit grayscale preview of the AO\n"
+    "  --report FILE.json      settings, device, per-kernel device ms, total_device_ms\n"
+    "  --camera FILE.json      camera (else --fov-x, IN.json / IN.camera.json, EXR Note,\n"
+    "                          worldToCamera/worldToNDC attributes)\n"
+    "  --fov-x DEG             horizontal field of view for depth-only input\n"
+    "  --depth CH              depth channel (default: detected)\n"
+    "  --normal PREFIX         normal channels PREFIX.X/Y/Z (default: detected)\n"
+    "  --normal-space world|camera   space of the input normals (default: world)\n"
+    "  --no-normals            ignore input normals; reconstruct them from depth\n"
+    "  --preset default|hq     the SSAOSettings instance to start from\n"
+    "  --set NAME=VALUE        an SSAOSettings field or a config variable (repeatable)\n"
+    "  --device SUBSTRING      OpenCL device by platform/device name, or 'reference'\n"
+    "                          (default: $SSAO_DEVICE, else first GPU, else first CPU)\n"
+    "  --sky-depth D           depths >= D are sky (default 1e9)\n"
+    "  --seed N                seed of the per-pixel ray rotation (default 0)\n";
+
+namespace {
+
+float parseFloatOption(const std::string& name, const std::string& text) {
+  char* end = nullptr;
+  const float v = std::strtof(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(v))
+    throw UsageError(name + ": '" + text + "' is not a number");
+  return v;
+}
+
+}  // namespace
+
+RenderOptions parseRenderOptions(const std::vector<std::string>& args) {
+  RenderOptions o;
+  o.sky_depth = kDefaultSkyDepth;
+  if (const char* d = std::getenv("SSAO_DEVICE")) o.device = d;
+  std::vector<std::pair<std::string, std::string>> sets;
+
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> const std::string& {
+      if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
+      return args[++i];
+    };
+    if (a == "-o" || a == "--output") {
+      o.output = value();
+    } else if (a == "--png") {
+      o.png = value();
+    } else if (a == "--report") {
+      o.report = value();
+    } else if (a == "--camera") {
+      o.camera.camera_file = value();
+    } else if (a == "--fov-x") {
+      const float fov = parseFloatOption(a, value());
+      if (!(fov > 0.0f && fov < 180.0f)) throw UsageError("--fov-x must be in (0, 180) degrees");
+      o.camera.fov_x = fov;
+    } else if (a == "--depth") {
+      o.channels.depth = value();
+    } else if (a == "--normal") {
+      o.channels.normal_prefix = value();
+    } else if (a == "--normal-space") {
+      const std::string& v = value();
+      if (v == "world")
+        o.normal_space = NormalSpace::World;
+      else if (v == "camera")
+        o.normal_space = NormalSpace::Camera;
+      else
+        throw UsageError("--normal-space must be 'world' or 'camera', not '" + v + "'");
+    } else if (a == "--no-normals") {
+      o.ignore_normals = true;
+    } else if (a == "--preset") {
+      o.preset = value();
+      if (o.preset != "default" && o.preset != "hq")
+        throw UsageError("--preset must be 'default' or 'hq', not '" + o.preset + "'");
+    } else if (a == "--set") {
+      const std::string& v = value();
+      const size_t eq = v.find('=');
+      if (eq == std::string::npos || eq == 0)
+        throw UsageError("--set expects NAME=VALUE, got '" + v + "'");
+      sets.emplace_back(v.substr(0, eq), v.substr(eq + 1));
+    } else if (a == "--device") {
+      o.device = value();
+    } else if (a == "--sky-depth") {
+      o.sky_depth = parseFloatOption(a, value());
+      if (!(o.sky_depth > 0.0f)) throw UsageError("--sky-depth must be > 0");
+    } else if (a == "--seed") {
+      const std::string& v = value();
+      char* end = nullptr;
+      const unsigned long s = std::strtoul(v.c_str(), &end, 10);
+      if (v.empty() || *end != '\0' || s > 0xffffffffUL || v[0] == '-')
+        throw UsageError("--seed: '" + v + "' is not a 32-bit unsigned integer");
+      o.seed = static_cast<unsigned int>(s);
+    } else if (!a.empty() && a[0] == '-') {
+      throw UsageError("unknown option '" + a + "'");
+    } else if (o.input.empty()) {
+      o.input = a;
+    } else {
+      throw UsageError("unexpected argument '" + a + "'");
+    }
+  }
+  if (o.input.empty()) throw UsageError("render needs an input EXR");
+  if (o.output.empty()) throw UsageError("render needs -o OUT.exr");
+  if (o.ignore_normals && !o.channels.normal_prefix.empty())
+    throw UsageError("--no-normals and --normal contradict each other");
+
+  // Config variables first: r_ssao_method picks the settings instance unless --preset does;
+  // then the SSAOSettings fields, in the order given.
+  std::vector<std::pair<std::string, std::string>> field_sets;
+  try {
+    for (const auto& set : sets)
+      if (!setConfigVar(o.vars, set.first, set.second)) field_sets.push_back(set);
+    if (o.preset.empty()) o.preset = o.vars.r_ssao_method == SSM_HQ ? "hq" : "default";
+    o.settings = o.preset == "hq" ? kHQSSAOSettings : kDefaultSSAOSettings;
+    for (const auto& [name, v] : field_sets)
+      if (!setSettingsField(o.settings, name, v))
+        throw UsageError("--set: unknown name '" + name +
+                         "' (not an SSAOSettings field nor a config variable)");
+  } catch (const Error& e) {
+    throw UsageError(e.what());
+  }
+  return o;
+}
+
+}  // namespace ssao::cli

@@ -1,0 +1,40 @@
+#pragma once
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "ssao/camera_source.hpp"
+#include "ssao/gbuffer.hpp"
+#include "ssao/settings.hpp"
+#include "ssao/vars.hpp"
+
+namespace ssao::cli {
+
+// A usage error: unknown option, missing argument, bad --set. Exit code 2.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct RenderOptions {
+  std::string input, output, png, report;
+  ChannelRequest channels;
+  std::optional<NormalSpace> normal_space;  // unset: world (Blender's convention)
+  bool ignore_normals = false;
+  CameraOptions camera;
+  std::string device;  // "" default, "reference" for the C++ path
+  float sky_depth;
+  unsigned int seed = 0;
+  // Resolved from --preset and --set, in that order.
+  ConfigVars vars;
+  SSAOSettings settings;
+  std::string preset;  // "default" or "hq": the instance the settings started from
+};
+
+// Parses the arguments after "render". Throws UsageError.
+RenderOptions parseRenderOptions(const std::vector<std::string>& args);
+
+extern const char* kUsage;
+
+}  // namespace ssao::cli

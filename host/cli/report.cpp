@@ -1,0 +1,39 @@
+#include "report.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace ssao::cli {
+
+std::string reportJson(const RenderRecord& r) {
+  nlohmann::ordered_json j;
+  j["input"] = r.options.input;
+  j["output"] = r.options.output;
+  j["width"] = r.gbuffer.width;
+  j["height"] = r.gbuffer.height;
+  j["device"] = r.device;
+  j["timing_source"] = r.device_timing ? "OpenCL profiling events" : "host wall clock";
+  j["camera_source"] = r.camera.source;
+  j["camera"] = nlohmann::json::parse(cameraToJson(r.camera.camera));
+  j["depth_channel"] = r.gbuffer.depth_channel;
+  j["normal_channels"] = r.normals_used ? r.gbuffer.normal_channels : "reconstructed from depth";
+  j["preset"] = r.options.preset;
+  for (const auto& f : settingsFields(r.options.settings)) j["settings"][f.name] = f.value;
+  for (const auto& v : configVarValues(r.options.vars)) j["config_vars"][v.name] = v.value;
+  const RayMarch m = rayMarchFor(r.options.vars);
+  j["ray_march"] = {{"ray_count", m.ray_count},
+                    {"step_count", m.step_count},
+                    {"thickness_scale", m.thickness_scale},
+                    {"normal_bias", m.normal_bias},
+                    {"depth_epsilon", m.depth_epsilon}};
+  j["seed"] = r.options.seed;
+  double total = 0.0;
+  j["kernels"] = nlohmann::json::array();
+  for (const auto& t : r.timings) {
+    j["kernels"].push_back({{"name", t.name}, {"device_ms", t.device_ms}});
+    total += t.device_ms;
+  }
+  j["total_device_ms"] = total;
+  return j.dump(2) + "\n";
+}
+
+}  // namespace ssao::cli

@@ -1,0 +1,27 @@
+#pragma once
+#include <optional>
+#include <string>
+
+#include "ssao/camera.hpp"
+#include "ssao/gbuffer.hpp"
+
+namespace ssao {
+
+struct CameraOptions {
+  std::string camera_file;       // --camera FILE.json
+  std::optional<float> fov_x;    // --fov-x DEG (depth-only use: identity camera rotation)
+};
+
+struct ResolvedCamera {
+  Camera camera;
+  std::string source;          // e.g. "--camera scene.json", "IN.json", "EXR Note attribute"
+  bool has_rotation = false;   // false for --fov-x: world-space normals cannot be rotated
+};
+
+// The first found of: --camera, --fov-x, IN.json / IN.camera.json beside the input (IN is the
+// path without ".exr"), the JSON in the EXR Note attribute, the worldToCamera/worldToNDC
+// attributes. None found -> ssao::Error naming the options that would provide one.
+ResolvedCamera resolveCamera(const CameraOptions& options, const std::string& input_path,
+                             const GBuffer& gbuffer);
+
+}  // namespace ssao

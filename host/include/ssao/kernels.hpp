@@ -1,0 +1,40 @@
+#pragma once
+#include <CL/opencl.hpp>
+#include <vector>
+
+#include "ssao/device.hpp"
+#include "ssao/pass_args.hpp"
+
+namespace ssao {
+
+// Typed launchers of the kernels in cl/, one per kernel, on caller-owned buffers. The effect
+// chains them; the kernel tests call them one by one against the C++ reference. Each returns
+// the event of its enqueue (for profiling); none waits.
+class Kernels {
+ public:
+  explicit Kernels(Device& device);
+
+  // depth: float[w*h]; normals_in: float4[w*h] or null; out: float4[w*h].
+  cl::Event normals(const ScreenArgs& screen, const NormalArgs& args, const cl::Buffer& depth,
+                    const cl::Buffer* normals_in, cl::Buffer& out);
+
+  // normals: float4[w*h] from normals(); out: float[w*h]. The direction, rotation and tone
+  // tables (method.hpp) are uploaded here, a few hundred bytes per call.
+  cl::Event raycast(const ScreenArgs& screen, const RaycastArgs& args, const cl::Buffer& depth,
+                    const cl::Buffer& normals, cl::Buffer& ao_out);
+
+  // One 1-D pass along (step_x, step_y); ao_in and ao_out must differ.
+  cl::Event blurPass(const ScreenArgs& screen, const BlurArgs& args, int step_x, int step_y,
+                     const cl::Buffer& ao_in, const cl::Buffer& depth, cl::Buffer& ao_out);
+
+ private:
+  cl::Event launch(cl::Kernel& kernel, const ScreenArgs& screen);
+
+  Device& device_;
+  cl::Kernel normals_;
+  cl::Buffer dummy_normals_;  // bound when there are no input normals
+  cl::Buffer rotations_;
+  cl::Buffer directions_, tone_, spatial_;  // tables of the last launches
+};
+
+}  // namespace ssao

@@ -1,0 +1,47 @@
+#pragma once
+#include <glm/glm.hpp>
+
+#include "ssao/camera.hpp"
+#include "ssao/method.hpp"
+#include "ssao/settings.hpp"
+
+namespace ssao {
+
+// Arguments of the per-pixel passes, shared by the OpenCL kernels and the C++ reference so the
+// two are driven by exactly the same numbers.
+
+// Sky/background: any depth that is not finite, <= 0, or >= this threshold (Cycles writes
+// 1e10 for the background, EEVEE 65504: pass a lower threshold for the latter).
+constexpr float kDefaultSkyDepth = 1e9f;
+
+struct ScreenArgs {
+  int width = 0;
+  int height = 0;
+  glm::vec2 scale{1.0f};  // see screenScale()
+  bool ortho = false;
+  float sky_depth = kDefaultSkyDepth;
+};
+
+ScreenArgs screenArgs(const Camera& camera, int width, int height, float sky_depth);
+
+struct NormalArgs {
+  bool has_input = false;  // use the renderer's normals where they are usable
+  glm::mat3 to_view{1.0f};  // rotation of the input normals into view space
+};
+
+struct RaycastArgs {
+  float radius, depth_range, expand_start, expand_coef, brightness, contrast;
+  RayMarch march;
+  unsigned int seed;
+};
+
+RaycastArgs raycastArgs(const SSAOSettings& settings, const RayMarch& march, unsigned int seed);
+
+struct BlurArgs {
+  int taps;
+  float strength, depth_sensitivity;
+};
+
+BlurArgs blurArgs(const SSAOSettings& settings);
+
+}  // namespace ssao

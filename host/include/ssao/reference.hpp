@@ -1,0 +1,24 @@
+#pragma once
+#include <glm/glm.hpp>
+#include <vector>
+
+#include "ssao/pass_args.hpp"
+
+// A plain, scalar C++ version of every kernel in cl/: the oracle of the kernel tests and the
+// `--device reference` path. Written to be read; each function mirrors one kernel.
+namespace ssao::reference {
+
+// cl/normals.cl. normals_in may be null (reconstruct everywhere). out: xyz = unit view-space
+// normal facing the camera.
+void normals(const ScreenArgs& screen, const NormalArgs& args, const float* depth,
+             const glm::vec3* normals_in, glm::vec4* out);
+
+// cl/raycast.cl.
+void raycast(const ScreenArgs& screen, const RaycastArgs& args, const float* depth,
+             const glm::vec4* normals, float* ao);
+
+// cl/blur.cl: one 1-D pass along (step_x, step_y).
+void blurPass(const ScreenArgs& screen, const BlurArgs& args, int step_x, int step_y,
+              const float* ao_in, const float* depth, float* ao_out);
+
+}  // namespace ssao::reference

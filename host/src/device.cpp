@@ -1,0 +1,150 @@
+#include "ssao/device.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <sstream>
+
+#include "embedded_kernels.hpp"
+#include "ssao/error.hpp"
+#include "ssao/program_cache.hpp"
+
+namespace ssao {
+namespace {
+
+const char* kNoPlatform =
+    "no OpenCL platform found: install an OpenCL driver (on Debian: apt-get install "
+    "pocl-opencl-icd for the CPU), or use --device reference";
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+std::string typeName(cl_device_type t) {
+  if (t & CL_DEVICE_TYPE_GPU) return "GPU";
+  if (t & CL_DEVICE_TYPE_CPU) return "CPU";
+  if (t & CL_DEVICE_TYPE_ACCELERATOR) return "accelerator";
+  return "other";
+}
+
+DeviceInfo describe(const cl::Platform& platform, const cl::Device& d) {
+  DeviceInfo i;
+  i.platform = platform.getInfo<CL_PLATFORM_NAME>();
+  i.name = d.getInfo<CL_DEVICE_NAME>();
+  i.type = typeName(d.getInfo<CL_DEVICE_TYPE>());
+  i.version = d.getInfo<CL_DEVICE_VERSION>();
+  i.driver_version = d.getInfo<CL_DRIVER_VERSION>();
+  i.c_version = d.getInfo<CL_DEVICE_OPENCL_C_VERSION>();
+  i.compute_units = d.getInfo<CL_DEVICE_MAX_COMPUTE_UNITS>();
+  i.max_work_group_size = d.getInfo<CL_DEVICE_MAX_WORK_GROUP_SIZE>();
+  i.global_mem_bytes = d.getInfo<CL_DEVICE_GLOBAL_MEM_SIZE>();
+  i.max_alloc_bytes = d.getInfo<CL_DEVICE_MAX_MEM_ALLOC_SIZE>();
+  i.image_support = d.getInfo<CL_DEVICE_IMAGE_SUPPORT>();
+  return i;
+}
+
+std::vector<cl::Platform> platforms() {
+  std::vector<cl::Platform> list;
+  try {
+    cl::Platform::get(&list);
+  } catch (const cl::Error&) {
+    list.clear();  // ocl-icd reports "no platform" as an error code
+  }
+  if (list.empty()) throw Error(kNoPlatform);
+  return list;
+}
+
+std::vector<cl::Device> devicesOf(const cl::Platform& p) {
+  std::vector<cl::Device> list;
+  try {
+    p.getDevices(CL_DEVICE_TYPE_ALL, &list);
+  } catch (const cl::Error&) {
+    list.clear();  // a platform without devices is skipped, not fatal
+  }
+  return list;
+}
+
+}  // namespace
+
+std::vector<DeviceInfo> listDevices() {
+  std::vector<DeviceInfo> out;
+  for (const cl::Platform& p : platforms())
+    for (const cl::Device& d : devicesOf(p)) out.push_back(describe(p, d));
+  return out;
+}
+
+Device::Device(const std::string& selector) {
+  bool found = false;
+  const std::string want = lower(selector);
+  for (cl_device_type pass : {cl_device_type(CL_DEVICE_TYPE_GPU), cl_device_type(CL_DEVICE_TYPE_CPU),
+                               cl_device_type(CL_DEVICE_TYPE_ALL)}) {
+    for (const cl::Platform& p : platforms()) {
+      for (const cl::Device& d : devicesOf(p)) {
+        DeviceInfo i = describe(p, d);
+        const bool match = want.empty() ? (d.getInfo<CL_DEVICE_TYPE>() & pass) != 0
+                                        : lower(i.platform + " / " + i.name).find(want) !=
+                                              std::string::npos;
+        if (!match) continue;
+        device_ = d;
+        info_ = std::move(i);
+        found = true;
+        break;
+      }
+      if (found) break;
+    }
+    if (found || !want.empty()) break;
+  }
+  if (!found)
+    throw Error(want.empty() ? std::string("no OpenCL device found: ") + kNoPlatform
+                             : "no OpenCL device matches '" + selector +
+                                   "' (see `ssao devices`)");
+  try {
+    context_ = cl::Context(device_);
+    queue_ = cl::CommandQueue(context_, device_, CL_QUEUE_PROFILING_ENABLE);
+  } catch (const cl::Error& e) {
+    throw Error("cannot open OpenCL device " + info_.name + ": " + e.what() + " (" +
+                std::to_string(e.err()) + ")");
+  }
+}
+
+const cl::Program& Device::program(const std::string& kernel_name, const std::string& defines) {
+  const std::string options = "-cl-std=CL1.2" + (defines.empty() ? "" : " " + defines);
+  const std::string memo = kernel_name + "|" + options;
+  if (auto it = programs_.find(memo); it != programs_.end()) return it->second;
+
+  const std::string source = embeddedKernelSource(kernel_name);
+  const ProgramCache cache;
+  const std::string key = ProgramCache::key(source, options, info_.platform + "/" + info_.name,
+                                            info_.driver_version + "/" + info_.version);
+  cl::Program program;
+  if (auto binary = cache.load(key)) {
+    try {
+      program = cl::Program(context_, {device_}, cl::Program::Binaries{*binary});
+      program.build({device_}, options.c_str());
+    } catch (const cl::Error&) {
+      program = cl::Program();  // stale or rejected binary: rebuild from source below
+    }
+  }
+  if (!program()) {
+    program = cl::Program(context_, source);
+    try {
+      program.build({device_}, options.c_str());
+    } catch (const cl::Error&) {
+      std::string log = program.getBuildInfo<CL_PROGRAM_BUILD_LOG>(device_);
+      std::replace(log.begin(), log.end(), '\n', ' ');
+      throw Error("OpenCL build of " + kernel_name + ".cl failed on " + info_.name + " (" +
+                  info_.driver_version + ") with options '" + options + "': " + log);
+    }
+    const auto binaries = program.getInfo<CL_PROGRAM_BINARIES>();
+    if (!binaries.empty()) cache.store(key, binaries.front());
+  }
+  return programs_.emplace(memo, program).first->second;
+}
+
+double eventMilliseconds(const cl::Event& event) {
+  const cl_ulong start = event.getProfilingInfo<CL_PROFILING_COMMAND_START>();
+  const cl_ulong end = event.getProfilingInfo<CL_PROFILING_COMMAND_END>();
+  return static_cast<double>(end - start) * 1e-6;
+}
+
+}  // namespace ssao

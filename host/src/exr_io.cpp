@@ -1,0 +1,287 @@
+#include "ssao/exr_io.hpp"
+
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfMatrixAttribute.h>
+#include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfStringAttribute.h>
+#include <unistd.h>
+
+#include <array>
+#include <atomic>
+#include <cerrno>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "ssao/error.hpp"
+
+namespace ssao {
+namespace {
+
+// Far beyond any G-buffer; a corrupt header claiming more is refused before allocating.
+constexpr int64_t kMaxPixels = int64_t{1} << 28;
+// Error messages list at most this many of a file's channels.
+constexpr size_t kMaxListedChannels = 12;
+
+using ChannelSet = std::set<std::string>;
+
+// Library exceptions (Iex) may carry several lines; the CLI contract wants one.
+std::string oneLine(std::string text) {
+  for (char& c : text) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  return text;
+}
+
+// Messages name the file the user asked for, not the temporary one written first.
+std::string replaceAll(std::string text, const std::string& from, const std::string& to) {
+  for (size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) {
+    text.replace(at, from.size(), to);
+  }
+  return text;
+}
+
+std::string describe(const ChannelSet& channels) {
+  if (channels.empty()) return "the file has no channels";
+  std::string list = "channels: ";
+  size_t listed = 0;
+  for (const std::string& name : channels) {
+    if (listed == kMaxListedChannels) {
+      list += ", ... (" + std::to_string(channels.size() - listed) + " more)";
+      break;
+    }
+    list += (listed++ ? ", " : "") + name;
+  }
+  return list;
+}
+
+[[noreturn]] void missing(const std::string& path, const std::string& what,
+                          const ChannelSet& channels) {
+  throw Error("EXR '" + path + "' has no " + what + " (" + describe(channels) + ")");
+}
+
+bool endsWith(const std::string& text, const std::string& suffix) {
+  return text.size() >= suffix.size() &&
+         text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// Blender names a multilayer file's layers after the view layer, which need not be
+// "ViewLayer": accept "<layer><suffix>" when exactly one channel ends with the suffix.
+std::optional<std::string> uniqueEndingWith(const ChannelSet& channels, const std::string& suffix) {
+  std::optional<std::string> found;
+  for (const std::string& name : channels) {
+    if (!endsWith(name, suffix)) continue;
+    if (found) return std::nullopt;
+    found = name;
+  }
+  return found;
+}
+
+std::string findDepth(const std::string& path, const std::string& requested,
+                      const ChannelSet& channels) {
+  if (!requested.empty()) {
+    if (channels.count(requested) == 0)
+      missing(path, "depth channel '" + requested + "'", channels);
+    return requested;
+  }
+  for (const char* name : {"ViewLayer.Depth.Z", "Z", "depth.Z"}) {
+    if (channels.count(name)) return name;
+  }
+  if (auto name = uniqueEndingWith(channels, ".Depth.Z")) return *name;
+  missing(path, "depth channel (looked for ViewLayer.Depth.Z, Z, depth.Z; name one with --depth)",
+          channels);
+}
+
+// The three channels PREFIX.X/Y/Z or PREFIX.x/y/z, whichever the file has complete.
+std::optional<std::array<std::string, 3>> normalTriple(const std::string& prefix,
+                                                       const ChannelSet& channels) {
+  for (const char* axes : {"XYZ", "xyz"}) {
+    std::array<std::string, 3> names;
+    bool complete = true;
+    for (int i = 0; i < 3; ++i) {
+      names[i] = prefix + "." + axes[i];
+      complete = complete && channels.count(names[i]) > 0;
+    }
+    if (complete) return names;
+  }
+  return std::nullopt;
+}
+
+// Normals are optional, so detection failing is not an error; naming a prefix that the
+// file lacks is.
+std::optional<std::array<std::string, 3>> findNormals(const std::string& path,
+                                                      const std::string& requested,
+                                                      const ChannelSet& channels) {
+  if (!requested.empty()) {
+    if (auto names = normalTriple(requested, channels)) return names;
+    missing(path, "normal channels '" + requested + ".X/Y/Z'", channels);
+  }
+  for (const char* prefix : {"ViewLayer.Normal", "N", "n"}) {
+    if (auto names = normalTriple(prefix, channels)) return names;
+  }
+  for (const char* suffix : {".Normal.X", ".Normal.x"}) {
+    if (auto x = uniqueEndingWith(channels, suffix)) {
+      if (auto names = normalTriple(x->substr(0, x->size() - 2), channels)) return names;
+    }
+  }
+  return std::nullopt;
+}
+
+// Imath matrices act on row vectors (v' = v * M, M[row][col]); glm matrices act on column
+// vectors (v' = G * v, G[col][row]). Copying element [i][j] to [i][j] therefore yields the
+// transpose, which is the same transform in glm's convention.
+template <typename Matrix>
+glm::mat4 toGlm(const Matrix& m) {
+  glm::mat4 g(1.0f);
+  for (int i = 0; i < 4; ++i) {
+    for (int j = 0; j < 4; ++j) g[i][j] = static_cast<float>(m[i][j]);
+  }
+  return g;
+}
+
+std::optional<glm::mat4> matrixAttribute(const Imf::Header& header, const char* name) {
+  if (const auto* f = header.findTypedAttribute<Imf::M44fAttribute>(name)) return toGlm(f->value());
+  if (const auto* d = header.findTypedAttribute<Imf::M44dAttribute>(name)) return toGlm(d->value());
+  return std::nullopt;
+}
+
+ChannelSet channelNames(const Imf::ChannelList& list) {
+  ChannelSet names;
+  for (auto it = list.begin(); it != list.end(); ++it) names.insert(it.name());
+  return names;
+}
+
+void sizeFromDataWindow(const std::string& path, const Imath::Box2i& window, GBuffer& gbuffer) {
+  const int64_t width = int64_t{window.max.x} - window.min.x + 1;
+  const int64_t height = int64_t{window.max.y} - window.min.y + 1;
+  if (width <= 0 || height <= 0) throw Error("EXR '" + path + "' has an empty data window");
+  if (width * height > kMaxPixels) {
+    throw Error("EXR '" + path + "' data window " + std::to_string(width) + "x" +
+                std::to_string(height) + " is too large");
+  }
+  gbuffer.width = static_cast<int>(width);
+  gbuffer.height = static_cast<int>(height);
+}
+
+// Slice::Make offsets the base pointer so the data window's top-left corner lands on
+// element 0, whatever the window's origin.
+void addSlice(Imf::FrameBuffer& frame, const std::string& channel, float* first,
+              const Imath::Box2i& window, size_t x_stride) {
+  frame.insert(channel, Imf::Slice::Make(Imf::FLOAT, first, window, x_stride));
+}
+
+void readInto(const std::string& path, const ChannelRequest& request, GBuffer& gbuffer) {
+  Imf::InputFile file(path.c_str());
+  const Imf::Header& header = file.header();
+  const Imath::Box2i window = header.dataWindow();
+  sizeFromDataWindow(path, window, gbuffer);
+  const ChannelSet channels = channelNames(header.channels());
+  const size_t pixels = size_t(gbuffer.width) * size_t(gbuffer.height);
+
+  Imf::FrameBuffer frame;
+  gbuffer.depth_channel = findDepth(path, request.depth, channels);
+  gbuffer.depth.assign(pixels, 0.0f);
+  addSlice(frame, gbuffer.depth_channel, gbuffer.depth.data(), window, sizeof(float));
+
+  if (auto normals = findNormals(path, request.normal_prefix, channels)) {
+    static_assert(sizeof(glm::vec3) == 3 * sizeof(float), "normals are read in place");
+    gbuffer.normals.assign(pixels, glm::vec3(0.0f));
+    float* first = &gbuffer.normals[0].x;
+    for (int axis = 0; axis < 3; ++axis) {
+      addSlice(frame, (*normals)[axis], first + axis, window, sizeof(glm::vec3));
+    }
+    const std::string& x = (*normals)[0];
+    gbuffer.normal_channels = x + "/" + (*normals)[1].back() + "/" + (*normals)[2].back();
+  }
+
+  if (!request.terrain_depth.empty()) {
+    if (channels.count(request.terrain_depth) == 0) {
+      missing(path, "terrain depth channel '" + request.terrain_depth + "'", channels);
+    }
+    gbuffer.terrain_depth.assign(pixels, 0.0f);
+    addSlice(frame, request.terrain_depth, gbuffer.terrain_depth.data(), window, sizeof(float));
+  }
+
+  file.setFrameBuffer(frame);
+  file.readPixels(window.min.y, window.max.y);
+
+  if (const auto* note = header.findTypedAttribute<Imf::StringAttribute>("Note")) {
+    gbuffer.note = note->value();
+  }
+  gbuffer.world_to_camera = matrixAttribute(header, "worldToCamera");
+  gbuffer.world_to_ndc = matrixAttribute(header, "worldToNDC");
+}
+
+// Unique per process and per call, in the target's directory so the rename stays on one
+// file system and is atomic.
+std::string temporaryPath(const std::string& path) {
+  static std::atomic<unsigned> counter{0};
+  return path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+}
+
+void writeFile(const std::string& file_path, int width, int height,
+               const std::vector<float>& values, const std::string& channel,
+               const std::string& note) {
+  Imf::Header header(width, height);
+  header.compression() = Imf::ZIP_COMPRESSION;
+  header.channels().insert(channel, Imf::Channel(Imf::FLOAT));
+  if (!note.empty()) header.insert("Note", Imf::StringAttribute(note));
+
+  Imf::FrameBuffer frame;
+  // OpenEXR's Slice takes a non-const pointer for both directions; an output file only reads.
+  char* base = reinterpret_cast<char*>(const_cast<float*>(values.data()));
+  frame.insert(channel, Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float) * width));
+  Imf::OutputFile out(file_path.c_str(), header);
+  out.setFrameBuffer(frame);
+  out.writePixels(height);
+}
+
+}  // namespace
+
+GBuffer readGBuffer(const std::string& path, const ChannelRequest& request) {
+  GBuffer gbuffer;
+  try {
+    readInto(path, request, gbuffer);
+  } catch (const Error&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw Error("cannot read EXR '" + path + "': " + oneLine(e.what()));
+  }
+  return gbuffer;
+}
+
+void writeSingleChannelExr(const std::string& path, int width, int height,
+                           const std::vector<float>& values, const std::string& channel,
+                           const std::string& note) {
+  const std::string prefix = "cannot write EXR '" + path + "': ";
+  if (width <= 0 || height <= 0) throw Error(prefix + "image size must be positive");
+  if (values.size() != size_t(width) * size_t(height)) {
+    throw Error(prefix + std::to_string(values.size()) + " values for a " + std::to_string(width) +
+                "x" + std::to_string(height) + " image");
+  }
+  if (channel.empty()) throw Error(prefix + "channel name is empty");
+
+  const std::string temporary = temporaryPath(path);
+  try {
+    writeFile(temporary, width, height, values, channel, note);
+  } catch (const std::exception& e) {
+    std::remove(temporary.c_str());
+    throw Error(prefix + oneLine(replaceAll(e.what(), temporary, path)));
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    const std::string reason = std::strerror(errno);
+    std::remove(temporary.c_str());
+    throw Error(prefix + reason);
+  }
+}
+
+}  // namespace ssao

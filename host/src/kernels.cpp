@@ -1,0 +1,85 @@
+#include "ssao/kernels.hpp"
+
+#include <string>
+
+#include "ssao/error.hpp"
+
+namespace ssao {
+namespace {
+
+// One fixed local size: PoCL compiles a work-group function per distinct size, and GPUs are
+// happy with 64-lane groups. The global size is rounded up; kernels guard x < w, y < h.
+constexpr size_t kLocalX = 16, kLocalY = 4;
+
+size_t roundUp(int n, size_t to) { return (static_cast<size_t>(n) + to - 1) / to * to; }
+
+cl_float4 row(const glm::mat3& m, int r) { return {{m[0][r], m[1][r], m[2][r], 0.0f}}; }
+
+template <typename... Args>
+void setArgs(cl::Kernel& k, const Args&... args) {
+  cl_uint i = 0;
+  (k.setArg(i++, args), ...);
+}
+
+template <typename T>
+cl::Buffer constantBuffer(Device& device, const std::vector<T>& data) {
+  return cl::Buffer(device.context(), CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
+                    data.size() * sizeof(T), const_cast<T*>(data.data()));
+}
+
+}  // namespace
+
+Kernels::Kernels(Device& device)
+    : device_(device),
+      normals_(device.program("normals"), "ssao_normals"),
+      dummy_normals_(device.context(), CL_MEM_READ_ONLY, sizeof(cl_float4)),
+      rotations_(constantBuffer(device, rotationTable())) {}
+
+cl::Event Kernels::launch(cl::Kernel& kernel, const ScreenArgs& s) {
+  cl::Event event;
+  device_.queue().enqueueNDRangeKernel(kernel, cl::NullRange,
+                                       cl::NDRange(roundUp(s.width, kLocalX),
+                                                   roundUp(s.height, kLocalY)),
+                                       cl::NDRange(kLocalX, kLocalY), nullptr, &event);
+  return event;
+}
+
+cl::Event Kernels::normals(const ScreenArgs& s, const NormalArgs& a, const cl::Buffer& depth,
+                           const cl::Buffer* normals_in, cl::Buffer& out) {
+  const bool has_input = a.has_input && normals_in;
+  setArgs(normals_, depth, has_input ? *normals_in : dummy_normals_, out, s.width, s.height,
+          s.scale.x, s.scale.y, cl_int(s.ortho), s.sky_depth, cl_int(has_input), row(a.to_view, 0),
+          row(a.to_view, 1), row(a.to_view, 2));
+  return launch(normals_, s);
+}
+
+cl::Event Kernels::raycast(const ScreenArgs& s, const RaycastArgs& a, const cl::Buffer& depth,
+                           const cl::Buffer& normals, cl::Buffer& ao_out) {
+  validate(a.march);
+  // Ray and step counts are compile-time constants so the loops unroll; each variant is built
+  // once per process and cached on disk.
+  const std::string defines = "-D RAY_COUNT=" + std::to_string(a.march.ray_count) +
+                              " -D STEP_COUNT=" + std::to_string(a.march.step_count);
+  cl::Kernel k(device_.program("raycast", defines), "ssao_raycast");
+  directions_ = constantBuffer(device_, cosineDirections(a.march.ray_count));
+  tone_ = constantBuffer(device_, toneTable(a.march.ray_count, a.brightness, a.contrast));
+  setArgs(k, depth, normals, directions_, rotations_, tone_, ao_out, s.width, s.height, s.scale.x,
+          s.scale.y, cl_int(s.ortho), s.sky_depth, a.radius, a.depth_range, a.expand_start,
+          a.expand_coef, a.march.thickness_scale, a.march.normal_bias, a.march.depth_epsilon,
+          cl_uint(a.seed));
+  return launch(k, s);
+}
+
+cl::Event Kernels::blurPass(const ScreenArgs& s, const BlurArgs& a, int step_x, int step_y,
+                            const cl::Buffer& ao_in, const cl::Buffer& depth, cl::Buffer& ao_out) {
+  if (a.taps < 1 || a.taps > kMaxBlurTapCount)
+    throw Error("blur: taps must be in [1, " + std::to_string(kMaxBlurTapCount) + "]");
+  // The tap count is a compile-time constant so the loop unrolls (one variant per count).
+  cl::Kernel k(device_.program("blur", "-D TAPS=" + std::to_string(a.taps)), "ssao_blur");
+  spatial_ = constantBuffer(device_, blurSpatialWeights(a.taps));
+  setArgs(k, ao_in, depth, spatial_, ao_out, s.width, s.height, s.sky_depth, cl_int(step_x),
+          cl_int(step_y), a.strength, a.depth_sensitivity);
+  return launch(k, s);
+}
+
+}  // namespace ssao

@@ -1,0 +1,74 @@
+#include "ssao/method.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "ssao/error.hpp"
+
+namespace ssao {
+
+RayMarch rayMarchFor(const ConfigVars& vars) {
+  // thickness 0.5 R: thick enough to register solid occluders with these step counts, thin
+  // enough that foreground objects do not cast halos on walls far behind them.
+  if (vars.r_ssao_method == SSM_HQ) return {16, 8, 0.5f, 0.02f, 1e-3f};
+  return {8, 6, 0.5f, 0.02f, 1e-3f};
+}
+
+void validate(const RayMarch& m) {
+  auto fail = [](const std::string& what) { throw Error("ray march: " + what); };
+  if (m.ray_count < 1 || m.ray_count > kMaxRayCount)
+    fail("ray_count must be in [1, " + std::to_string(kMaxRayCount) + "]");
+  if (m.step_count < 1 || m.step_count > kMaxStepCount)
+    fail("step_count must be in [1, " + std::to_string(kMaxStepCount) + "]");
+  if (!(m.thickness_scale > 0.0f && m.thickness_scale <= 1e6f)) fail("thickness_scale must be > 0");
+  if (!(m.normal_bias >= 0.0f && m.normal_bias < 1.0f)) fail("normal_bias must be in [0, 1)");
+  if (!(m.depth_epsilon >= 0.0f && m.depth_epsilon < 1.0f)) fail("depth_epsilon must be in [0, 1)");
+}
+
+std::vector<glm::vec4> cosineDirections(int count) {
+  const double golden_angle = M_PI * (3.0 - std::sqrt(5.0));
+  std::vector<glm::vec4> dirs;
+  dirs.reserve(count);
+  for (int i = 0; i < count; ++i) {
+    const double r2 = (i + 0.5) / count;  // equal-area rings on the disk
+    const double r = std::sqrt(r2);
+    const double phi = i * golden_angle;
+    dirs.emplace_back(static_cast<float>(r * std::cos(phi)), static_cast<float>(r * std::sin(phi)),
+                      static_cast<float>(std::sqrt(1.0 - r2)), 0.0f);
+  }
+  return dirs;
+}
+
+std::vector<float> rotationTable() {
+  std::vector<float> table;
+  for (int j = 0; j < kRotationCount; ++j) {
+    const double angle = (j + 0.5) / kRotationCount * 2.0 * M_PI;
+    table.push_back(static_cast<float>(std::cos(angle)));
+    table.push_back(static_cast<float>(std::sin(angle)));
+  }
+  return table;
+}
+
+std::vector<float> toneTable(int ray_count, float brightness, float contrast) {
+  std::vector<float> table;
+  for (int b = 0; b <= ray_count; ++b) {
+    const double visibility = 1.0 - static_cast<double>(b) / ray_count;
+    const double v = brightness * std::pow(visibility, static_cast<double>(contrast));
+    table.push_back(static_cast<float>(std::clamp(v, 0.0, 1.0)));
+  }
+  return table;
+}
+
+std::vector<float> blurSpatialWeights(int taps) {
+  const double sigma = 0.5 * taps;
+  std::vector<float> w;
+  for (int i = 0; i <= taps; ++i) w.push_back(static_cast<float>(std::exp(-i * i / (2 * sigma * sigma))));
+  return w;
+}
+
+const SSAOSettings& settingsFor(const ConfigVars& vars) {
+  return vars.r_ssao_method == SSM_HQ ? kHQSSAOSettings : kDefaultSSAOSettings;
+}
+
+}  // namespace ssao

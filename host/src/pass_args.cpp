@@ -1,0 +1,24 @@
+#include "ssao/pass_args.hpp"
+
+namespace ssao {
+
+ScreenArgs screenArgs(const Camera& camera, int width, int height, float sky_depth) {
+  ScreenArgs s;
+  s.width = width;
+  s.height = height;
+  s.scale = screenScale(camera, width, height);
+  s.ortho = camera.projection == Camera::Projection::Orthographic;
+  s.sky_depth = sky_depth;
+  return s;
+}
+
+RaycastArgs raycastArgs(const SSAOSettings& st, const RayMarch& march, unsigned int seed) {
+  return {st.Radius,           st.DepthRange, st.RadiusExpandStart, st.RadiusExpandCoef,
+          st.Brightness,       st.Contrast,   march,                seed};
+}
+
+BlurArgs blurArgs(const SSAOSettings& st) {
+  return {st.BlurTapCount, st.BlurStrength, st.BlurDepthSensitivity};
+}
+
+}  // namespace ssao

@@ -1,0 +1,110 @@
+#include "ssao/png_io.hpp"
+
+#include <png.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "ssao/error.hpp"
+
+namespace ssao {
+namespace {
+
+constexpr size_t kMessageSize = 256;
+
+unsigned char toByte(float value) {
+  if (!std::isfinite(value)) return 0;
+  const float clamped = value < 0.0f ? 0.0f : (value > 1.0f ? 1.0f : value);
+  return static_cast<unsigned char>(std::lround(clamped * 255.0f));
+}
+
+// libpng must not return from its error callback: keep the message and jump back to the
+// setjmp in encode().
+void onPngError(png_structp png, png_const_charp message) {
+  auto* buffer = static_cast<char*>(png_get_error_ptr(png));
+  std::snprintf(buffer, kMessageSize, "%s", message);
+  png_longjmp(png, 1);
+}
+
+// Warnings are not failures and must not reach stderr of a command-line tool.
+void onPngWarning(png_structp, png_const_charp) {}
+
+// Because libpng reports errors with longjmp, this function holds only trivially
+// destructible locals, and none that change between setjmp and a jump are read afterwards.
+bool encode(std::FILE* file, int width, int height, const unsigned char* pixels, char* message) {
+  png_structp png =
+      png_create_write_struct(PNG_LIBPNG_VER_STRING, message, onPngError, onPngWarning);
+  if (png == nullptr) {
+    std::snprintf(message, kMessageSize, "cannot initialise libpng");
+    return false;
+  }
+  png_infop info = png_create_info_struct(png);
+  if (info == nullptr) {
+    png_destroy_write_struct(&png, nullptr);
+    std::snprintf(message, kMessageSize, "cannot initialise libpng");
+    return false;
+  }
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    return false;
+  }
+  png_init_io(png, file);
+  png_set_IHDR(png, info, png_uint_32(width), png_uint_32(height), 8, PNG_COLOR_TYPE_GRAY,
+               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  for (int y = 0; y < height; ++y) png_write_row(png, pixels + size_t(y) * size_t(width));
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  return true;
+}
+
+std::string temporaryPath(const std::string& path) {
+  static std::atomic<unsigned> counter{0};
+  return path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+}
+
+// Writes the whole file; returns an empty string or the reason it failed.
+std::string writeFile(const std::string& file_path, int width, int height,
+                      const std::vector<unsigned char>& pixels) {
+  std::FILE* file = std::fopen(file_path.c_str(), "wb");
+  if (file == nullptr) return std::strerror(errno);
+  char message[kMessageSize] = "";
+  const bool encoded = encode(file, width, height, pixels.data(), message);
+  // Buffered write errors (a full disk) only show when the file is closed.
+  const bool closed = std::fclose(file) == 0;
+  if (!encoded) return message;
+  if (!closed) return std::strerror(errno);
+  return "";
+}
+
+}  // namespace
+
+void writeGrayPng(const std::string& path, int width, int height,
+                  const std::vector<float>& values) {
+  const std::string prefix = "cannot write PNG '" + path + "': ";
+  if (width <= 0 || height <= 0) throw Error(prefix + "image size must be positive");
+  if (values.size() != size_t(width) * size_t(height)) {
+    throw Error(prefix + std::to_string(values.size()) + " values for a " + std::to_string(width) +
+                "x" + std::to_string(height) + " image");
+  }
+  std::vector<unsigned char> pixels(values.size());
+  for (size_t i = 0; i < values.size(); ++i) pixels[i] = toByte(values[i]);
+
+  const std::string temporary = temporaryPath(path);
+  std::string failure = writeFile(temporary, width, height, pixels);
+  if (failure.empty() && std::rename(temporary.c_str(), path.c_str()) != 0) {
+    failure = std::strerror(errno);
+  }
+  if (!failure.empty()) {
+    std::remove(temporary.c_str());
+    throw Error(prefix + failure);
+  }
+}
+
+}  // namespace ssao

@@ -1,0 +1,91 @@
+#include "ssao/program_cache.hpp"
+
+#include <unistd.h>
+
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+namespace ssao {
+namespace {
+
+constexpr char kMagic[8] = {'S', 'S', 'A', 'O', 'B', 'I', 'N', '1'};
+
+uint64_t fnv1a(const void* data, size_t size, uint64_t h = 0xcbf29ce484222325ULL) {
+  const auto* p = static_cast<const unsigned char*>(data);
+  for (size_t i = 0; i < size; ++i) h = (h ^ p[i]) * 0x100000001b3ULL;
+  return h;
+}
+
+std::string defaultDirectory() {
+  if (const char* d = std::getenv("SSAO_KERNEL_CACHE"); d && *d) return d;
+  if (const char* d = std::getenv("XDG_CACHE_HOME"); d && *d) return std::string(d) + "/ssao";
+  if (const char* d = std::getenv("HOME"); d && *d) return std::string(d) + "/.cache/ssao";
+  return "";
+}
+
+}  // namespace
+
+ProgramCache::ProgramCache(std::string directory)
+    : directory_(directory.empty() ? defaultDirectory() : std::move(directory)) {}
+
+std::string ProgramCache::key(const std::string& source, const std::string& options,
+                              const std::string& device, const std::string& driver) {
+  uint64_t h = 0xcbf29ce484222325ULL;
+  for (const std::string* part : {&source, &options, &device, &driver}) {
+    h = fnv1a(part->data(), part->size(), h);
+    h = fnv1a("\0", 1, h);  // separator: ("ab","c") and ("a","bc") differ
+  }
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+  return text;
+}
+
+std::string ProgramCache::pathFor(const std::string& key) const {
+  return directory_ + "/" + key + ".bin";
+}
+
+// Layout: magic, payload size (u64), payload checksum (u64), payload.
+std::optional<std::vector<unsigned char>> ProgramCache::load(const std::string& key) const {
+  if (!enabled()) return std::nullopt;
+  std::ifstream in(pathFor(key), std::ios::binary);
+  if (!in) return std::nullopt;
+  char magic[8];
+  uint64_t size = 0, sum = 0;
+  if (!in.read(magic, 8) || std::memcmp(magic, kMagic, 8) != 0) return std::nullopt;
+  if (!in.read(reinterpret_cast<char*>(&size), 8) || !in.read(reinterpret_cast<char*>(&sum), 8))
+    return std::nullopt;
+  if (size == 0 || size > (1ULL << 30)) return std::nullopt;
+  std::vector<unsigned char> payload(size);
+  if (!in.read(reinterpret_cast<char*>(payload.data()), static_cast<std::streamsize>(size)))
+    return std::nullopt;
+  if (fnv1a(payload.data(), payload.size()) != sum) return std::nullopt;
+  return payload;
+}
+
+void ProgramCache::store(const std::string& key, const std::vector<unsigned char>& binary) const {
+  if (!enabled() || binary.empty()) return;
+  std::error_code ec;
+  std::filesystem::create_directories(directory_, ec);
+  const std::string final_path = pathFor(key);
+  const std::string tmp = final_path + ".tmp" + std::to_string(getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    const uint64_t size = binary.size(), sum = fnv1a(binary.data(), binary.size());
+    out.write(kMagic, 8);
+    out.write(reinterpret_cast<const char*>(&size), 8);
+    out.write(reinterpret_cast<const char*>(&sum), 8);
+    out.write(reinterpret_cast<const char*>(binary.data()), static_cast<std::streamsize>(size));
+    if (!out) {
+      std::filesystem::remove(tmp, ec);
+      return;  // a cache that cannot be written only costs a rebuild next time
+    }
+  }
+  std::filesystem::rename(tmp, final_path, ec);
+  if (ec) std::filesystem::remove(tmp, ec);
+}
+
+}  // namespace ssao

@@ -1,0 +1,188 @@
+#include "ssao/reference.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ssao::reference {
+namespace {
+
+#include "hash.h"  // the kernels' integer hash, shared verbatim
+
+bool isSurface(float d, float sky_depth) { return d > 0.0f && d < sky_depth; }
+
+glm::vec3 viewPosition(const ScreenArgs& s, float px, float py, float depth) {
+  const glm::vec2 ndc(2.0f * px / s.width - 1.0f, 1.0f - 2.0f * py / s.height);
+  const glm::vec2 xy = ndc * s.scale * (s.ortho ? 1.0f : depth);
+  return {xy.x, xy.y, -depth};
+}
+
+glm::vec2 projectToPixel(const ScreenArgs& s, const glm::vec3& v) {
+  const glm::vec2 ndc = glm::vec2(v.x, v.y) / (s.scale * (s.ortho ? 1.0f : -v.z));
+  return {(ndc.x + 1.0f) * 0.5f * s.width, (1.0f - ndc.y) * 0.5f * s.height};
+}
+
+glm::vec3 towardsEye(const ScreenArgs& s, const glm::vec3& p) {
+  return s.ortho ? glm::vec3(0, 0, 1) : glm::normalize(-p);
+}
+
+// The one-sided difference towards the neighbour nearer in depth (see cl/normals.cl).
+bool pickTangent(const ScreenArgs& s, const float* depth, int x, int y, int dx, int dy,
+                 glm::vec3* tangent) {
+  const float d0 = depth[y * s.width + x];
+  const glm::vec3 p0 = viewPosition(s, x + 0.5f, y + 0.5f, d0);
+  auto neighbour = [&](int sign, float* d) {
+    const int nx = x + sign * dx, ny = y + sign * dy;
+    if (nx < 0 || nx >= s.width || ny < 0 || ny >= s.height) return false;
+    *d = depth[ny * s.width + nx];
+    return isSurface(*d, s.sky_depth);
+  };
+  float d_lo = 0, d_hi = 0;
+  const bool ok_lo = neighbour(-1, &d_lo), ok_hi = neighbour(+1, &d_hi);
+  if (!ok_lo && !ok_hi) return false;
+  const bool use_hi = ok_hi && (!ok_lo || std::fabs(d_hi - d0) < std::fabs(d_lo - d0));
+  if (use_hi)
+    *tangent = viewPosition(s, x + dx + 0.5f, y + dy + 0.5f, d_hi) - p0;
+  else
+    *tangent = p0 - viewPosition(s, x - dx + 0.5f, y - dy + 0.5f, d_lo);
+  return true;
+}
+
+// Duff et al. 2017, as in cl/raycast.cl.
+void basisAround(const glm::vec3& n, glm::vec3* t, glm::vec3* b) {
+  const float sign = n.z >= 0.0f ? 1.0f : -1.0f;
+  const float a = -1.0f / (sign + n.z);
+  const float c = n.x * n.y * a;
+  *t = {1.0f + sign * n.x * n.x * a, sign * c, -sign * n.x};
+  *b = {c, sign + n.y * n.y * a, -n.y};
+}
+
+}  // namespace
+
+void normals(const ScreenArgs& s, const NormalArgs& args, const float* depth,
+             const glm::vec3* normals_in, glm::vec4* out) {
+  for (int y = 0; y < s.height; ++y) {
+    for (int x = 0; x < s.width; ++x) {
+      const int idx = y * s.width + x;
+      const float d0 = depth[idx];
+      if (!isSurface(d0, s.sky_depth)) {
+        out[idx] = {0, 0, 1, 0};
+        continue;
+      }
+      const glm::vec3 p0 = viewPosition(s, x + 0.5f, y + 0.5f, d0);
+      const glm::vec3 to_eye = towardsEye(s, p0);
+      glm::vec3 n(0.0f);
+      bool have = false;
+      if (args.has_input && normals_in) {
+        const glm::vec3 v = args.to_view * normals_in[idx];
+        const float len2 = glm::dot(v, v);
+        have = len2 > 1e-12f && len2 < 1e30f;
+        if (have) n = v / std::sqrt(len2);
+      }
+      if (!have) {
+        glm::vec3 tx, ty;
+        // Rows grow downwards and view +Y upwards: the vertical "high" neighbour is row y - 1.
+        const bool ok = pickTangent(s, depth, x, y, 1, 0, &tx) &
+                        pickTangent(s, depth, x, y, 0, -1, &ty);
+        const glm::vec3 c = glm::cross(tx, ty);
+        n = ok && glm::dot(c, c) > 0.0f ? glm::normalize(c) : to_eye;
+      }
+      if (glm::dot(n, to_eye) < 0.0f) n = -n;
+      out[idx] = glm::vec4(n, 0.0f);
+    }
+  }
+}
+
+void raycast(const ScreenArgs& s, const RaycastArgs& a, const float* depth,
+             const glm::vec4* normals, float* ao) {
+  const int rays = a.march.ray_count, steps = a.march.step_count;
+  const std::vector<glm::vec4> directions = cosineDirections(rays);
+  const std::vector<float> rotations = rotationTable();
+  const std::vector<float> tone = toneTable(rays, a.brightness, a.contrast);
+  for (int y = 0; y < s.height; ++y) {
+    for (int x = 0; x < s.width; ++x) {
+      const int idx = y * s.width + x;
+      const float d = depth[idx];
+      if (!isSurface(d, s.sky_depth)) {
+        ao[idx] = 1.0f;
+        continue;
+      }
+      const glm::vec3 p = viewPosition(s, x + 0.5f, y + 0.5f, d);
+      const glm::vec3 n(normals[idx]);
+      glm::vec3 t, b;
+      basisAround(n, &t, &b);
+
+      const float r = a.radius * (1.0f + a.expand_coef * std::max(0.0f, d - a.expand_start));
+      const float thickness = a.march.thickness_scale * r;
+      const glm::vec3 origin = p + n * a.march.normal_bias * r;
+
+      // Per-pixel rotation of the direction set and jitter of the step positions.
+      const unsigned h = ssao_pixel_hash(x, y, a.seed);
+      const float ca = rotations[2 * (h >> 24)], sa = rotations[2 * (h >> 24) + 1];
+      const float jitter = (static_cast<float>(ssao_hash(h) >> 8) + 0.5f) / 16777216.0f;
+
+      int blocked = 0;
+      for (int i = 0; i < rays; ++i) {
+        const glm::vec4& tap = directions[i];
+        const float ru = ca * tap.x - sa * tap.y, rv = sa * tap.x + ca * tap.y;
+        glm::vec3 dir = (t * ru + b * rv + n * tap.z) * r;
+        dir.z *= a.depth_range;
+        bool hit = false;
+        for (int k = 0; k < steps && !hit; ++k) {
+          const glm::vec3 q = origin + dir * ((k + jitter) * (1.0f / steps));
+          if (q.z >= 0.0f) continue;  // behind the camera: no evidence
+          const glm::vec2 pix = projectToPixel(s, q);
+          if (!(pix.x >= 0.0f && pix.x < s.width && pix.y >= 0.0f && pix.y < s.height))
+            continue;  // off screen: no evidence either way, counted as open
+          const float db = depth[static_cast<int>(pix.y) * s.width + static_cast<int>(pix.x)];
+          const float gap = -q.z - db;  // > 0: the step is behind the visible surface
+          hit = isSurface(db, s.sky_depth) && gap > a.march.depth_epsilon * -q.z &&
+                gap < thickness;
+        }
+        blocked += hit;
+      }
+      ao[idx] = tone[blocked];
+    }
+  }
+}
+
+void blurPass(const ScreenArgs& s, const BlurArgs& a, int step_x, int step_y, const float* ao_in,
+              const float* depth, float* ao_out) {
+  const std::vector<float> spatial = blurSpatialWeights(a.taps);
+  auto surfaceAt = [&](int x, int y, float* d) {
+    if (x < 0 || x >= s.width || y < 0 || y >= s.height) return false;
+    *d = depth[y * s.width + x];
+    return isSurface(*d, s.sky_depth);
+  };
+  for (int y = 0; y < s.height; ++y) {
+    for (int x = 0; x < s.width; ++x) {
+      const int idx = y * s.width + x;
+      const float a0 = ao_in[idx];
+      const float d0 = depth[idx];
+      if (!isSurface(d0, s.sky_depth)) {
+        ao_out[idx] = a0;
+        continue;
+      }
+      // Slope of the surface along the pass, from the neighbour nearer in depth.
+      float d_lo = 0, d_hi = 0;
+      const bool ok_lo = surfaceAt(x - step_x, y - step_y, &d_lo);
+      const bool ok_hi = surfaceAt(x + step_x, y + step_y, &d_hi);
+      const float g_lo = d0 - d_lo, g_hi = d_hi - d0;
+      const bool use_hi = ok_hi && (!ok_lo || std::fabs(g_hi) < std::fabs(g_lo));
+      const float slope = use_hi ? g_hi : (ok_lo ? g_lo : 0.0f);
+
+      const float sensitivity = a.depth_sensitivity / d0;
+      float sum = a0 * spatial[0], weight_sum = spatial[0];
+      for (int i = -a.taps; i <= a.taps; ++i) {
+        float di = 0;
+        if (i == 0 || !surfaceAt(x + i * step_x, y + i * step_y, &di)) continue;
+        const float off_plane = std::fabs(di - (d0 + slope * i));
+        const float w = spatial[std::abs(i)] * std::max(0.0f, 1.0f - sensitivity * off_plane);
+        sum += w * ao_in[(y + i * step_y) * s.width + x + i * step_x];
+        weight_sum += w;
+      }
+      ao_out[idx] = a0 + (sum / weight_sum - a0) * a.strength;
+    }
+  }
+}
+
+}  // namespace ssao::reference

@@ -1,0 +1,49 @@
+#include "ssao/vars.hpp"
+
+#include "parse_number.hpp"
+#include "ssao/error.hpp"
+
+namespace ssao {
+namespace {
+
+struct VarSpec {
+  const char* name;
+  int ConfigVars::*member;
+  int min, max;
+  int max_implemented;  // values above this are accepted by the grammar but not built yet
+};
+
+const VarSpec kVars[] = {
+    {"r_ssao_method", &ConfigVars::r_ssao_method, SSM_DEFAULT, SSM_HQ, SSM_DEFAULT},
+    {"r_half_scale_ssao", &ConfigVars::r_half_scale_ssao, 0, 1, 0},
+    {"r_optimized_ssao", &ConfigVars::r_optimized_ssao, 0, 1, 0},
+    {"r_ssao_quality", &ConfigVars::r_ssao_quality, 0, 4, 0},
+    {"r_double_depth_ssao", &ConfigVars::r_double_depth_ssao, 0, 1, 0},
+};
+
+}  // namespace
+
+bool setConfigVar(ConfigVars& vars, const std::string& name, const std::string& value) {
+  for (const VarSpec& v : kVars) {
+    if (name != v.name) continue;
+    long parsed = parseInteger(value, name);
+    // Booleans in the engine's style: any non-zero value enables.
+    if (v.min == 0 && v.max == 1 && parsed != 0) parsed = 1;
+    if (parsed < v.min || parsed > v.max)
+      throw Error(name + " = " + value + " is outside [" + std::to_string(v.min) + ", " +
+                  std::to_string(v.max) + "]");
+    if (parsed > v.max_implemented)
+      throw Error(name + " = " + value + ": not implemented yet");
+    vars.*v.member = static_cast<int>(parsed);
+    return true;
+  }
+  return false;
+}
+
+std::vector<ConfigVarValue> configVarValues(const ConfigVars& vars) {
+  std::vector<ConfigVarValue> out;
+  for (const VarSpec& v : kVars) out.push_back({v.name, vars.*v.member});
+  return out;
+}
+
+}  // namespace ssao

@@ -1,0 +1,24 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Analytic G-buffers, shared with the bench.
+add_library(ssao_analytic_scene STATIC support/analytic_scene.cpp)
+target_include_directories(ssao_analytic_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(ssao_analytic_scene PUBLIC ssao)
+
+add_library(ssao_test_support STATIC support/cl_test_env.cpp support/test_inputs.cpp)
+target_include_directories(ssao_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(ssao_test_support PUBLIC ssao_analytic_scene GTest::gtest)
+
+file(GLOB SSAO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(ssao_tests ${SSAO_TEST_SOURCES})
+target_link_libraries(ssao_tests PRIVATE ssao_test_support GTest::gtest_main OpenEXR::OpenEXR
+                                         PNG::PNG nlohmann_json::nlohmann_json)
+target_compile_definitions(ssao_tests PRIVATE SSAO_DATA_DIR="${CMAKE_SOURCE_DIR}/data"
+                                              SSAO_CLI="$<TARGET_FILE:ssao_cli>")
+add_dependencies(ssao_tests ssao_cli)
+
+# PoCL and the program cache write compiled kernels: keep both inside the build tree.
+set(SSAO_TEST_ENV POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache
+                  SSAO_KERNEL_CACHE=${CMAKE_BINARY_DIR}/kernel-cache)
+gtest_discover_tests(ssao_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${SSAO_TEST_ENV}")

@@ -1,0 +1,43 @@
+#pragma once
+#include <glm/glm.hpp>
+#include <vector>
+
+#include "ssao/camera.hpp"
+
+// Tiny analytic G-buffers for the tests and the bench: planes (optionally clipped to a
+// half-space) and spheres, ray cast exactly per pixel centre. Not a renderer: just enough
+// geometry to know the right answer.
+namespace ssao::testing {
+
+struct Plane {
+  glm::vec3 point;
+  glm::vec3 normal;
+  glm::vec4 keep{0.0f};  // keep points with dot(keep.xyz, p) + keep.w >= 0; zero = keep all
+};
+
+struct Sphere {
+  glm::vec3 centre;
+  float radius;
+};
+
+struct AnalyticScene {
+  std::vector<Plane> planes;
+  std::vector<Sphere> spheres;
+};
+
+struct RenderedGBuffer {
+  int width = 0, height = 0;
+  std::vector<float> depth;         // planar; 1e10 where nothing is hit (Cycles' sky)
+  std::vector<glm::vec3> normals;   // world space, facing the camera
+};
+
+// Camera at `eye` looking at `target`, +Y up (Blender convention: looks down -Z).
+Camera lookAt(const glm::vec3& eye, const glm::vec3& target, float fov_x_deg);
+
+RenderedGBuffer renderGBuffer(const AnalyticScene& scene, const Camera& camera, int width,
+                              int height);
+
+// World position seen at pixel centre (x, y) with planar depth d.
+glm::vec3 worldPosition(const Camera& camera, int width, int height, int x, int y, float d);
+
+}  // namespace ssao::testing

@@ -1,0 +1,54 @@
+#include "test_inputs.hpp"
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+namespace ssao::testing {
+
+std::vector<float> structuredRandomDepth(int width, int height, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  std::vector<float> d(static_cast<size_t>(width) * height);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float inf = std::numeric_limits<float>::infinity();
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      float v = 6.0f + 2.0f * std::sin(x * 0.05f) * std::cos(y * 0.07f) + 0.02f * unit(rng);
+      if (((x / 9) + (y / 7)) % 3 == 0) v -= 2.5f;  // blocks in front: depth discontinuities
+      const float r = unit(rng);
+      if (r < 0.02f) v = 1e10f;
+      else if (r < 0.025f) v = nan;
+      else if (r < 0.03f) v = inf;
+      else if (r < 0.033f) v = 0.0f;
+      else if (r < 0.036f) v = -1.0f;
+      d[y * width + x] = v;
+    }
+  }
+  return d;
+}
+
+std::vector<glm::vec3> randomNormals(int width, int height, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<float> g(0.0f, 1.0f);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  std::vector<glm::vec3> n(static_cast<size_t>(width) * height);
+  for (auto& v : n) {
+    v = glm::normalize(glm::vec3(g(rng), g(rng), g(rng)));
+    const float r = unit(rng);
+    if (r < 0.02f) v = glm::vec3(0.0f);
+    else if (r < 0.03f) v = glm::vec3(std::numeric_limits<float>::quiet_NaN());
+  }
+  return n;
+}
+
+ScreenArgs testScreen(int width, int height) {
+  ScreenArgs s;
+  s.width = width;
+  s.height = height;
+  const float t = std::tan(glm::radians(30.0f));
+  s.scale = glm::vec2(t, t * height / width);
+  return s;
+}
+
+}  // namespace ssao::testing

@@ -1,0 +1,19 @@
+#pragma once
+#include <glm/glm.hpp>
+#include <vector>
+
+#include "ssao/pass_args.hpp"
+
+namespace ssao::testing {
+
+// A reproducible depth buffer that exercises every branch: smooth slopes, step
+// discontinuities, sky (1e10), and invalid depths (NaN, +Inf, 0, negative).
+std::vector<float> structuredRandomDepth(int width, int height, unsigned seed);
+
+// Reproducible random unit-or-invalid normals (some zero or NaN, to hit the fallback).
+std::vector<glm::vec3> randomNormals(int width, int height, unsigned seed);
+
+// Perspective screen with a 60 degree horizontal field of view.
+ScreenArgs testScreen(int width, int height);
+
+}  // namespace ssao::testing

@@ -1,0 +1,462 @@
+#include <Imath/half.h>
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfMatrixAttribute.h>
+#include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfStringAttribute.h>
+#include <gtest/gtest.h>
+#include <png.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iterator>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "ssao/error.hpp"
+#include "ssao/exr_io.hpp"
+#include "ssao/png_io.hpp"
+
+namespace ssao {
+namespace {
+
+namespace fs = std::filesystem;
+
+// --- writing test files ------------------------------------------------------------------
+
+struct TestChannel {
+  std::string name;
+  std::vector<float> values;
+  Imf::PixelType type = Imf::FLOAT;
+};
+
+struct TestImage {
+  int width = 4;
+  int height = 3;
+  Imath::V2i origin{0, 0};  // top-left corner of the data window
+  std::vector<TestChannel> channels;
+  std::function<void(Imf::Header&)> attributes;
+  Imf::Compression compression = Imf::ZIP_COMPRESSION;
+};
+
+// Values that identify their channel and pixel: channel * 100 + index.
+std::vector<float> ramp(int count, float channel) {
+  std::vector<float> values(count);
+  for (int i = 0; i < count; ++i) values[i] = channel * 100.0f + float(i);
+  return values;
+}
+
+TestChannel channel(const std::string& name, float id, const TestImage& image) {
+  return {name, ramp(image.width * image.height, id)};
+}
+
+void writeExr(const std::string& path, const TestImage& image) {
+  const Imath::Box2i data(image.origin,
+                          image.origin + Imath::V2i(image.width - 1, image.height - 1));
+  const Imath::Box2i display(Imath::V2i(0, 0), data.max + Imath::V2i(3, 3));
+  Imf::Header header(display, data);
+  header.compression() = image.compression;
+  if (image.attributes) image.attributes(header);
+
+  std::vector<std::vector<half>> halves;
+  halves.reserve(image.channels.size());
+  Imf::FrameBuffer frame;
+  for (const TestChannel& c : image.channels) {
+    header.channels().insert(c.name, Imf::Channel(c.type));
+    if (c.type == Imf::HALF) {
+      halves.emplace_back(c.values.begin(), c.values.end());
+      frame.insert(c.name, Imf::Slice::Make(Imf::HALF, halves.back().data(), data));
+    } else {
+      frame.insert(c.name, Imf::Slice::Make(Imf::FLOAT, c.values.data(), data));
+    }
+  }
+  Imf::OutputFile out(path.c_str(), header);
+  out.setFrameBuffer(frame);
+  out.writePixels(image.height);
+}
+
+class ExrIo : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    static std::atomic<int> counter{0};
+    dir_ = fs::temp_directory_path() /
+           ("ssao_test_exr_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  size_t filesInDir() const {
+    return size_t(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()));
+  }
+  std::string readError(const std::string& file, const ChannelRequest& request = {}) const {
+    try {
+      readGBuffer(file, request);
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "(no error)";
+  }
+  GBuffer writeAndRead(const TestImage& image, const ChannelRequest& request = {}) const {
+    writeExr(path("in.exr"), image);
+    return readGBuffer(path("in.exr"), request);
+  }
+
+  fs::path dir_;
+};
+
+void expectNormalsFrom(const GBuffer& g, float x_id, float y_id, float z_id) {
+  ASSERT_EQ(g.normals.size(), size_t(g.width) * size_t(g.height));
+  for (size_t i = 0; i < g.normals.size(); ++i) {
+    EXPECT_EQ(g.normals[i].x, x_id * 100.0f + float(i));
+    EXPECT_EQ(g.normals[i].y, y_id * 100.0f + float(i));
+    EXPECT_EQ(g.normals[i].z, z_id * 100.0f + float(i));
+  }
+}
+
+// --- reading -----------------------------------------------------------------------------
+
+TEST_F(ExrIo, SingleChannelRoundTrip) {
+  const float inf = std::numeric_limits<float>::infinity();
+  const std::vector<float> values = {0.5f, 1.0f, 1e10f, inf, 65504.0f, 3.25f};
+  writeSingleChannelExr(path("ao.exr"), 3, 2, values, "Z", "made by a test");
+  const GBuffer g = readGBuffer(path("ao.exr"), {});
+  EXPECT_EQ(g.width, 3);
+  EXPECT_EQ(g.height, 2);
+  EXPECT_EQ(g.depth, values);
+  EXPECT_EQ(g.depth_channel, "Z");
+  EXPECT_EQ(g.note, "made by a test");
+  EXPECT_TRUE(g.normals.empty());
+  EXPECT_TRUE(g.terrain_depth.empty());
+  EXPECT_FALSE(g.world_to_camera.has_value());
+  EXPECT_FALSE(g.world_to_ndc.has_value());
+}
+
+TEST_F(ExrIo, DefaultChannelIsY) {
+  writeSingleChannelExr(path("ao.exr"), 2, 1, {0.25f, 0.75f});
+  ChannelRequest request;
+  request.depth = "Y";
+  EXPECT_EQ(readGBuffer(path("ao.exr"), request).depth, (std::vector<float>{0.25f, 0.75f}));
+  EXPECT_NE(readError(path("ao.exr")).find("Y"), std::string::npos);
+}
+
+TEST_F(ExrIo, BlenderMultilayer) {
+  TestImage image;
+  image.channels = {
+      channel("ViewLayer.Combined.R", 1, image), channel("ViewLayer.Depth.Z", 2, image),
+      channel("ViewLayer.Normal.X", 3, image),   channel("ViewLayer.Normal.Y", 4, image),
+      channel("ViewLayer.Normal.Z", 5, image),   channel("Z", 6, image)};
+  const GBuffer g = writeAndRead(image);
+  EXPECT_EQ(g.depth_channel, "ViewLayer.Depth.Z");
+  EXPECT_EQ(g.depth, ramp(12, 2));
+  EXPECT_EQ(g.normal_channels, "ViewLayer.Normal.X/Y/Z");
+  expectNormalsFrom(g, 3, 4, 5);
+}
+
+TEST_F(ExrIo, MultilayerWithAnotherViewLayerName) {
+  TestImage image;
+  image.channels = {channel("Shot.Depth.Z", 2, image), channel("Shot.Normal.X", 3, image),
+                    channel("Shot.Normal.Y", 4, image), channel("Shot.Normal.Z", 5, image)};
+  const GBuffer g = writeAndRead(image);
+  EXPECT_EQ(g.depth_channel, "Shot.Depth.Z");
+  EXPECT_EQ(g.normal_channels, "Shot.Normal.X/Y/Z");
+  expectNormalsFrom(g, 3, 4, 5);
+}
+
+TEST_F(ExrIo, TwoUnnamedViewLayersAreAmbiguous) {
+  TestImage image;
+  image.channels = {channel("A.Depth.Z", 1, image), channel("B.Depth.Z", 2, image)};
+  writeExr(path("in.exr"), image);
+  const std::string message = readError(path("in.exr"));
+  EXPECT_NE(message.find("A.Depth.Z, B.Depth.Z"), std::string::npos) << message;
+}
+
+TEST_F(ExrIo, SingleLayerZAndN) {
+  TestImage image;
+  image.channels = {channel("N.X", 3, image), channel("N.Y", 4, image), channel("N.Z", 5, image),
+                    channel("Z", 2, image), channel("depth.Z", 6, image)};
+  const GBuffer g = writeAndRead(image);
+  EXPECT_EQ(g.depth_channel, "Z");
+  EXPECT_EQ(g.normal_channels, "N.X/Y/Z");
+  expectNormalsFrom(g, 3, 4, 5);
+}
+
+TEST_F(ExrIo, LowerCaseNormals) {
+  TestImage image;
+  image.channels = {channel("n.x", 3, image), channel("n.y", 4, image), channel("n.z", 5, image),
+                    channel("Z", 2, image)};
+  const GBuffer g = writeAndRead(image);
+  EXPECT_EQ(g.normal_channels, "n.x/y/z");
+  expectNormalsFrom(g, 3, 4, 5);
+}
+
+TEST_F(ExrIo, UpperPrefixLowerSuffixNormals) {
+  TestImage image;
+  image.channels = {channel("N.x", 3, image), channel("N.y", 4, image), channel("N.z", 5, image),
+                    channel("Z", 2, image)};
+  EXPECT_EQ(writeAndRead(image).normal_channels, "N.x/y/z");
+}
+
+TEST_F(ExrIo, IncompleteNormalsAreIgnored) {
+  TestImage image;
+  image.channels = {channel("N.X", 3, image), channel("N.Y", 4, image), channel("Z", 2, image)};
+  const GBuffer g = writeAndRead(image);
+  EXPECT_TRUE(g.normals.empty());
+  EXPECT_EQ(g.normal_channels, "");
+}
+
+TEST_F(ExrIo, NukeDepth) {
+  TestImage image;
+  image.channels = {channel("rgba.R", 1, image), channel("depth.Z", 2, image)};
+  const GBuffer g = writeAndRead(image);
+  EXPECT_EQ(g.depth_channel, "depth.Z");
+  EXPECT_EQ(g.depth, ramp(12, 2));
+  EXPECT_TRUE(g.normals.empty());
+}
+
+TEST_F(ExrIo, NamedChannels) {
+  TestImage image;
+  image.channels = {channel("Z", 1, image),    channel("P.X", 3, image),
+                    channel("P.Y", 4, image),  channel("P.Z", 5, image),
+                    channel("dist", 2, image), channel("terrain", 6, image)};
+  ChannelRequest request;
+  request.depth = "dist";
+  request.normal_prefix = "P";
+  request.terrain_depth = "terrain";
+  const GBuffer g = writeAndRead(image, request);
+  EXPECT_EQ(g.depth_channel, "dist");
+  EXPECT_EQ(g.depth, ramp(12, 2));
+  EXPECT_EQ(g.normal_channels, "P.X/Y/Z");
+  expectNormalsFrom(g, 3, 4, 5);
+  EXPECT_EQ(g.terrain_depth, ramp(12, 6));
+}
+
+TEST_F(ExrIo, NamedChannelsThatAreAbsent) {
+  TestImage image;
+  image.channels = {channel("Z", 1, image), channel("N.X", 3, image)};
+  writeExr(path("in.exr"), image);
+  for (const auto& request : {ChannelRequest{"depth", "", ""}, ChannelRequest{"", "N", ""},
+                              ChannelRequest{"", "", "terrain"}}) {
+    const std::string message = readError(path("in.exr"), request);
+    SCOPED_TRACE(message);
+    EXPECT_NE(message.find("channels: N.X, Z"), std::string::npos);
+    EXPECT_EQ(message.find('\n'), std::string::npos);
+  }
+  EXPECT_NE(readError(path("in.exr"), {"", "", "terrain"}).find("'terrain'"), std::string::npos);
+}
+
+TEST_F(ExrIo, MissingDepthListsChannels) {
+  TestImage image;
+  image.channels = {channel("R", 1, image), channel("G", 2, image), channel("B", 3, image)};
+  writeExr(path("in.exr"), image);
+  const std::string message = readError(path("in.exr"));
+  EXPECT_NE(message.find("depth"), std::string::npos) << message;
+  EXPECT_NE(message.find("channels: B, G, R"), std::string::npos) << message;
+}
+
+TEST_F(ExrIo, LongChannelListIsShortened) {
+  TestImage image;
+  for (int i = 0; i < 30; ++i)
+    image.channels.push_back(channel("c" + std::to_string(100 + i), 1, image));
+  writeExr(path("in.exr"), image);
+  const std::string message = readError(path("in.exr"));
+  EXPECT_NE(message.find("(18 more)"), std::string::npos) << message;
+  EXPECT_EQ(message.find("c129"), std::string::npos) << message;
+}
+
+TEST_F(ExrIo, HalfChannelsAreReadAsFloat) {
+  TestImage image;
+  image.width = 2;
+  image.height = 2;
+  image.channels = {{"Z", {0.5f, 2.0f, 1024.0f, 65504.0f}, Imf::HALF},
+                    {"N.X", {1.0f, 0.0f, -1.0f, 0.25f}, Imf::HALF},
+                    {"N.Y", {0.0f, 1.0f, 0.0f, 0.5f}, Imf::HALF},
+                    {"N.Z", {0.0f, 0.0f, 0.0f, -0.75f}, Imf::FLOAT}};
+  const GBuffer g = writeAndRead(image);
+  EXPECT_EQ(g.depth, image.channels[0].values);
+  EXPECT_EQ(g.normals[3], glm::vec3(0.25f, 0.5f, -0.75f));
+  EXPECT_EQ(g.normals[2], glm::vec3(-1.0f, 0.0f, 0.0f));
+}
+
+TEST_F(ExrIo, DataWindowNotAtOrigin) {
+  TestImage image;
+  image.width = 6;
+  image.height = 4;
+  image.origin = {5, 7};
+  image.compression = Imf::NO_COMPRESSION;
+  image.channels = {channel("Z", 2, image), channel("N.X", 3, image), channel("N.Y", 4, image),
+                    channel("N.Z", 5, image)};
+  const GBuffer g = writeAndRead(image);
+  EXPECT_EQ(g.width, 6);
+  EXPECT_EQ(g.height, 4);
+  EXPECT_EQ(g.depth, ramp(24, 2));  // row 0 = the data window's top row
+  expectNormalsFrom(g, 3, 4, 5);
+}
+
+TEST_F(ExrIo, NoteAndCameraAttributes) {
+  // Imath acts on row vectors: a translation sits in the last row.
+  Imath::M44f world_to_camera;
+  world_to_camera.setEulerAngles(Imath::V3f(0.3f, -0.2f, 0.1f));
+  world_to_camera[3][0] = 4.0f;
+  world_to_camera[3][1] = -5.0f;
+  world_to_camera[3][2] = 6.0f;
+  Imath::M44f world_to_ndc;
+  world_to_ndc[2][3] = 2.0f;  // a matrix whose glm transpose is easy to spot
+  TestImage image;
+  image.channels = {channel("Z", 2, image)};
+  image.attributes = [&](Imf::Header& header) {
+    header.insert("Note", Imf::StringAttribute(R"({"fov_x_deg": 40})"));
+    header.insert("worldToCamera", Imf::M44fAttribute(world_to_camera));
+    header.insert("worldToNDC", Imf::M44fAttribute(world_to_ndc));
+  };
+  const GBuffer g = writeAndRead(image);
+  EXPECT_EQ(g.note, R"({"fov_x_deg": 40})");
+  ASSERT_TRUE(g.world_to_camera.has_value());
+  ASSERT_TRUE(g.world_to_ndc.has_value());
+
+  // glm applied to a column vector must give what Imath gives for the row vector.
+  const Imath::V3f p(0.7f, -1.1f, 2.5f);
+  Imath::V3f expected;
+  world_to_camera.multVecMatrix(p, expected);
+  const glm::vec4 got = *g.world_to_camera * glm::vec4(p.x, p.y, p.z, 1.0f);
+  EXPECT_NEAR(got.x, expected.x, 1e-5f);
+  EXPECT_NEAR(got.y, expected.y, 1e-5f);
+  EXPECT_NEAR(got.z, expected.z, 1e-5f);
+  EXPECT_FLOAT_EQ(got.w, 1.0f);
+  const glm::vec4 w = *g.world_to_ndc * glm::vec4(0.0f, 0.0f, 1.0f, 0.0f);
+  EXPECT_FLOAT_EQ(w.w, 2.0f);  // Imath row 2, column 3 -> glm row 3 of column 2
+}
+
+// --- unreadable files --------------------------------------------------------------------
+
+void writeBytes(const std::string& path, const std::vector<char>& bytes) {
+  std::ofstream(path, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
+}
+
+std::vector<char> readBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void expectReadFails(const std::string& file) {
+  const std::string message = [&] {
+    try {
+      readGBuffer(file, {});
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  }();
+  EXPECT_EQ(message.rfind("cannot read EXR '" + file + "': ", 0), 0u) << message;
+  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+}
+
+TEST_F(ExrIo, MissingFile) {
+  expectReadFails(path("absent.exr"));
+}
+
+TEST_F(ExrIo, EmptyFile) {
+  writeBytes(path("empty.exr"), {});
+  expectReadFails(path("empty.exr"));
+}
+
+TEST_F(ExrIo, RandomBytes) {
+  std::mt19937 rng(7);
+  std::vector<char> bytes(4096);
+  for (char& b : bytes) b = char(rng());
+  writeBytes(path("noise.exr"), bytes);
+  expectReadFails(path("noise.exr"));
+  // A valid magic number followed by noise.
+  bytes[0] = 0x76, bytes[1] = 0x2f, bytes[2] = 0x31, bytes[3] = 0x01;
+  bytes[4] = 2, bytes[5] = bytes[6] = bytes[7] = 0;
+  writeBytes(path("noise.exr"), bytes);
+  expectReadFails(path("noise.exr"));
+}
+
+TEST_F(ExrIo, TruncatedFiles) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> uniform(0.0f, 100.0f);
+  TestImage image;
+  image.width = 64;
+  image.height = 64;
+  for (const char* name : {"Z", "N.X", "N.Y", "N.Z"}) {
+    std::vector<float> values(64 * 64);
+    for (float& v : values) v = uniform(rng);
+    image.channels.push_back({name, values});
+  }
+  for (Imf::Compression compression : {Imf::NO_COMPRESSION, Imf::ZIP_COMPRESSION}) {
+    image.compression = compression;
+    writeExr(path("whole.exr"), image);
+    const std::vector<char> bytes = readBytes(path("whole.exr"));
+    for (size_t keep : {size_t(20), size_t(300), bytes.size() / 2, bytes.size() - 1}) {
+      SCOPED_TRACE(std::to_string(compression) + " keep " + std::to_string(keep));
+      writeBytes(path("cut.exr"), std::vector<char>(bytes.begin(), bytes.begin() + keep));
+      expectReadFails(path("cut.exr"));
+    }
+  }
+}
+
+// --- writing -----------------------------------------------------------------------------
+
+TEST_F(ExrIo, WriteRefusesSizeMismatchAndLeavesNoFile) {
+  EXPECT_THROW(writeSingleChannelExr(path("out.exr"), 3, 2, {1.0f, 2.0f}), Error);
+  EXPECT_THROW(writeSingleChannelExr(path("out.exr"), 0, 0, {}), Error);
+  EXPECT_THROW(writeGrayPng(path("out.png"), 3, 2, {1.0f}), Error);
+  EXPECT_EQ(filesInDir(), 0u);
+}
+
+TEST_F(ExrIo, FailedWriteKeepsTheOldFile) {
+  writeSingleChannelExr(path("out.exr"), 1, 1, {0.5f}, "Z");
+  EXPECT_THROW(writeSingleChannelExr(path("out.exr"), 2, 1, {0.25f}, "Z"), Error);
+  EXPECT_EQ(readGBuffer(path("out.exr"), {}).depth, std::vector<float>{0.5f});
+  writeSingleChannelExr(path("out.exr"), 2, 1, {0.25f, 0.75f}, "Z");
+  EXPECT_EQ(readGBuffer(path("out.exr"), {}).depth, (std::vector<float>{0.25f, 0.75f}));
+  EXPECT_EQ(filesInDir(), 1u);
+}
+
+TEST_F(ExrIo, WriteIntoMissingDirectoryFails) {
+  const std::string target = path("no/such/dir/out.exr");
+  try {
+    writeSingleChannelExr(target, 1, 1, {0.5f});
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("cannot write EXR '" + target + "': ", 0), 0u)
+        << e.what();
+    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(writeGrayPng(path("no/such/dir/out.png"), 1, 1, {0.5f}), Error);
+  EXPECT_EQ(filesInDir(), 0u);
+}
+
+TEST_F(ExrIo, GrayPng) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float inf = std::numeric_limits<float>::infinity();
+  const std::vector<float> values = {0.0f, 0.5f, 1.0f, 2.0f, -1.0f, nan, inf, 0.2f};
+  writeGrayPng(path("ao.png"), 4, 2, values);
+  EXPECT_EQ(filesInDir(), 1u);
+
+  const std::vector<char> bytes = readBytes(path("ao.png"));
+  ASSERT_GE(bytes.size(), 8u);
+  EXPECT_EQ(png_sig_cmp(reinterpret_cast<png_const_bytep>(bytes.data()), 0, 8), 0);
+
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  ASSERT_TRUE(png_image_begin_read_from_memory(&png, bytes.data(), bytes.size()));
+  EXPECT_EQ(png.width, 4u);
+  EXPECT_EQ(png.height, 2u);
+  EXPECT_EQ(png.format, png_uint_32(PNG_FORMAT_GRAY));
+  std::vector<uint8_t> pixels(PNG_IMAGE_SIZE(png));
+  ASSERT_TRUE(png_image_finish_read(&png, nullptr, pixels.data(), 0, nullptr));
+  EXPECT_EQ(pixels, (std::vector<uint8_t>{0, 128, 255, 255, 0, 0, 0, 51}));
+}
+
+}  // namespace
+}  // namespace ssao

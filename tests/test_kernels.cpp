@@ -1,0 +1,174 @@
+// Each OpenCL kernel against its C++ reference (host/src/reference.cpp), on structured random
+// inputs at sizes that are and are not multiples of the work-group size, with guard bands
+// around every output to catch out-of-bounds writes.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "cl_test_env.hpp"
+#include "ssao/kernels.hpp"
+#include "ssao/reference.hpp"
+#include "test_inputs.hpp"
+
+namespace ssao::testing {
+namespace {
+
+struct Size {
+  int width, height;
+};
+
+class KernelVsReference : public ::testing::TestWithParam<Size> {
+ protected:
+  int w() const { return GetParam().width; }
+  int h() const { return GetParam().height; }
+  size_t n() const { return static_cast<size_t>(w()) * h(); }
+};
+
+std::vector<glm::vec4> withW(const std::vector<glm::vec3>& v) {
+  std::vector<glm::vec4> out;
+  for (const auto& x : v) out.emplace_back(x, 0.0f);
+  return out;
+}
+
+// Normals: reconstruction agrees to float rounding (both compute the same differences).
+constexpr float kNormalTolerance = 1e-4f;
+// Blur: a weighted mean of the same floats; exp() differs by a few ulp.
+constexpr float kBlurTolerance = 1e-4f;
+
+void runNormalsCase(const ScreenArgs& s, bool with_input, const glm::mat3& to_view) {
+  Device& dev = testDevice();
+  Kernels kernels(dev);
+  const size_t n = static_cast<size_t>(s.width) * s.height;
+  const auto depth = structuredRandomDepth(s.width, s.height, 7);
+  const auto normals_in = randomNormals(s.width, s.height, 11);
+  const auto normals_in4 = withW(normals_in);
+  const NormalArgs args{with_input, to_view};
+
+  GuardedBuffer<float> d_depth(dev, n, depth.data());
+  GuardedBuffer<glm::vec4> d_in(dev, n, normals_in4.data());
+  GuardedBuffer<glm::vec4> d_out(dev, n);
+  kernels.normals(s, args, d_depth.buffer(), with_input ? &d_in.buffer() : nullptr,
+                  d_out.buffer());
+  const auto got = d_out.read();
+  std::vector<glm::vec4> want(n);
+  reference::normals(s, args, depth.data(), with_input ? normals_in.data() : nullptr, want.data());
+
+  EXPECT_TRUE(d_out.intact()) << "write outside the output";
+  size_t bad = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const float err = glm::length(glm::vec3(got[i]) - glm::vec3(want[i]));
+    if (!(err <= kNormalTolerance)) ++bad;
+    ASSERT_TRUE(std::isfinite(got[i].x) && std::isfinite(got[i].y) && std::isfinite(got[i].z));
+  }
+  EXPECT_EQ(bad, 0u) << "of " << n << " pixels";
+}
+
+TEST_P(KernelVsReference, NormalsReconstructed) {
+  runNormalsCase(testScreen(w(), h()), false, glm::mat3(1.0f));
+}
+
+TEST_P(KernelVsReference, NormalsFromWorldSpaceInput) {
+  const glm::mat3 rot = glm::mat3(glm::vec3(0.6f, 0.0f, -0.8f), glm::vec3(0, 1, 0),
+                                  glm::vec3(0.8f, 0.0f, 0.6f));
+  runNormalsCase(testScreen(w(), h()), true, rot);
+}
+
+TEST_P(KernelVsReference, NormalsOrthographic) {
+  ScreenArgs s = testScreen(w(), h());
+  s.ortho = true;
+  s.scale = glm::vec2(4.0f, 4.0f * h() / w());
+  runNormalsCase(s, false, glm::mat3(1.0f));
+}
+
+void runRaycastCase(const ScreenArgs& s, const RaycastArgs& args) {
+  Device& dev = testDevice();
+  Kernels kernels(dev);
+  const size_t n = static_cast<size_t>(s.width) * s.height;
+  const auto depth = structuredRandomDepth(s.width, s.height, 3);
+  std::vector<glm::vec4> normals(n);
+  reference::normals(s, NormalArgs{}, depth.data(), nullptr, normals.data());
+
+  GuardedBuffer<float> d_depth(dev, n, depth.data());
+  GuardedBuffer<glm::vec4> d_normals(dev, n, normals.data());
+  GuardedBuffer<float> d_ao(dev, n);
+  kernels.raycast(s, args, d_depth.buffer(), d_normals.buffer(), d_ao.buffer());
+  const auto got = d_ao.read();
+  std::vector<float> want(n);
+  reference::raycast(s, args, depth.data(), normals.data(), want.data());
+
+  EXPECT_TRUE(d_ao.intact()) << "write outside the output";
+  // Ray decisions are thresholds on floats: a fused multiply-add or a division rounded
+  // differently may flip one step of one ray. Allow that on a few pixels, by at most one ray's
+  // weight, never more.
+  const float one_ray = 1.0f / args.march.ray_count;
+  size_t differing = 0;
+  float worst = 0.0f;
+  for (size_t i = 0; i < n; ++i) {
+    ASSERT_TRUE(got[i] >= 0.0f && got[i] <= 1.0f) << "pixel " << i << " = " << got[i];
+    const float err = std::fabs(got[i] - want[i]);
+    if (err > 1e-5f) ++differing;
+    worst = std::max(worst, err);
+    if (!(depth[i] > 0.0f && depth[i] < s.sky_depth)) {
+      ASSERT_EQ(got[i], 1.0f) << "sky pixel " << i;
+    }
+  }
+  EXPECT_LE(differing, n / 500 + 1) << "of " << n << " pixels differ";
+  // One flipped ray moves B * v^C by at most B * max(1, C) / ray_count.
+  EXPECT_LE(worst, one_ray * args.brightness * std::max(1.0f, args.contrast) + 1e-5f);
+}
+
+RaycastArgs neutralArgs(const RayMarch& march) {
+  return raycastArgs(neutralSSAOSettings(1.0f), march, 1234u);
+}
+
+TEST_P(KernelVsReference, RaycastNeutral) {
+  runRaycastCase(testScreen(w(), h()), neutralArgs(rayMarchFor(ConfigVars{})));
+}
+
+TEST_P(KernelVsReference, RaycastToneAndExpansion) {
+  RaycastArgs a = neutralArgs({12, 5, 0.5f, 0.02f, 1e-3f});
+  a.brightness = 1.3f;
+  a.contrast = 2.0f;
+  a.depth_range = 0.6f;
+  a.expand_start = 5.0f;
+  a.expand_coef = 0.2f;
+  runRaycastCase(testScreen(w(), h()), a);
+}
+
+TEST_P(KernelVsReference, BlurBothDirections) {
+  Device& dev = testDevice();
+  Kernels kernels(dev);
+  const ScreenArgs s = testScreen(w(), h());
+  const auto depth = structuredRandomDepth(w(), h(), 5);
+  std::vector<float> ao(n());
+  for (size_t i = 0; i < n(); ++i) ao[i] = static_cast<float>((i * 2654435761u) % 1000) / 999.0f;
+  for (const BlurArgs args : {BlurArgs{4, 1.0f, 40.0f}, BlurArgs{1, 0.5f, 0.0f},
+                              BlurArgs{16, 0.8f, 400.0f}}) {
+    for (const auto& [sx, sy] : {std::pair{1, 0}, std::pair{0, 1}}) {
+      GuardedBuffer<float> d_ao(dev, n(), ao.data());
+      GuardedBuffer<float> d_depth(dev, n(), depth.data());
+      GuardedBuffer<float> d_out(dev, n());
+      kernels.blurPass(s, args, sx, sy, d_ao.buffer(), d_depth.buffer(), d_out.buffer());
+      const auto got = d_out.read();
+      std::vector<float> want(n());
+      reference::blurPass(s, args, sx, sy, ao.data(), depth.data(), want.data());
+      EXPECT_TRUE(d_out.intact());
+      size_t bad = 0;
+      for (size_t i = 0; i < n(); ++i)
+        if (!(std::fabs(got[i] - want[i]) <= kBlurTolerance)) ++bad;
+      EXPECT_EQ(bad, 0u) << "taps " << args.taps << " step " << sx << "," << sy;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Sizes, KernelVsReference,
+                         ::testing::Values(Size{1, 1}, Size{7, 5}, Size{2, 1}, Size{1, 9},
+                                           Size{64, 32}, Size{333, 177}, Size{1921, 1081}),
+                         [](const auto& info) {
+                           return std::to_string(info.param.width) + "x" +
+                                  std::to_string(info.param.height);
+                         });
+
+}  // namespace
+}  // namespace ssao::testing

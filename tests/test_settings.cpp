@@ -1,0 +1,129 @@
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "ssao/error.hpp"
+#include "ssao/method.hpp"
+#include "ssao/settings.hpp"
+#include "ssao/vars.hpp"
+
+namespace ssao {
+namespace {
+
+TEST(Settings, HasTheSpecificationsSeventeenFields) {
+  const auto fields = settingsFields(kDefaultSSAOSettings);
+  const std::set<std::string> names = {
+      "Radius",           "DepthRange",         "Brightness",         "Contrast",
+      "BlurDepthSensitivity", "BlurStrength",   "RadiusExpandStart",  "RadiusExpandCoef",
+      "DetailPathEnable", "DetailStrength",     "DetailRadius",       "DetailDepthRange",
+      "DetailRadiusExpandStart", "DetailRadiusExpandCoef", "DetailFadeOut", "BlurTapCount",
+      "BlurPassCount"};
+  ASSERT_EQ(fields.size(), 17u);
+  for (const auto& f : fields) EXPECT_TRUE(names.count(f.name)) << f.name;
+}
+
+TEST(Settings, InstancesAreValid) {
+  EXPECT_NO_THROW(validate(kDefaultSSAOSettings));
+  EXPECT_NO_THROW(validate(kHQSSAOSettings));
+  EXPECT_NO_THROW(validate(neutralSSAOSettings(2.5f)));
+  EXPECT_EQ(kDefaultSSAOSettings.DetailPathEnable, 0);
+  EXPECT_EQ(kHQSSAOSettings.DetailPathEnable, 1);
+}
+
+TEST(Settings, NeutralSettingsAreThePhysicalOnes) {
+  const SSAOSettings s = neutralSSAOSettings(0.75f);
+  EXPECT_EQ(s.Radius, 0.75f);
+  EXPECT_EQ(s.Brightness, 1.0f);
+  EXPECT_EQ(s.Contrast, 1.0f);
+  EXPECT_EQ(s.DepthRange, 1.0f);
+  EXPECT_EQ(s.RadiusExpandCoef, 0.0f);
+  EXPECT_EQ(s.BlurPassCount, 0);
+}
+
+void expectRejected(const std::string& name, const std::string& value) {
+  SSAOSettings s = kDefaultSSAOSettings;
+  try {
+    setSettingsField(s, name, value);
+    FAIL() << name << "=" << value << " was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+  }
+}
+
+TEST(Settings, RejectsNonsenseNamingTheField) {
+  expectRejected("Radius", "-1");
+  expectRejected("Radius", "0");
+  expectRejected("Radius", "nan");
+  expectRejected("Radius", "inf");
+  expectRejected("Radius", "1.0x");
+  expectRejected("BlurTapCount", "0");
+  expectRejected("BlurTapCount", std::to_string(kMaxBlurTapCount + 1));
+  expectRejected("BlurTapCount", "2.5");
+  expectRejected("BlurPassCount", "-1");
+  expectRejected("BlurStrength", "1.5");
+  expectRejected("DetailPathEnable", "2");
+  expectRejected("Contrast", "0");
+}
+
+TEST(Settings, ValidateNamesTheBadField) {
+  SSAOSettings s = kDefaultSSAOSettings;
+  s.DepthRange = -3.0f;
+  try {
+    validate(s);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("DepthRange"), std::string::npos);
+  }
+}
+
+TEST(Settings, SetsByName) {
+  SSAOSettings s = kDefaultSSAOSettings;
+  EXPECT_TRUE(setSettingsField(s, "Radius", "2.5"));
+  EXPECT_TRUE(setSettingsField(s, "BlurTapCount", "7"));
+  EXPECT_FALSE(setSettingsField(s, "radius", "1"));  // names are case-sensitive, as specified
+  EXPECT_EQ(s.Radius, 2.5f);
+  EXPECT_EQ(s.BlurTapCount, 7);
+}
+
+TEST(ConfigVars, DefaultsAndNames) {
+  const ConfigVars v;
+  EXPECT_EQ(v.r_ssao_method, SSM_DEFAULT);
+  const auto values = configVarValues(v);
+  ASSERT_EQ(values.size(), 5u);
+  EXPECT_EQ(values[0].name, "r_ssao_method");
+  EXPECT_EQ(SSM_DEFAULT, 1);
+  EXPECT_EQ(SSM_HQ, 2);
+}
+
+TEST(ConfigVars, UnknownBadAndUnimplemented) {
+  ConfigVars v;
+  EXPECT_FALSE(setConfigVar(v, "r_no_such_var", "1"));
+  EXPECT_THROW(setConfigVar(v, "r_ssao_method", "x"), Error);
+  EXPECT_THROW(setConfigVar(v, "r_ssao_method", "3"), Error);
+  EXPECT_TRUE(setConfigVar(v, "r_half_scale_ssao", "0"));
+  for (const char* name : {"r_half_scale_ssao", "r_optimized_ssao", "r_double_depth_ssao"}) {
+    try {
+      setConfigVar(v, name, "1");
+      FAIL() << name;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("not implemented yet"), std::string::npos);
+    }
+  }
+  EXPECT_THROW(setConfigVar(v, "r_ssao_method", "2"), Error);
+  EXPECT_EQ(v.r_ssao_method, SSM_DEFAULT);  // a rejected value leaves the variable as it was
+}
+
+TEST(Method, CosineDirectionsAreUnitAndCosineDistributed) {
+  const auto dirs = cosineDirections(64);
+  double mean_cos = 0.0;
+  for (const auto& d : dirs) {
+    EXPECT_NEAR(glm::length(glm::vec3(d)), 1.0f, 1e-5f);
+    EXPECT_GT(d.z, 0.0f);
+    mean_cos += d.z / dirs.size();
+  }
+  // For p(w) = cos/pi the mean of cos(theta) is 2/3.
+  EXPECT_NEAR(mean_cos, 2.0 / 3.0, 0.01);
+}
+
+}  // namespace
+}  // namespace ssao
