@@ -1,8 +1,15 @@
 // The SSAO ray-casting pass. For each pixel, RAY_COUNT directions from a cosine-distributed
 // table (tangent space, z along the normal) are rotated by a per-pixel random angle, and each is
-// marched in STEP_COUNT steps against the depth buffer. A ray is blocked when a step lands
-// behind the visible surface by less than the occluder thickness; AO is the unblocked fraction,
-// which with neutral settings estimates the cosine-weighted visibility within Radius.
+// marched in STEP_COUNT steps against the depth buffer. A step is evidence of an occluder when
+//  - it lands behind the visible surface (by more than the depth epsilon) ...
+//  - ... but by less than the occluder thickness (a depth buffer has no back faces: beyond
+//    that, the step is more likely behind a thin object than inside a solid one), and
+//  - the visible surface point there lies above the pixel's tangent plane. Nothing below that
+//    plane can block a ray of the hemisphere, and this is what keeps flat and convex surfaces
+//    free of self-occlusion at grazing angles, where snapping a step to its pixel centre alone
+//    moves the buffer depth by more than any fixed bias.
+// AO is the unblocked fraction, which with neutral settings estimates the cosine-weighted
+// visibility within Radius.
 //
 // Written for PoCL's work-item loop vectoriser as much as for GPUs: scalar float arithmetic
 // only (LLVM does not vectorise across work-items instructions of vector type), no calls to
@@ -64,6 +71,7 @@ __kernel void ssao_raycast(__global const float* depth, __global const float* no
   // Projection to pixels: pixel = offset + ndc * half_size, ndc = v.xy / (scale * w).
   const float half_w = 0.5f * width, half_h = 0.5f * height;
   const float kx = half_w / scale_x, ky = half_h / scale_y;
+  const float plane_epsilon = depth_epsilon * d;
 
   int blocked = 0;
 #pragma unroll
@@ -87,8 +95,13 @@ __kernel void ssao_raycast(__global const float* depth, __global const float* no
       const int ix = inside ? (int)fx : x, iy = inside ? (int)fy : y;
       const float db = depth[iy * width + ix];
       const float gap = -qz - db;  // > 0: the step is behind the visible surface
+      // The visible point at that pixel's centre, relative to the tangent plane at p.
+      const float persp_b = ortho ? 1.0f : db;
+      const float bx = (2.0f * (ix + 0.5f) / width - 1.0f) * scale_x * persp_b;
+      const float by = (1.0f - 2.0f * (iy + 0.5f) / height) * scale_y * persp_b;
+      const float above = (bx - px) * nx + (by - py) * ny + (-db - pz) * nz;
       hit |= inside & is_surface(db, sky_depth) & (gap > depth_epsilon * -qz) &
-             (gap < thickness);
+             (gap < thickness) & (above > plane_epsilon);
     }
     blocked += hit;
   }

@@ -6,7 +6,8 @@ add_library(ssao_analytic_scene STATIC support/analytic_scene.cpp)
 target_include_directories(ssao_analytic_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(ssao_analytic_scene PUBLIC ssao)
 
-add_library(ssao_test_support STATIC support/cl_test_env.cpp support/test_inputs.cpp)
+add_library(ssao_test_support STATIC support/cl_test_env.cpp support/test_inputs.cpp
+                                     support/effect_runner.cpp)
 target_include_directories(ssao_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(ssao_test_support PUBLIC ssao_analytic_scene GTest::gtest)
 

@@ -133,10 +133,14 @@ void raycast(const ScreenArgs& s, const RaycastArgs& a, const float* depth,
           const glm::vec2 pix = projectToPixel(s, q);
           if (!(pix.x >= 0.0f && pix.x < s.width && pix.y >= 0.0f && pix.y < s.height))
             continue;  // off screen: no evidence either way, counted as open
-          const float db = depth[static_cast<int>(pix.y) * s.width + static_cast<int>(pix.x)];
+          const int ix = static_cast<int>(pix.x), iy = static_cast<int>(pix.y);
+          const float db = depth[iy * s.width + ix];
           const float gap = -q.z - db;  // > 0: the step is behind the visible surface
+          // Only a visible point above the tangent plane at p can block a hemisphere ray.
+          const glm::vec3 visible = viewPosition(s, ix + 0.5f, iy + 0.5f, db);
+          const float above = glm::dot(visible - p, n);
           hit = isSurface(db, s.sky_depth) && gap > a.march.depth_epsilon * -q.z &&
-                gap < thickness;
+                gap < thickness && above > a.march.depth_epsilon * d;
         }
         blocked += hit;
       }

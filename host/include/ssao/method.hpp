@@ -15,7 +15,8 @@ struct RayMarch {
   float thickness_scale;  // occluder thickness, in radii: a step behind the visible surface
                           // by more than this is not evidence of an occluder (halo control)
   float normal_bias;      // ray origin offset along the normal, in radii (self-occlusion)
-  float depth_epsilon;    // relative depth tolerance of the occlusion test
+  float depth_epsilon;    // relative depth tolerance of the occlusion tests (behind the
+                          // visible surface; visible point above the tangent plane)
 };
 
 constexpr int kMaxRayCount = 64;

@@ -1,0 +1,144 @@
+// The effect with neutral settings (Brightness = Contrast = DepthRange = 1, no radius expansion,
+// no blur) on scenes whose ambient visibility is known in closed form. The Default method
+// (r_ssao_method = 1) at full resolution throughout.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "analytic_scene.hpp"
+#include "effect_runner.hpp"
+
+namespace ssao::testing {
+namespace {
+
+constexpr int kW = 480, kH = 270;
+constexpr float kR = 1.0f;  // AO distance
+
+// Pixels this far from the image border are "interior": near the border the occluders that a
+// ray would meet may lie off screen, which a screen-space method cannot see.
+constexpr int kBorder = 24;
+
+bool interior(int x, int y) { return x >= kBorder && x < kW - kBorder && y >= kBorder && y < kH - kBorder; }
+
+float minInterior(const std::vector<float>& ao, const RenderedGBuffer& g) {
+  float m = 1.0f;
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x)
+      if (interior(x, y) && g.depth[y * kW + x] < 1e9f) m = std::min(m, ao[y * kW + x]);
+  return m;
+}
+
+TEST(Analytic, OpenPlaneFacingTheCameraIsUnoccluded) {
+  AnalyticScene scene;
+  scene.planes.push_back({{0, 0, 0}, {0, 0, 1}});
+  const Camera cam = lookAt({0, 0, 5}, {0, 0, 0}, 60.0f);
+  const auto g = renderGBuffer(scene, cam, kW, kH);
+  const auto ao = runEffect(g, cam, neutralSSAOSettings(kR));
+  EXPECT_GE(minInterior(ao, g), 0.99f);
+}
+
+TEST(Analytic, OpenPlaneAtEightyDegreesIsUnoccluded) {
+  // The plane's normal makes 80 degrees with the direction to the camera at the image centre.
+  AnalyticScene scene;
+  const float a = glm::radians(80.0f);
+  scene.planes.push_back({{0, 0, 0}, {0, std::sin(a), std::cos(a)}});
+  const Camera cam = lookAt({0, 0, 5}, {0, 0, 0}, 60.0f);
+  const auto g = renderGBuffer(scene, cam, kW, kH);
+  const auto ao = runEffect(g, cam, neutralSSAOSettings(kR));
+  EXPECT_GE(minInterior(ao, g), 0.99f);
+}
+
+TEST(Analytic, OpenPlanesWithReconstructedNormalsAreUnoccluded) {
+  for (float degrees : {0.0f, 60.0f, 80.0f}) {
+    AnalyticScene scene;
+    const float a = glm::radians(degrees);
+    scene.planes.push_back({{0, 0, 0}, {0, std::sin(a), std::cos(a)}});
+    const Camera cam = lookAt({0, 0, 5}, {0, 0, 0}, 60.0f);
+    auto g = renderGBuffer(scene, cam, kW, kH);
+    g.normals.clear();  // depth only
+    const auto ao = runEffect(g, cam, neutralSSAOSettings(kR));
+    EXPECT_GE(minInterior(ao, g), 0.99f) << degrees << " degrees";
+  }
+}
+
+// Cosine-weighted visibility within R of a point on a floor at distance x from an infinite
+// wall standing on it (the 90 degree crease). With Malley's method, a cosine-distributed
+// direction is a uniform point (u, v) on the unit disk lifted to the hemisphere, and its
+// horizontal component towards the wall is u. The ray reaches the wall at distance x / u, so it
+// is blocked iff u > x / R = a. The blocked fraction is the area of the disk segment u > a
+// over the disk's area pi:
+//   AO(a) = 1 - (acos(a) - a sqrt(1 - a^2)) / pi  for a < 1, and 1 beyond.
+double creaseVisibility(double a) {
+  if (a >= 1.0) return 1.0;
+  return 1.0 - (std::acos(a) - a * std::sqrt(1.0 - a * a)) / M_PI;
+}
+
+TEST(Analytic, CreaseMatchesTheAnalyticVisibility) {
+  AnalyticScene scene;
+  // Floor y = 0 in front of the wall (x >= 0); wall x = 0 above the floor (y >= 0).
+  scene.planes.push_back({{0, 0, 0}, {0, 1, 0}, {1, 0, 0, 0}});
+  scene.planes.push_back({{0, 0, 0}, {1, 0, 0}, {0, 1, 0, 0}});
+  const Camera cam = lookAt({4.0f, 3.0f, 2.0f}, {0.5f, 0.0f, 0.0f}, 60.0f);
+  const auto g = renderGBuffer(scene, cam, kW, kH);
+  const auto ao = runEffect(g, cam, neutralSSAOSettings(kR));
+
+  // Average the floor pixels in bins of a = x / R (the per-pixel estimate has only 9 levels).
+  constexpr int kBins = 12;  // a in [0, 1.2)
+  std::vector<double> sum(kBins, 0.0), count(kBins, 0.0), truth(kBins, 0.0);
+  for (int y = 0; y < kH; ++y) {
+    for (int x = 0; x < kW; ++x) {
+      const int i = y * kW + x;
+      if (!interior(x, y) || g.depth[i] > 1e9f || g.normals[i].y < 0.5f) continue;  // floor only
+      const glm::vec3 p = worldPosition(cam, kW, kH, x, y, g.depth[i]);
+      const double a = p.x / kR;
+      const int bin = static_cast<int>(a * 10.0);
+      if (bin < 0 || bin >= kBins) continue;
+      sum[bin] += ao[i];
+      truth[bin] += creaseVisibility(a);
+      count[bin] += 1;
+    }
+  }
+  double mean_abs = 0.0;
+  for (int b = 0; b < kBins; ++b) {
+    ASSERT_GT(count[b], 50) << "bin " << b << " too small for the average to mean anything";
+    const double got = sum[b] / count[b], want = truth[b] / count[b];
+    // Per bin: the marching misses hits in its last step interval and near-tangent rays meet
+    // the wall between steps, so it reads a little open: measured 0.034 at worst (a ~ 0.7).
+    EXPECT_NEAR(got, want, 0.06) << "a in [" << b / 10.0 << ", " << (b + 1) / 10.0 << ")";
+    mean_abs += std::fabs(got - want) / kBins;
+    std::printf("crease a=%.2f  ssao %.3f  analytic %.3f  (n=%.0f)\n", (b + 0.5) / 10.0, got, want,
+                count[b]);
+  }
+  EXPECT_LT(mean_abs, 0.03);  // measured 0.020
+}
+
+TEST(Analytic, SphereOnAPlaneDarkensTheContact) {
+  AnalyticScene scene;
+  scene.planes.push_back({{0, 0, 0}, {0, 1, 0}});
+  scene.spheres.push_back({{0, 1, 0}, 1.0f});
+  const Camera cam = lookAt({0.0f, 3.0f, 5.0f}, {0.0f, 0.5f, 0.0f}, 60.0f);
+  const auto g = renderGBuffer(scene, cam, kW, kH);
+  const auto ao = runEffect(g, cam, neutralSSAOSettings(kR));
+
+  double near_sum = 0, near_n = 0, far_sum = 0, far_n = 0;
+  for (int y = 0; y < kH; ++y) {
+    for (int x = 0; x < kW; ++x) {
+      const int i = y * kW + x;
+      if (!interior(x, y) || g.depth[i] > 1e9f || g.normals[i].y < 0.99f) continue;  // floor
+      const glm::vec3 p = worldPosition(cam, kW, kH, x, y, g.depth[i]);
+      const float r = std::hypot(p.x, p.z);  // distance from the contact point
+      if (r > 0.9f && r < 1.1f) near_sum += ao[i], ++near_n;
+      if (r > 2.5f) far_sum += ao[i], ++far_n;
+    }
+  }
+  ASSERT_GT(near_n, 100);
+  ASSERT_GT(far_n, 100);
+  // Floor at 1 unit from the contact, outside the sphere's shadow from the camera: a sphere of
+  // radius 1 above it blocks a large part of the hemisphere within R (Cycles: about 0.6).
+  EXPECT_LT(near_sum / near_n, 0.8);
+  EXPECT_GT(far_sum / far_n, 0.98);
+  std::printf("sphere contact ring %.3f, open floor %.3f\n", near_sum / near_n, far_sum / far_n);
+}
+
+}  // namespace
+}  // namespace ssao::testing
