@@ -34,7 +34,7 @@ __kernel void ssao_blur(__global const float* ao_in, __global const float* depth
   const int ok_lo = pos > 0 && is_surface(d_lo, sky_depth);
   const int ok_hi = pos + 1 < extent && is_surface(d_hi, sky_depth);
   const float g_lo = d0 - d_lo, g_hi = d_hi - d0;
-  const int use_hi = ok_hi && (!ok_lo || fabs(g_hi) < fabs(g_lo));
+  const int use_hi = ok_hi && (!ok_lo || g_hi * g_hi < g_lo * g_lo);
   const float slope = use_hi ? g_hi : (ok_lo ? g_lo : 0.0f);
 
   const float sensitivity = depth_sensitivity / d0;
@@ -46,7 +46,8 @@ __kernel void ssao_blur(__global const float* ao_in, __global const float* depth
     const int valid = p >= 0 && p < extent;
     const int j = idx + (valid ? i * stride : 0);
     const float di = depth[j];
-    const float off_plane = fabs(di - (d0 + slope * (float)i));
+    const float off = di - (d0 + slope * (float)i);
+    const float off_plane = fmax(off, -off);
     const float w_depth = fmax(0.0f, 1.0f - sensitivity * off_plane);
     const float w = (valid && is_surface(di, sky_depth)) ? spatial[i < 0 ? -i : i] * w_depth : 0.0f;
     sum += w * ao_in[j];

@@ -50,8 +50,9 @@ __kernel void ssao_normals(__global const float* depth, __global const float* no
   const int ok_r = x + 1 < width && is_surface(dr, sky_depth);
   const int ok_d = y + 1 < height && is_surface(dd, sky_depth);
   const int ok_u = y > 0 && is_surface(du, sky_depth);
-  const int use_r = ok_r && (!ok_l || fabs(dr - d0) < fabs(dl - d0));
-  const int use_u = ok_u && (!ok_d || fabs(du - d0) < fabs(dd - d0));
+  // (Squares rather than fabs(): PoCL's fabs blocks the work-item loop vectoriser.)
+  const int use_r = ok_r && (!ok_l || (dr - d0) * (dr - d0) < (dl - d0) * (dl - d0));
+  const int use_u = ok_u && (!ok_d || (du - d0) * (du - d0) < (dd - d0) * (dd - d0));
   const float dh = use_r ? dr : (ok_l ? dl : d0);  // horizontal neighbour used
   const float dv = use_u ? du : (ok_d ? dd : d0);  // vertical neighbour used
   const float hs = use_r ? 1.0f : -1.0f;           // tangent = sign * (neighbour - centre)

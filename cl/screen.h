@@ -9,7 +9,8 @@
 //
 // The kernels are written in scalar arithmetic with one masked store at the end: LLVM (and so
 // PoCL) does not vectorise the work-item loop over instructions of vector type, over calls to
-// most builtins, or over early returns; GPUs do not mind either way.
+// most builtins (PoCL 3.1's fabs() among them; fmax, min, sqrt are fine), or over early returns;
+// GPUs do not mind either way.
 #ifndef SSAO_CL_SCREEN_H
 #define SSAO_CL_SCREEN_H
 

@@ -9,10 +9,11 @@
 namespace ssao {
 
 RayMarch rayMarchFor(const ConfigVars& vars) {
-  // thickness 0.5 R: thick enough to register solid occluders with these step counts, thin
-  // enough that foreground objects do not cast halos on walls far behind them.
-  if (vars.r_ssao_method == SSM_HQ) return {16, 8, 0.5f, 0.02f, 1e-3f};
-  return {8, 6, 0.5f, 0.02f, 1e-3f};
+  // Occluder thickness 0.35 R: the best total RMSE against Cycles over the three Blender
+  // fixtures among 0.25 .. 0.5 R (tests/test_blender_fixtures.cpp). Thicker registers solid
+  // occluders better (sphere on floor), thinner casts less halo behind thin ones (pillars).
+  if (vars.r_ssao_method == SSM_HQ) return {16, 8, 0.35f, 0.02f, 1e-3f};
+  return {8, 6, 0.35f, 0.02f, 1e-3f};
 }
 
 void validate(const RayMarch& m) {

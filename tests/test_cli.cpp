@@ -1,0 +1,590 @@
+// End-to-end tests of the `ssao` command line: each test runs the built binary as a subprocess
+// (no shell) in a fresh temporary directory and checks its exit code, its stderr and the files
+// it writes.
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfInputFile.h>
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "ssao/exr_io.hpp"
+#include "ssao/gbuffer.hpp"
+#include "ssao/settings.hpp"
+
+extern char** environ;
+
+namespace ssao {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const fs::path kCli = SSAO_CLI;
+const fs::path kDataDir = SSAO_DATA_DIR;
+const fs::path kBlenderExr = kDataDir / "blender" / "sphere_on_floor.exr";
+const fs::path kBlenderJson = kDataDir / "blender" / "sphere_on_floor.json";
+const fs::path kDepthOnlyExr = kDataDir / "depth_only" / "sphere_on_floor_depth.exr";
+constexpr int kBlenderWidth = 640;
+constexpr int kBlenderHeight = 360;
+constexpr float kSkyDepth = 1e9f;  // the CLI's default --sky-depth
+
+// --- running the CLI ----------------------------------------------------------------------
+
+struct RunResult {
+  bool exited = false;  // false: killed by a signal (or never started)
+  int exit_code = -1;   // valid when exited
+  int signal = 0;       // valid when !exited
+  std::string err;      // everything written to stderr
+};
+
+std::ostream& operator<<(std::ostream& os, const RunResult& r) {
+  if (r.exited) return os << "exit " << r.exit_code << ", stderr \"" << r.err << "\"";
+  return os << "signal " << r.signal << ", stderr \"" << r.err << "\"";
+}
+
+std::string readBytes(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+void writeBytes(const fs::path& path, const std::string& bytes) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  ASSERT_TRUE(out.good()) << "cannot write " << path;
+}
+
+// Runs `ssao ARGS...` with stdin from /dev/null, stdout to `stdout_path`, stderr to
+// `stderr_path`, and waits for it.
+RunResult runCli(const std::vector<std::string>& args, const fs::path& stdout_path,
+                 const fs::path& stderr_path) {
+  std::vector<std::string> strings = {kCli.string()};
+  strings.insert(strings.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& s : strings) argv.push_back(s.data());
+  argv.push_back(nullptr);
+
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 1, stdout_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                   0644);
+  posix_spawn_file_actions_addopen(&actions, 2, stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                   0644);
+  pid_t pid = 0;
+  const int spawn_error = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+
+  RunResult result;
+  if (spawn_error != 0) {
+    ADD_FAILURE() << "cannot start " << kCli << ": " << std::strerror(spawn_error);
+    return result;
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) {
+      ADD_FAILURE() << "waitpid: " << std::strerror(errno);
+      return result;
+    }
+  }
+  result.exited = WIFEXITED(status);
+  if (result.exited) result.exit_code = WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) result.signal = WTERMSIG(status);
+  result.err = readBytes(stderr_path);
+  return result;
+}
+
+// Non-empty, ends with its only '\n'.
+::testing::AssertionResult IsOneLine(const std::string& text) {
+  if (!text.empty() && text.find('\n') == text.size() - 1) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "expected exactly one line, got \"" << text << "\"";
+}
+
+bool Contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+// --- reading results ----------------------------------------------------------------------
+
+// The AO image written by `render`: its only channel, "Y", must be FLOAT.
+GBuffer readAo(const fs::path& path) {
+  Imf::InputFile file(path.c_str());
+  const Imf::ChannelList& channels = file.header().channels();
+  const Imf::Channel* y = channels.findChannel("Y");
+  EXPECT_NE(y, nullptr) << path << " has no channel Y";
+  if (y != nullptr) {
+    EXPECT_EQ(y->type, Imf::FLOAT) << path << ": channel Y is not FLOAT";
+  }
+  int count = 0;
+  for (auto it = channels.begin(); it != channels.end(); ++it) ++count;
+  EXPECT_EQ(count, 1) << path << " has other channels than Y";
+  ChannelRequest request;
+  request.depth = "Y";
+  return readGBuffer(path.string(), request);
+}
+
+std::vector<float> readInputDepth(const fs::path& path) {
+  return readGBuffer(path.string(), ChannelRequest{}).depth;
+}
+
+json readJson(const fs::path& path) {
+  return json::parse(readBytes(path));
+}
+
+// Checks every value is finite and in [0, 1], and exactly 1 where `is_sky` says so.
+template <typename IsSky>
+void expectAoValues(const std::vector<float>& ao, IsSky is_sky) {
+  int bad_range = 0;
+  int bad_sky = 0;
+  int sky = 0;
+  for (size_t i = 0; i < ao.size(); ++i) {
+    if (!(std::isfinite(ao[i]) && ao[i] >= 0.0f && ao[i] <= 1.0f)) {
+      if (bad_range++ == 0) ADD_FAILURE() << "AO[" << i << "] = " << ao[i] << " outside [0, 1]";
+    }
+    if (is_sky(i)) {
+      ++sky;
+      if (ao[i] != 1.0f && bad_sky++ == 0) ADD_FAILURE() << "sky AO[" << i << "] = " << ao[i];
+    }
+  }
+  EXPECT_EQ(bad_range, 0) << "values outside [0, 1]";
+  EXPECT_EQ(bad_sky, 0) << "sky pixels that are not exactly 1, of " << sky;
+}
+
+// --- fixture ------------------------------------------------------------------------------
+
+// A fresh directory per test: work/ holds the test's inputs and outputs, the captured stdout
+// and stderr live beside it so that listing work/ shows only what the CLI left there.
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    static std::atomic<unsigned> counter{0};
+    const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    root_ = fs::temp_directory_path() /
+            ("ssao-cli-" + std::string(info->test_suite_name()) + "-" + info->name() + "-" +
+             std::to_string(::getpid()) + "-" + std::to_string(counter++));
+    fs::remove_all(root_);
+    fs::create_directories(root_ / "work");
+  }
+
+  void TearDown() override {
+    std::error_code ignored;
+    fs::remove_all(root_, ignored);
+  }
+
+  fs::path dir() const { return root_ / "work"; }
+  fs::path path(const std::string& name) const { return dir() / name; }
+  std::string p(const std::string& name) const { return path(name).string(); }
+
+  fs::path copyIn(const fs::path& from, const std::string& name) const {
+    fs::copy_file(from, path(name), fs::copy_options::overwrite_existing);
+    return path(name);
+  }
+
+  RunResult ssao(const std::vector<std::string>& args) const {
+    return runCli(args, root_ / "stdout", root_ / "stderr");
+  }
+  std::string capturedStdout() const { return readBytes(root_ / "stdout"); }
+
+  std::set<std::string> listing() const {
+    std::set<std::string> names;
+    for (const auto& entry : fs::directory_iterator(dir())) {
+      names.insert(entry.path().filename().string());
+    }
+    return names;
+  }
+
+  // A failed run: exit code `code`, one line on stderr containing `mention`, and none of
+  // `outputs` created.
+  void expectError(const RunResult& r, int code, const std::string& mention,
+                   const std::vector<std::string>& outputs = {"out.exr"}) const {
+    EXPECT_TRUE(r.exited) << r;
+    EXPECT_EQ(r.exit_code, code) << r;
+    EXPECT_TRUE(IsOneLine(r.err));
+    EXPECT_TRUE(Contains(r.err, mention)) << "stderr does not mention '" << mention << "': " << r;
+    for (const std::string& name : outputs) EXPECT_FALSE(fs::exists(path(name))) << name;
+  }
+
+  void expectSuccess(const RunResult& r) const {
+    EXPECT_TRUE(r.exited) << r;
+    EXPECT_EQ(r.exit_code, 0) << r;
+  }
+
+  fs::path root_;
+};
+
+class CliRender : public CliTest {};
+class CliCamera : public CliTest {};
+class CliChannels : public CliTest {};
+class CliSettings : public CliTest {};
+class CliOutput : public CliTest {};
+class CliInput : public CliTest {};
+class CliUsage : public CliTest {};
+
+// --- rendering the bundled inputs -----------------------------------------------------------
+
+TEST_F(CliRender, BlenderExrGivesUnitRangeAoWithOpenSky) {
+  const RunResult r = ssao({"render", kBlenderExr.string(), "-o", p("out.exr")});
+  expectSuccess(r);
+  EXPECT_EQ(r.err, "");
+  ASSERT_TRUE(fs::exists(path("out.exr")));
+
+  const GBuffer ao = readAo(path("out.exr"));
+  EXPECT_EQ(ao.width, kBlenderWidth);
+  EXPECT_EQ(ao.height, kBlenderHeight);
+  const std::vector<float> depth = readInputDepth(kBlenderExr);
+  ASSERT_EQ(ao.depth.size(), depth.size());
+  size_t sky = 0;
+  for (float d : depth) sky += d >= kSkyDepth;
+  ASSERT_GT(sky, 0u) << "the fixture has sky in its top rows";
+  expectAoValues(ao.depth, [&](size_t i) { return depth[i] >= kSkyDepth; });
+}
+
+TEST_F(CliRender, PngPreviewHasPngSignature) {
+  const RunResult r =
+      ssao({"render", kBlenderExr.string(), "-o", p("out.exr"), "--png", p("out.png")});
+  expectSuccess(r);
+  EXPECT_TRUE(fs::exists(path("out.exr")));
+  const std::string png = readBytes(path("out.png"));
+  const std::string signature = "\x89PNG\r\n\x1a\n";
+  ASSERT_GE(png.size(), signature.size());
+  EXPECT_EQ(png.substr(0, signature.size()), signature);
+}
+
+TEST_F(CliRender, ReportDescribesTheRender) {
+  const RunResult r =
+      ssao({"render", kBlenderExr.string(), "-o", p("out.exr"), "--report", p("r.json")});
+  expectSuccess(r);
+  ASSERT_TRUE(fs::exists(path("r.json")));
+  const json report = readJson(path("r.json"));
+
+  ASSERT_TRUE(report.contains("kernels"));
+  ASSERT_TRUE(report["kernels"].is_array());
+  ASSERT_FALSE(report["kernels"].empty());
+  double sum = 0.0;
+  for (const json& kernel : report["kernels"]) {
+    ASSERT_TRUE(kernel.contains("name") && kernel["name"].is_string()) << kernel;
+    ASSERT_TRUE(kernel.contains("device_ms") && kernel["device_ms"].is_number()) << kernel;
+    EXPECT_GE(kernel["device_ms"].get<double>(), 0.0) << kernel;
+    sum += kernel["device_ms"].get<double>();
+  }
+  ASSERT_TRUE(report.contains("total_device_ms"));
+  ASSERT_TRUE(report["total_device_ms"].is_number());
+  const double total = report["total_device_ms"].get<double>();
+  EXPECT_GT(total, 0.0);
+  EXPECT_NEAR(total, sum, 1e-6 * total);
+
+  ASSERT_TRUE(report.contains("settings") && report["settings"].is_object());
+  EXPECT_EQ(report["settings"].size(), 17u);
+  EXPECT_TRUE(report["settings"].contains("Radius"));
+
+  ASSERT_TRUE(report.contains("config_vars") && report["config_vars"].is_object());
+  ASSERT_TRUE(report["config_vars"].contains("r_ssao_method"));
+  EXPECT_EQ(report["config_vars"]["r_ssao_method"], 1);
+
+  ASSERT_TRUE(report.contains("camera_source") && report["camera_source"].is_string());
+  EXPECT_TRUE(Contains(report["camera_source"].get<std::string>(), "sphere_on_floor.json"))
+      << report["camera_source"];
+
+  ASSERT_TRUE(report.contains("device") && report["device"].is_string());
+  EXPECT_FALSE(report["device"].get<std::string>().empty());
+}
+
+TEST_F(CliRender, ReferenceDeviceAgreesWithOpenCL) {
+  expectSuccess(ssao({"render", kBlenderExr.string(), "-o", p("cl.exr")}));
+  expectSuccess(
+      ssao({"render", kBlenderExr.string(), "-o", p("ref.exr"), "--device", "reference"}));
+  const GBuffer cl = readAo(path("cl.exr"));
+  const GBuffer ref = readAo(path("ref.exr"));
+  ASSERT_EQ(ref.width, cl.width);
+  ASSERT_EQ(ref.height, cl.height);
+  ASSERT_EQ(ref.depth.size(), cl.depth.size());
+  ASSERT_FALSE(cl.depth.empty());
+  double total = 0.0;
+  for (size_t i = 0; i < cl.depth.size(); ++i) total += std::fabs(cl.depth[i] - ref.depth[i]);
+  EXPECT_LT(total / double(cl.depth.size()), 0.01);
+}
+
+// --- camera -------------------------------------------------------------------------------
+
+TEST_F(CliCamera, DepthOnlyWithFovRenders) {
+  const RunResult r = ssao({"render", kDepthOnlyExr.string(), "-o", p("out.exr"), "--fov-x", "60"});
+  expectSuccess(r);
+  ASSERT_TRUE(fs::exists(path("out.exr")));
+  const GBuffer ao = readAo(path("out.exr"));
+  const std::vector<float> depth = readInputDepth(kDepthOnlyExr);
+  ASSERT_EQ(ao.depth.size(), depth.size());
+  expectAoValues(ao.depth, [&](size_t i) { return depth[i] >= kSkyDepth; });
+}
+
+TEST_F(CliCamera, DepthOnlyWithoutCameraFails) {
+  copyIn(kDepthOnlyExr, "depth.exr");
+  const RunResult r = ssao({"render", p("depth.exr"), "-o", p("out.exr")});
+  expectError(r, 1, "camera");
+}
+
+TEST_F(CliCamera, WorldNormalsWithoutCameraRotationFail) {
+  const RunResult r = ssao({"render", kBlenderExr.string(), "-o", p("out.exr"), "--fov-x", "60"});
+  expectError(r, 1, "normals");
+}
+
+TEST_F(CliCamera, FovWithNoNormalsRenders) {
+  const RunResult r =
+      ssao({"render", kBlenderExr.string(), "-o", p("out.exr"), "--fov-x", "60", "--no-normals"});
+  expectSuccess(r);
+  EXPECT_TRUE(fs::exists(path("out.exr")));
+}
+
+// --- channels -----------------------------------------------------------------------------
+
+TEST_F(CliChannels, MissingDepthChannelIsNamed) {
+  const RunResult r =
+      ssao({"render", kBlenderExr.string(), "-o", p("out.exr"), "--depth", "NoSuchChannel"});
+  expectError(r, 1, "NoSuchChannel");
+}
+
+TEST_F(CliChannels, MissingNormalChannelsAreNamed) {
+  const RunResult r =
+      ssao({"render", kBlenderExr.string(), "-o", p("out.exr"), "--normal", "NoSuch"});
+  expectError(r, 1, "NoSuch");
+}
+
+// --- settings -----------------------------------------------------------------------------
+
+TEST_F(CliSettings, BadSetOrPresetIsUsageError) {
+  struct Case {
+    std::vector<std::string> args;
+    std::string mention;
+  };
+  const std::vector<Case> cases = {
+      {{"--set", "Radius=-1"}, "Radius"},
+      {{"--set", "NoSuchField=1"}, "NoSuchField"},
+      {{"--set", "Radius"}, "Radius"},
+      {{"--set", "r_half_scale_ssao=1"}, "not implemented yet"},
+      {{"--set", "BlurTapCount=0"}, "BlurTapCount"},
+      {{"--preset", "ultra"}, "ultra"},
+  };
+  for (const Case& c : cases) {
+    std::vector<std::string> args = {"render",     kBlenderExr.string(), "-o",
+                                     p("out.exr"), "--report",           p("r.json")};
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    SCOPED_TRACE(c.args.front() + " " + c.args.back());
+    expectError(ssao(args), 2, c.mention, {"out.exr", "r.json"});
+  }
+  EXPECT_TRUE(listing().empty());
+}
+
+TEST_F(CliSettings, SetsApplyOnTopOfPreset) {
+  const RunResult r = ssao({"render", kBlenderExr.string(), "-o", p("out.exr"), "--set", "Radius=2",
+                            "--set", "BlurPassCount=0", "--preset", "hq", "--report", p("r.json")});
+  expectSuccess(r);
+  ASSERT_TRUE(fs::exists(path("r.json")));
+  const json report = readJson(path("r.json"));
+  EXPECT_EQ(report["preset"], "hq");
+  const json& settings = report["settings"];
+  ASSERT_TRUE(settings.is_object());
+  EXPECT_EQ(settings["Radius"], 2.0);
+  EXPECT_EQ(settings["BlurPassCount"], 0.0);
+  EXPECT_EQ(settings["DetailPathEnable"], 1.0);
+  for (const SettingsFieldValue& field : settingsFields(kHQSSAOSettings)) {
+    if (field.name == "Radius" || field.name == "BlurPassCount") continue;
+    ASSERT_TRUE(settings.contains(field.name)) << field.name;
+    EXPECT_EQ(settings[field.name].get<double>(), field.value) << field.name;
+  }
+}
+
+// --- outputs ------------------------------------------------------------------------------
+
+TEST_F(CliOutput, RefusesToWriteOverInput) {
+  const fs::path input = copyIn(kBlenderExr, "in.exr");
+  copyIn(kBlenderJson, "in.json");
+  const std::string original = readBytes(input);
+  const std::vector<std::vector<std::string>> cases = {
+      {"-o", p("in.exr")},
+      {"-o", (dir() / "." / "in.exr").string()},
+      {"-o", p("out.exr"), "--png", p("in.exr")},
+      {"-o", p("out.exr"), "--report", p("in.exr")},
+  };
+  for (const auto& outputs : cases) {
+    std::vector<std::string> args = {"render", input.string()};
+    args.insert(args.end(), outputs.begin(), outputs.end());
+    SCOPED_TRACE(outputs.back());
+    expectError(ssao(args), 1, "input");
+    EXPECT_EQ(readBytes(input), original) << "the input was modified";
+  }
+  EXPECT_EQ(listing(), (std::set<std::string>{"in.exr", "in.json"}));
+}
+
+// The report and the preview are written after the AO image: when one of them cannot be
+// written the render fails, and the AO image must not stay behind either.
+TEST_F(CliOutput, LateWriteFailureLeavesNoOutput) {
+  const std::vector<std::vector<std::string>> cases = {
+      {"--png", p("missing/out.png")},
+      {"--report", p("missing/r.json")},
+  };
+  for (const auto& extra : cases) {
+    std::vector<std::string> args = {"render", kBlenderExr.string(), "-o", p("out.exr")};
+    args.insert(args.end(), extra.begin(), extra.end());
+    SCOPED_TRACE(extra.front());
+    expectError(ssao(args), 1, "missing");
+    EXPECT_TRUE(listing().empty());
+    std::error_code ignored;
+    fs::remove(path("out.exr"), ignored);  // keep the cases independent
+  }
+}
+
+// Two outputs on one path would overwrite each other; the AO image must not end up replaced
+// by the report or the preview.
+TEST_F(CliOutput, OutputsOnTheSamePathAreRefused) {
+  for (const char* option : {"--png", "--report"}) {
+    SCOPED_TRACE(option);
+    const RunResult r =
+        ssao({"render", kBlenderExr.string(), "-o", p("out.exr"), option, p("out.exr")});
+    EXPECT_TRUE(r.exited && r.exit_code != 0) << r;
+    EXPECT_TRUE(IsOneLine(r.err));
+    EXPECT_FALSE(fs::exists(path("out.exr")));
+    std::error_code ignored;
+    fs::remove(path("out.exr"), ignored);
+  }
+}
+
+TEST_F(CliOutput, FailedRendersLeaveNoTemporaryFiles) {
+  const fs::path depth_only = copyIn(kDepthOnlyExr, "depth.exr");
+  writeBytes(path("x.exr"), std::string(1000, 'x'));
+  const std::vector<std::string> outputs = {"-o",         p("out.exr"), "--png",
+                                            p("out.png"), "--report",   p("r.json")};
+  const std::vector<std::vector<std::string>> cases = {
+      {depth_only.string()},                                  // no camera
+      {kBlenderExr.string(), "--depth", "NoSuchChannel"},     // missing channel
+      {kBlenderExr.string(), "--fov-x", "60"},                // normals need a rotation
+      {p("x.exr"), "--fov-x", "60"},                          // not an EXR
+      {kBlenderExr.string(), "--set", "Radius=0"},            // bad setting
+      {kBlenderExr.string(), "--set", "r_optimized_ssao=1"},  // not implemented
+  };
+  for (const auto& input : cases) {
+    std::vector<std::string> args = {"render"};
+    args.insert(args.end(), input.begin(), input.end());
+    args.insert(args.end(), outputs.begin(), outputs.end());
+    SCOPED_TRACE(input.back());
+    const RunResult r = ssao(args);
+    EXPECT_TRUE(r.exited && r.exit_code != 0) << r;
+    EXPECT_TRUE(IsOneLine(r.err));
+    EXPECT_EQ(listing(), (std::set<std::string>{"depth.exr", "x.exr"}));
+  }
+}
+
+// --- bad inputs ---------------------------------------------------------------------------
+
+TEST_F(CliInput, RandomBytesAreAnInputError) {
+  std::mt19937 random(12345);
+  std::string bytes(4096, '\0');
+  for (char& c : bytes) c = static_cast<char>(random() & 0xff);
+  writeBytes(path("x.exr"), bytes);
+  const RunResult r = ssao({"render", p("x.exr"), "-o", p("out.exr"), "--fov-x", "60"});
+  expectError(r, 1, "x.exr");
+}
+
+TEST_F(CliInput, TruncatedExrIsAnInputError) {
+  const std::string whole = readBytes(kBlenderExr);
+  ASSERT_GT(whole.size(), 1000u);
+  writeBytes(path("half.exr"), whole.substr(0, whole.size() / 2));
+  copyIn(kBlenderJson, "half.json");
+  const RunResult r = ssao({"render", p("half.exr"), "-o", p("out.exr")});
+  expectError(r, 1, "half.exr");
+}
+
+TEST_F(CliInput, NonFiniteAndNonPositiveDepthsAreSky) {
+  constexpr int kWidth = 37;
+  constexpr int kHeight = 23;
+  const float kInvalid[] = {std::numeric_limits<float>::quiet_NaN(),
+                            std::numeric_limits<float>::infinity(),
+                            -std::numeric_limits<float>::infinity(),
+                            0.0f,
+                            -1.5f,
+                            1e10f};
+  std::vector<float> depth(size_t(kWidth) * kHeight);
+  std::vector<bool> invalid(depth.size(), false);
+  int next_invalid = 0;
+  for (int y = 0; y < kHeight; ++y) {
+    for (int x = 0; x < kWidth; ++x) {
+      const size_t i = size_t(y) * kWidth + x;
+      // A tilted plane from depth 2 to 5 with a bump, a sky band in the top two rows and
+      // invalid depths scattered through it.
+      depth[i] = 2.0f + 3.0f * float(x + y) / float(kWidth + kHeight - 2) +
+                 0.3f * std::sin(0.5f * float(x)) * std::cos(0.4f * float(y));
+      if (y < 2) {
+        depth[i] = 1e10f;
+        invalid[i] = true;
+      } else if ((x * 7 + y * 3) % 11 == 0) {
+        depth[i] = kInvalid[next_invalid++ % 6];
+        invalid[i] = true;
+      }
+    }
+  }
+  ASSERT_GT(next_invalid, 12) << "every kind of invalid depth appears at least twice";
+  writeSingleChannelExr(p("bad.exr"), kWidth, kHeight, depth, "Z");
+
+  const RunResult r = ssao({"render", p("bad.exr"), "-o", p("out.exr"), "--fov-x", "50"});
+  expectSuccess(r);
+  ASSERT_TRUE(fs::exists(path("out.exr")));
+  const GBuffer ao = readAo(path("out.exr"));
+  EXPECT_EQ(ao.width, kWidth);
+  EXPECT_EQ(ao.height, kHeight);
+  ASSERT_EQ(ao.depth.size(), depth.size());
+  expectAoValues(ao.depth, [&](size_t i) { return invalid[i]; });
+}
+
+// --- usage --------------------------------------------------------------------------------
+
+TEST_F(CliUsage, DevicesListsReference) {
+  const RunResult r = ssao({"devices"});
+  expectSuccess(r);
+  const std::string out = capturedStdout();
+  bool found = false;
+  size_t start = 0;
+  while (start < out.size()) {
+    const size_t end = out.find('\n', start);
+    const std::string line = out.substr(start, end == std::string::npos ? end : end - start);
+    found = found || Contains(line, "reference");
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  EXPECT_TRUE(found) << out;
+}
+
+TEST_F(CliUsage, NoArgumentsIsUsageError) {
+  const RunResult r = ssao({});
+  EXPECT_TRUE(r.exited) << r;
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_TRUE(Contains(capturedStdout(), "usage"));
+}
+
+TEST_F(CliUsage, RenderWithoutOutputIsUsageError) {
+  expectError(ssao({"render", kBlenderExr.string()}), 2, "-o");
+}
+
+TEST_F(CliUsage, UnknownOptionIsUsageError) {
+  expectError(ssao({"render", kBlenderExr.string(), "-o", p("out.exr"), "--bogus"}), 2, "--bogus");
+}
+
+TEST_F(CliUsage, UnknownCommandIsUsageError) {
+  expectError(ssao({"paint"}), 2, "paint");
+}
+
+}  // namespace
+}  // namespace ssao
