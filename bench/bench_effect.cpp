@@ -30,9 +30,9 @@ double median(std::vector<double> v) {
 ssao::testing::RenderedGBuffer benchFrame(int width, int height, ssao::Camera* camera) {
   using namespace ssao::testing;
   AnalyticScene scene;
-  scene.planes.push_back({{0, 0, 0}, {0, 1, 0}});                       // floor
-  scene.planes.push_back({{0, 0, -4}, {0, 0, 1}, {0, 0, 0, 0}});        // back wall
-  scene.planes.push_back({{-3, 0, 0}, {1, 0, 0}, {0, 0, 0, 0}});        // side wall
+  scene.planes.push_back({{0, 0, 0}, {0, 1, 0}});                 // floor
+  scene.planes.push_back({{0, 0, -4}, {0, 0, 1}, {0, 0, 0, 0}});  // back wall
+  scene.planes.push_back({{-3, 0, 0}, {1, 0, 0}, {0, 0, 0, 0}});  // side wall
   scene.spheres.push_back({{0, 1, 0}, 1.0f});
   scene.spheres.push_back({{2, 0.5f, 1}, 0.5f});
   *camera = lookAt({2.5f, 2.5f, 6.0f}, {0, 0.8f, 0}, 70.0f);
@@ -78,13 +78,20 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (a == "--width") width = std::atoi(next().c_str());
-    else if (a == "--height") height = std::atoi(next().c_str());
-    else if (a == "--repeat") repeat = std::max(1, std::atoi(next().c_str()));
-    else if (a == "--warmup") warmup = std::max(0, std::atoi(next().c_str()));
-    else if (a == "--device") device_selector = next();
-    else if (a == "--preset") preset = next();
-    else if (a == "--reference") with_reference = true;
+    if (a == "--width")
+      width = std::atoi(next().c_str());
+    else if (a == "--height")
+      height = std::atoi(next().c_str());
+    else if (a == "--repeat")
+      repeat = std::max(1, std::atoi(next().c_str()));
+    else if (a == "--warmup")
+      warmup = std::max(0, std::atoi(next().c_str()));
+    else if (a == "--device")
+      device_selector = next();
+    else if (a == "--preset")
+      preset = next();
+    else if (a == "--reference")
+      with_reference = true;
     else {
       std::cerr << "ssao_bench: unknown option " << a << "\n";
       return 2;
@@ -112,7 +119,8 @@ int main(int argc, char** argv) {
               << "frame: " << width << "x" << height << ", preset " << preset << ", median of "
               << repeat << " after " << warmup << " warm-up (OpenCL profiling events)\n";
     std::cout << std::fixed << std::setprecision(2);
-    for (const auto& [name, ms] : per_kernel) std::cout << "  " << std::setw(8) << name << "  " << ms << " ms\n";
+    for (const auto& [name, ms] : per_kernel)
+      std::cout << "  " << std::setw(8) << name << "  " << ms << " ms\n";
     std::cout << "  total     " << total << " ms\n";
 
     if (with_reference) {

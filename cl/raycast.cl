@@ -31,9 +31,9 @@ __kernel void ssao_raycast(__global const float* depth, __global const float* no
                            __constant float* directions, __constant float* rotations,
                            __constant float* tone_table, __global float* ao_out, int width,
                            int height, float scale_x, float scale_y, int ortho, float sky_depth,
-                           float radius, float depth_range, float expand_start,
-                           float expand_coef, float thickness_scale, float normal_bias,
-                           float depth_epsilon, uint seed) {
+                           float radius, float depth_range, float expand_start, float expand_coef,
+                           float thickness_scale, float normal_bias, float depth_epsilon,
+                           uint seed) {
   const int gx = get_global_id(0);
   const int gy = get_global_id(1);
   const int x = min(gx, width - 1), y = min(gy, height - 1);
@@ -100,8 +100,8 @@ __kernel void ssao_raycast(__global const float* depth, __global const float* no
       const float bx = (2.0f * (ix + 0.5f) / width - 1.0f) * scale_x * persp_b;
       const float by = (1.0f - 2.0f * (iy + 0.5f) / height) * scale_y * persp_b;
       const float above = (bx - px) * nx + (by - py) * ny + (-db - pz) * nz;
-      hit |= inside & is_surface(db, sky_depth) & (gap > depth_epsilon * -qz) &
-             (gap < thickness) & (above > plane_epsilon);
+      hit |= inside & is_surface(db, sky_depth) & (gap > depth_epsilon * -qz) & (gap < thickness) &
+             (above > plane_epsilon);
     }
     blocked += hit;
   }

@@ -16,6 +16,8 @@
 
 // A depth that shows geometry: finite, positive, nearer than the sky threshold.
 // Comparisons only (no isfinite), so it survives any math flags: NaN fails both.
-inline int is_surface(float d, float sky_depth) { return d > 0.0f && d < sky_depth; }
+inline int is_surface(float d, float sky_depth) {
+  return d > 0.0f && d < sky_depth;
+}
 
 #endif

@@ -18,7 +18,9 @@ constexpr float kR = 1.0f;  // AO distance
 // ray would meet may lie off screen, which a screen-space method cannot see.
 constexpr int kBorder = 24;
 
-bool interior(int x, int y) { return x >= kBorder && x < kW - kBorder && y >= kBorder && y < kH - kBorder; }
+bool interior(int x, int y) {
+  return x >= kBorder && x < kW - kBorder && y >= kBorder && y < kH - kBorder;
+}
 
 float minInterior(const std::vector<float>& ao, const RenderedGBuffer& g) {
   float m = 1.0f;

@@ -58,9 +58,9 @@ double roughness(const std::vector<float>& v, const std::vector<int>& idx) {
 TEST(Blur, SmoothsNoiseButKeepsSilhouettesThroughTheEffect) {
   const int w = 320, h = 180;
   AnalyticScene scene;
-  scene.planes.push_back({{0, 0, -6}, {0, 0, 1}});  // wall
+  scene.planes.push_back({{0, 0, -6}, {0, 0, 1}});     // wall
   scene.planes.push_back({{0, -1.5f, 0}, {0, 1, 0}});  // floor
-  scene.spheres.push_back({{0, 0.5f, 0}, 0.8f});      // floats far before the wall
+  scene.spheres.push_back({{0, 0.5f, 0}, 0.8f});       // floats far before the wall
   const Camera cam = lookAt({0, 0.5f, 5}, {0, 0.2f, -6}, 60.0f);
   const auto g = renderGBuffer(scene, cam, w, h);
   SSAOSettings raw = neutralSSAOSettings(1.0f);
@@ -87,7 +87,7 @@ TEST(Blur, SmoothsNoiseButKeepsSilhouettesThroughTheEffect) {
   ASSERT_GT(crease.size(), 200u);
   double rim_raw = 0, rim_blur = 0;
   for (int i : rim) rim_raw += ao_raw[i] / rim.size(), rim_blur += ao_blur[i] / rim.size();
-  EXPECT_GT(rim_raw, 0.99);          // the method casts no halo here ...
+  EXPECT_GT(rim_raw, 0.99);              // the method casts no halo here ...
   EXPECT_GT(rim_blur, rim_raw - 0.005);  // ... and the blur brings none across the silhouette
   EXPECT_LT(roughness(ao_blur, crease), 0.5 * roughness(ao_raw, crease));
   std::printf("rim raw %.4f blurred %.4f; crease roughness raw %.4f blurred %.4f\n", rim_raw,

@@ -48,8 +48,7 @@ void runNormalsCase(const ScreenArgs& s, bool with_input, const glm::mat3& to_vi
   GuardedBuffer<float> d_depth(dev, n, depth.data());
   GuardedBuffer<glm::vec4> d_in(dev, n, normals_in4.data());
   GuardedBuffer<glm::vec4> d_out(dev, n);
-  kernels.normals(s, args, d_depth.buffer(), with_input ? &d_in.buffer() : nullptr,
-                  d_out.buffer());
+  kernels.normals(s, args, d_depth.buffer(), with_input ? &d_in.buffer() : nullptr, d_out.buffer());
   const auto got = d_out.read();
   std::vector<glm::vec4> want(n);
   reference::normals(s, args, depth.data(), with_input ? normals_in.data() : nullptr, want.data());
@@ -69,8 +68,8 @@ TEST_P(KernelVsReference, NormalsReconstructed) {
 }
 
 TEST_P(KernelVsReference, NormalsFromWorldSpaceInput) {
-  const glm::mat3 rot = glm::mat3(glm::vec3(0.6f, 0.0f, -0.8f), glm::vec3(0, 1, 0),
-                                  glm::vec3(0.8f, 0.0f, 0.6f));
+  const glm::mat3 rot =
+      glm::mat3(glm::vec3(0.6f, 0.0f, -0.8f), glm::vec3(0, 1, 0), glm::vec3(0.8f, 0.0f, 0.6f));
   runNormalsCase(testScreen(w(), h()), true, rot);
 }
 
@@ -143,8 +142,8 @@ TEST_P(KernelVsReference, BlurBothDirections) {
   const auto depth = structuredRandomDepth(w(), h(), 5);
   std::vector<float> ao(n());
   for (size_t i = 0; i < n(); ++i) ao[i] = static_cast<float>((i * 2654435761u) % 1000) / 999.0f;
-  for (const BlurArgs args : {BlurArgs{4, 1.0f, 40.0f}, BlurArgs{1, 0.5f, 0.0f},
-                              BlurArgs{16, 0.8f, 400.0f}}) {
+  for (const BlurArgs args :
+       {BlurArgs{4, 1.0f, 40.0f}, BlurArgs{1, 0.5f, 0.0f}, BlurArgs{16, 0.8f, 400.0f}}) {
     for (const auto& [sx, sy] : {std::pair{1, 0}, std::pair{0, 1}}) {
       GuardedBuffer<float> d_ao(dev, n(), ao.data());
       GuardedBuffer<float> d_depth(dev, n(), depth.data());

@@ -12,12 +12,23 @@ namespace {
 
 TEST(Settings, HasTheSpecificationsSeventeenFields) {
   const auto fields = settingsFields(kDefaultSSAOSettings);
-  const std::set<std::string> names = {
-      "Radius",           "DepthRange",         "Brightness",         "Contrast",
-      "BlurDepthSensitivity", "BlurStrength",   "RadiusExpandStart",  "RadiusExpandCoef",
-      "DetailPathEnable", "DetailStrength",     "DetailRadius",       "DetailDepthRange",
-      "DetailRadiusExpandStart", "DetailRadiusExpandCoef", "DetailFadeOut", "BlurTapCount",
-      "BlurPassCount"};
+  const std::set<std::string> names = {"Radius",
+                                       "DepthRange",
+                                       "Brightness",
+                                       "Contrast",
+                                       "BlurDepthSensitivity",
+                                       "BlurStrength",
+                                       "RadiusExpandStart",
+                                       "RadiusExpandCoef",
+                                       "DetailPathEnable",
+                                       "DetailStrength",
+                                       "DetailRadius",
+                                       "DetailDepthRange",
+                                       "DetailRadiusExpandStart",
+                                       "DetailRadiusExpandCoef",
+                                       "DetailFadeOut",
+                                       "BlurTapCount",
+                                       "BlurPassCount"};
   ASSERT_EQ(fields.size(), 17u);
   for (const auto& f : fields) EXPECT_TRUE(names.count(f.name)) << f.name;
 }

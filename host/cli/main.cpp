@@ -1,6 +1,8 @@
 // The ssao command line: `ssao render` on a G-buffer EXR, `ssao devices`.
 // Exit codes: 0 success, 1 an error in the input or while rendering, 2 a usage error.
 // Every error is one line on stderr; no output file is left behind on failure.
+#include <unistd.h>
+
 #include <CL/opencl.hpp>
 #include <cmath>
 #include <cstdio>
@@ -31,27 +33,46 @@ bool samePath(const std::string& a, const std::string& b) {
 }
 
 void checkOutputs(const RenderOptions& o) {
-  for (const std::string* out : {&o.output, &o.png, &o.report}) {
-    if (out->empty()) continue;
-    if (samePath(*out, o.input)) throw Error("refusing to write over the input '" + o.input + "'");
+  const std::vector<const std::string*> outputs = {&o.output, &o.png, &o.report};
+  for (size_t i = 0; i < outputs.size(); ++i) {
+    if (outputs[i]->empty()) continue;
+    if (samePath(*outputs[i], o.input))
+      throw Error("refusing to write over the input '" + o.input + "'");
+    for (size_t j = 0; j < i; ++j)
+      if (!outputs[j]->empty() && samePath(*outputs[i], *outputs[j]))
+        throw Error("two outputs name the same file '" + *outputs[i] + "'");
   }
 }
 
 void writeText(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    out << text;
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw Error("cannot write '" + path + "'");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw Error("cannot write '" + path + "'");
-  }
+  std::ofstream out(path, std::ios::trunc);
+  out << text;
+  if (!out) throw Error("cannot write '" + path + "'");
 }
+
+// All outputs of a render are first written beside their targets under temporary names, and
+// renamed into place only once every one of them was written: a failure leaves neither a
+// partial set of outputs nor a damaged earlier one.
+class StagedOutputs {
+ public:
+  std::string stage(const std::string& target) {
+    targets_.push_back(target);
+    staged_.push_back(target + ".partial-" + std::to_string(::getpid()));
+    return staged_.back();
+  }
+  void commit() {
+    for (size_t i = 0; i < staged_.size(); ++i)
+      if (std::rename(staged_[i].c_str(), targets_[i].c_str()) != 0)
+        throw Error("cannot move the output into place at '" + targets_[i] + "'");
+    staged_.clear();
+  }
+  ~StagedOutputs() {
+    for (const std::string& path : staged_) std::remove(path.c_str());
+  }
+
+ private:
+  std::vector<std::string> targets_, staged_;
+};
 
 int render(const std::vector<std::string>& args) {
   const RenderOptions o = parseRenderOptions(args);
@@ -90,25 +111,27 @@ int render(const std::vector<std::string>& args) {
   for (float v : ao)
     if (!(v >= 0.0f && v <= 1.0f)) throw Error("internal error: AO outside [0, 1]");
 
-  writeSingleChannelExr(o.output, g.width, g.height, ao, "Y");
-  if (!o.png.empty()) writeGrayPng(o.png, g.width, g.height, ao);
+  StagedOutputs outputs;
+  writeSingleChannelExr(outputs.stage(o.output), g.width, g.height, ao, "Y");
+  if (!o.png.empty()) writeGrayPng(outputs.stage(o.png), g.width, g.height, ao);
   if (!o.report.empty()) {
-    const RenderRecord record{o,    g, camera, use_normals, effect->deviceName(), device != nullptr,
-                              effect->timings()};
-    writeText(o.report, reportJson(record));
+    const RenderRecord record{
+        o, g, camera, use_normals, effect->deviceName(), device != nullptr, effect->timings()};
+    writeText(outputs.stage(o.report), reportJson(record));
   }
+  outputs.commit();
   return 0;
 }
 
 int devices() {
   for (const DeviceInfo& d : listDevices()) {
     std::cout << d.platform << " / " << d.name << "\n"
-              << "  type " << d.type << ", " << d.version << ", driver " << d.driver_version
-              << ", " << d.c_version << "\n"
-              << "  compute units " << d.compute_units << ", max work-group " << d.max_work_group_size
-              << ", global memory " << (d.global_mem_bytes >> 20) << " MiB, max buffer "
-              << (d.max_alloc_bytes >> 20) << " MiB, images " << (d.image_support ? "yes" : "no")
-              << "\n";
+              << "  type " << d.type << ", " << d.version << ", driver " << d.driver_version << ", "
+              << d.c_version << "\n"
+              << "  compute units " << d.compute_units << ", max work-group "
+              << d.max_work_group_size << ", global memory " << (d.global_mem_bytes >> 20)
+              << " MiB, max buffer " << (d.max_alloc_bytes >> 20) << " MiB, images "
+              << (d.image_support ? "yes" : "no") << "\n";
   }
   std::cout << "reference (scalar C++, always available: --device reference)\n";
   return 0;

@@ -76,14 +76,15 @@ std::vector<DeviceInfo> listDevices() {
 Device::Device(const std::string& selector) {
   bool found = false;
   const std::string want = lower(selector);
-  for (cl_device_type pass : {cl_device_type(CL_DEVICE_TYPE_GPU), cl_device_type(CL_DEVICE_TYPE_CPU),
-                               cl_device_type(CL_DEVICE_TYPE_ALL)}) {
+  for (cl_device_type pass :
+       {cl_device_type(CL_DEVICE_TYPE_GPU), cl_device_type(CL_DEVICE_TYPE_CPU),
+        cl_device_type(CL_DEVICE_TYPE_ALL)}) {
     for (const cl::Platform& p : platforms()) {
       for (const cl::Device& d : devicesOf(p)) {
         DeviceInfo i = describe(p, d);
-        const bool match = want.empty() ? (d.getInfo<CL_DEVICE_TYPE>() & pass) != 0
-                                        : lower(i.platform + " / " + i.name).find(want) !=
-                                              std::string::npos;
+        const bool match = want.empty()
+                               ? (d.getInfo<CL_DEVICE_TYPE>() & pass) != 0
+                               : lower(i.platform + " / " + i.name).find(want) != std::string::npos;
         if (!match) continue;
         device_ = d;
         info_ = std::move(i);
@@ -96,8 +97,7 @@ Device::Device(const std::string& selector) {
   }
   if (!found)
     throw Error(want.empty() ? std::string("no OpenCL device found: ") + kNoPlatform
-                             : "no OpenCL device matches '" + selector +
-                                   "' (see `ssao devices`)");
+                             : "no OpenCL device matches '" + selector + "' (see `ssao devices`)");
   try {
     context_ = cl::Context(device_);
     queue_ = cl::CommandQueue(context_, device_, CL_QUEUE_PROFILING_ENABLE);

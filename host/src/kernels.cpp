@@ -11,9 +11,13 @@ namespace {
 // happy with 64-lane groups. The global size is rounded up; kernels guard x < w, y < h.
 constexpr size_t kLocalX = 16, kLocalY = 4;
 
-size_t roundUp(int n, size_t to) { return (static_cast<size_t>(n) + to - 1) / to * to; }
+size_t roundUp(int n, size_t to) {
+  return (static_cast<size_t>(n) + to - 1) / to * to;
+}
 
-cl_float4 row(const glm::mat3& m, int r) { return {{m[0][r], m[1][r], m[2][r], 0.0f}}; }
+cl_float4 row(const glm::mat3& m, int r) {
+  return {{m[0][r], m[1][r], m[2][r], 0.0f}};
+}
 
 template <typename... Args>
 void setArgs(cl::Kernel& k, const Args&... args) {
@@ -37,10 +41,9 @@ Kernels::Kernels(Device& device)
 
 cl::Event Kernels::launch(cl::Kernel& kernel, const ScreenArgs& s) {
   cl::Event event;
-  device_.queue().enqueueNDRangeKernel(kernel, cl::NullRange,
-                                       cl::NDRange(roundUp(s.width, kLocalX),
-                                                   roundUp(s.height, kLocalY)),
-                                       cl::NDRange(kLocalX, kLocalY), nullptr, &event);
+  device_.queue().enqueueNDRangeKernel(
+      kernel, cl::NullRange, cl::NDRange(roundUp(s.width, kLocalX), roundUp(s.height, kLocalY)),
+      cl::NDRange(kLocalX, kLocalY), nullptr, &event);
   return event;
 }
 

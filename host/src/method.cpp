@@ -64,7 +64,8 @@ std::vector<float> toneTable(int ray_count, float brightness, float contrast) {
 std::vector<float> blurSpatialWeights(int taps) {
   const double sigma = 0.5 * taps;
   std::vector<float> w;
-  for (int i = 0; i <= taps; ++i) w.push_back(static_cast<float>(std::exp(-i * i / (2 * sigma * sigma))));
+  for (int i = 0; i <= taps; ++i)
+    w.push_back(static_cast<float>(std::exp(-i * i / (2 * sigma * sigma))));
   return w;
 }
 

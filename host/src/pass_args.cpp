@@ -13,8 +13,14 @@ ScreenArgs screenArgs(const Camera& camera, int width, int height, float sky_dep
 }
 
 RaycastArgs raycastArgs(const SSAOSettings& st, const RayMarch& march, unsigned int seed) {
-  return {st.Radius,           st.DepthRange, st.RadiusExpandStart, st.RadiusExpandCoef,
-          st.Brightness,       st.Contrast,   march,                seed};
+  return {st.Radius,
+          st.DepthRange,
+          st.RadiusExpandStart,
+          st.RadiusExpandCoef,
+          st.Brightness,
+          st.Contrast,
+          march,
+          seed};
 }
 
 BlurArgs blurArgs(const SSAOSettings& st) {

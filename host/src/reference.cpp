@@ -8,7 +8,9 @@ namespace {
 
 #include "hash.h"  // the kernels' integer hash, shared verbatim
 
-bool isSurface(float d, float sky_depth) { return d > 0.0f && d < sky_depth; }
+bool isSurface(float d, float sky_depth) {
+  return d > 0.0f && d < sky_depth;
+}
 
 glm::vec3 viewPosition(const ScreenArgs& s, float px, float py, float depth) {
   const glm::vec2 ndc(2.0f * px / s.width - 1.0f, 1.0f - 2.0f * py / s.height);
@@ -81,8 +83,8 @@ void normals(const ScreenArgs& s, const NormalArgs& args, const float* depth,
       if (!have) {
         glm::vec3 tx, ty;
         // Rows grow downwards and view +Y upwards: the vertical "high" neighbour is row y - 1.
-        const bool ok = pickTangent(s, depth, x, y, 1, 0, &tx) &
-                        pickTangent(s, depth, x, y, 0, -1, &ty);
+        const bool ok =
+            pickTangent(s, depth, x, y, 1, 0, &tx) & pickTangent(s, depth, x, y, 0, -1, &ty);
         const glm::vec3 c = glm::cross(tx, ty);
         n = ok && glm::dot(c, c) > 0.0f ? glm::normalize(c) : to_eye;
       }

@@ -32,8 +32,7 @@ bool setConfigVar(ConfigVars& vars, const std::string& name, const std::string& 
     if (parsed < v.min || parsed > v.max)
       throw Error(name + " = " + value + " is outside [" + std::to_string(v.min) + ", " +
                   std::to_string(v.max) + "]");
-    if (parsed > v.max_implemented)
-      throw Error(name + " = " + value + ": not implemented yet");
+    if (parsed > v.max_implemented) throw Error(name + " = " + value + ": not implemented yet");
     vars.*v.member = static_cast<int>(parsed);
     return true;
   }

@@ -13,8 +13,8 @@ Camera lookAt(const glm::vec3& eye, const glm::vec3& target, float fov_x_deg) {
   const glm::vec3 up = glm::cross(back, right);
   Camera c;
   c.fov_x_deg = fov_x_deg;
-  c.cam_to_world = glm::mat4(glm::vec4(right, 0), glm::vec4(up, 0), glm::vec4(back, 0),
-                             glm::vec4(eye, 1));
+  c.cam_to_world =
+      glm::mat4(glm::vec4(right, 0), glm::vec4(up, 0), glm::vec4(back, 0), glm::vec4(eye, 1));
   return c;
 }
 

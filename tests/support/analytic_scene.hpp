@@ -27,8 +27,8 @@ struct AnalyticScene {
 
 struct RenderedGBuffer {
   int width = 0, height = 0;
-  std::vector<float> depth;         // planar; 1e10 where nothing is hit (Cycles' sky)
-  std::vector<glm::vec3> normals;   // world space, facing the camera
+  std::vector<float> depth;        // planar; 1e10 where nothing is hit (Cycles' sky)
+  std::vector<glm::vec3> normals;  // world space, facing the camera
 };
 
 // Camera at `eye` looking at `target`, +Y up (Blender convention: looks down -Z).

@@ -1,8 +1,8 @@
 #include "cl_test_env.hpp"
 
-#include <glm/glm.hpp>
 #include <cstdlib>
 #include <cstring>
+#include <glm/glm.hpp>
 #include <memory>
 
 namespace ssao::testing {

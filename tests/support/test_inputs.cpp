@@ -17,11 +17,16 @@ std::vector<float> structuredRandomDepth(int width, int height, unsigned seed) {
       float v = 6.0f + 2.0f * std::sin(x * 0.05f) * std::cos(y * 0.07f) + 0.02f * unit(rng);
       if (((x / 9) + (y / 7)) % 3 == 0) v -= 2.5f;  // blocks in front: depth discontinuities
       const float r = unit(rng);
-      if (r < 0.02f) v = 1e10f;
-      else if (r < 0.025f) v = nan;
-      else if (r < 0.03f) v = inf;
-      else if (r < 0.033f) v = 0.0f;
-      else if (r < 0.036f) v = -1.0f;
+      if (r < 0.02f)
+        v = 1e10f;
+      else if (r < 0.025f)
+        v = nan;
+      else if (r < 0.03f)
+        v = inf;
+      else if (r < 0.033f)
+        v = 0.0f;
+      else if (r < 0.036f)
+        v = -1.0f;
       d[y * width + x] = v;
     }
   }
@@ -36,8 +41,10 @@ std::vector<glm::vec3> randomNormals(int width, int height, unsigned seed) {
   for (auto& v : n) {
     v = glm::normalize(glm::vec3(g(rng), g(rng), g(rng)));
     const float r = unit(rng);
-    if (r < 0.02f) v = glm::vec3(0.0f);
-    else if (r < 0.03f) v = glm::vec3(std::numeric_limits<float>::quiet_NaN());
+    if (r < 0.02f)
+      v = glm::vec3(0.0f);
+    else if (r < 0.03f)
+      v = glm::vec3(std::numeric_limits<float>::quiet_NaN());
   }
   return n;
 }

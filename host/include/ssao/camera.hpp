@@ -9,8 +9,8 @@ namespace ssao {
 struct Camera {
   enum class Projection { Perspective, Orthographic };
   Projection projection = Projection::Perspective;
-  float fov_x_deg = 60.0f;    // horizontal field of view (perspective)
-  float ortho_width = 0.0f;   // horizontal extent in world units (orthographic)
+  float fov_x_deg = 60.0f;   // horizontal field of view (perspective)
+  float ortho_width = 0.0f;  // horizontal extent in world units (orthographic)
   glm::mat4 cam_to_world{1.0f};
   float near_clip = 0.05f;
   float far_clip = 1000.0f;

@@ -8,14 +8,14 @@
 namespace ssao {
 
 struct CameraOptions {
-  std::string camera_file;       // --camera FILE.json
-  std::optional<float> fov_x;    // --fov-x DEG (depth-only use: identity camera rotation)
+  std::string camera_file;     // --camera FILE.json
+  std::optional<float> fov_x;  // --fov-x DEG (depth-only use: identity camera rotation)
 };
 
 struct ResolvedCamera {
   Camera camera;
-  std::string source;          // e.g. "--camera scene.json", "IN.json", "EXR Note attribute"
-  bool has_rotation = false;   // false for --fov-x: world-space normals cannot be rotated
+  std::string source;         // e.g. "--camera scene.json", "IN.json", "EXR Note attribute"
+  bool has_rotation = false;  // false for --fov-x: world-space normals cannot be rotated
 };
 
 // The first found of: --camera, --fov-x, IN.json / IN.camera.json beside the input (IN is the

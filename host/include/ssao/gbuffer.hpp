@@ -24,8 +24,8 @@ struct GBuffer {
   std::vector<glm::vec3> normals;    // empty when the file has none
   std::vector<float> terrain_depth;  // empty unless requested
   std::string depth_channel;
-  std::string normal_channels;       // e.g. "ViewLayer.Normal.X/Y/Z"
-  std::string note;                  // the "Note" string attribute, if any
+  std::string normal_channels;  // e.g. "ViewLayer.Normal.X/Y/Z"
+  std::string note;             // the "Note" string attribute, if any
   // The standard OpenEXR attributes, if present, as stored: OpenEXR's camera space looks down
   // +Z (not -Z as Camera's does) and NDC is [0,1]^2 from the display window's top-left corner.
   // Converted from Imath's row-vector convention to glm's column vectors (p' = M * p).

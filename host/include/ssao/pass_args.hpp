@@ -25,7 +25,7 @@ struct ScreenArgs {
 ScreenArgs screenArgs(const Camera& camera, int width, int height, float sky_depth);
 
 struct NormalArgs {
-  bool has_input = false;  // use the renderer's normals where they are usable
+  bool has_input = false;   // use the renderer's normals where they are usable
   glm::mat3 to_view{1.0f};  // rotation of the input normals into view space
 };
 

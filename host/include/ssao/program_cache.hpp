@@ -19,7 +19,8 @@ class ProgramCache {
                          const std::string& device, const std::string& driver);
 
   std::optional<std::vector<unsigned char>> load(const std::string& key) const;
-  void store(const std::string& key, const std::vector<unsigned char>& binary) const;  // best effort
+  void store(const std::string& key,
+             const std::vector<unsigned char>& binary) const;  // best effort
   std::string pathFor(const std::string& key) const;
   bool enabled() const { return !directory_.empty(); }
 

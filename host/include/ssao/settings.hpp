@@ -7,23 +7,23 @@ namespace ssao {
 // Parameters of the SSAO effect, one set per rendering method (see r_ssao_method).
 // Field names are the specification's. Units: world units for radii and depths.
 struct SSAOSettings {
-  float Radius;                   // hemisphere radius within which rays are cast
-  float DepthRange;               // scale of the hemisphere along camera Z (1 = a sphere)
-  float Brightness;               // out = clamp(Brightness * visibility^Contrast, 0, 1)
+  float Radius;      // hemisphere radius within which rays are cast
+  float DepthRange;  // scale of the hemisphere along camera Z (1 = a sphere)
+  float Brightness;  // out = clamp(Brightness * visibility^Contrast, 0, 1)
   float Contrast;
-  float BlurDepthSensitivity;     // larger: closer depths are needed for blurring to occur
-  float BlurStrength;             // 0..1: mix between unblurred and blurred, per pass
-  float RadiusExpandStart;        // screen depth at which the radius starts to grow
-  float RadiusExpandCoef;         // radius *= 1 + coef * max(0, depth - RadiusExpandStart)
-  int DetailPathEnable;           // SSM_HQ only: additional ray casting with Detail* settings
-  float DetailStrength;           // amount of detail shadowing mixed in
+  float BlurDepthSensitivity;  // larger: closer depths are needed for blurring to occur
+  float BlurStrength;          // 0..1: mix between unblurred and blurred, per pass
+  float RadiusExpandStart;     // screen depth at which the radius starts to grow
+  float RadiusExpandCoef;      // radius *= 1 + coef * max(0, depth - RadiusExpandStart)
+  int DetailPathEnable;        // SSM_HQ only: additional ray casting with Detail* settings
+  float DetailStrength;        // amount of detail shadowing mixed in
   float DetailRadius;
   float DetailDepthRange;
   float DetailRadiusExpandStart;
   float DetailRadiusExpandCoef;
-  float DetailFadeOut;            // decay of detail shadowing with distance
-  int BlurTapCount;               // taps on each side of the centre, per 1-D blur pass
-  int BlurPassCount;              // horizontal+vertical passes (0 = no blur)
+  float DetailFadeOut;  // decay of detail shadowing with distance
+  int BlurTapCount;     // taps on each side of the centre, per 1-D blur pass
+  int BlurPassCount;    // horizontal+vertical passes (0 = no blur)
 };
 
 // The Default and HQ instances (values and rationale in settings.cpp and the README).
