@@ -40,7 +40,8 @@ target_link_libraries(ssao PUBLIC OpenCL::OpenCL glm::glm
                            PRIVATE OpenEXR::OpenEXR PNG::PNG nlohmann_json::nlohmann_json
                                    Threads::Threads)
 
-add_executable(ssao_cli host/cli/main.cpp host/cli/report.cpp host/cli/options.cpp)
+file(GLOB SSAO_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/host/cli/*.cpp)
+add_executable(ssao_cli ${SSAO_CLI_SOURCES})
 set_target_properties(ssao_cli PROPERTIES OUTPUT_NAME ssao)
 target_include_directories(ssao_cli PRIVATE ${CMAKE_SOURCE_DIR}/host/cli)
 target_link_libraries(ssao_cli PRIVATE ssao nlohmann_json::nlohmann_json)

@@ -5,17 +5,13 @@
 #include <utility>
 #include <vector>
 
+#include "commands.hpp"
 #include "ssao/camera_source.hpp"
 #include "ssao/gbuffer.hpp"
 #include "ssao/settings.hpp"
 #include "ssao/vars.hpp"
 
 namespace ssao::cli {
-
-// A usage error: unknown option, missing argument, bad --set. Exit code 2.
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 struct RenderOptions {
   std::string input, output, png, report;

@@ -1,0 +1,24 @@
+// `ssao devices`: the OpenCL platforms and devices, with the capabilities the effect uses.
+#include <iostream>
+
+#include "commands.hpp"
+#include "ssao/device.hpp"
+
+namespace ssao::cli {
+
+int devicesCommand(const Args& args) {
+  if (!args.empty()) throw UsageError("devices takes no arguments");
+  for (const DeviceInfo& d : listDevices()) {
+    std::cout << d.platform << " / " << d.name << "\n"
+              << "  type " << d.type << ", " << d.version << ", driver " << d.driver_version << ", "
+              << d.c_version << "\n"
+              << "  compute units " << d.compute_units << ", max work-group "
+              << d.max_work_group_size << ", global memory " << (d.global_mem_bytes >> 20)
+              << " MiB, max buffer " << (d.max_alloc_bytes >> 20) << " MiB, images "
+              << (d.image_support ? "yes" : "no") << "\n";
+  }
+  std::cout << "reference (scalar C++, always available: --device reference)\n";
+  return 0;
+}
+
+}  // namespace ssao::cli
