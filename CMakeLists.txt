@@ -18,6 +18,7 @@ find_package(PNG REQUIRED)
 find_package(glm REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(embree 3 REQUIRED)
 
 # Kernels are cl/*.cl files; their #include "*.h" lines are inlined and the result embedded
 # as string constants, so the library never reads kernels from the working directory.
@@ -40,11 +41,18 @@ target_link_libraries(ssao PUBLIC OpenCL::OpenCL glm::glm
                            PRIVATE OpenEXR::OpenEXR PNG::PNG nlohmann_json::nlohmann_json
                                    Threads::Threads)
 
+# Analytic scenes and their ray-traced ground truth (Embree): ssao scene, the accuracy tests.
+file(GLOB SSAO_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/host/src/scene/*.cpp)
+add_library(ssao_scene STATIC ${SSAO_SCENE_SOURCES})
+target_include_directories(ssao_scene PUBLIC ${CMAKE_SOURCE_DIR}/host/include)
+target_link_libraries(ssao_scene PUBLIC ssao glm::glm PRIVATE embree nlohmann_json::nlohmann_json
+                                        Threads::Threads)
+
 file(GLOB SSAO_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/host/cli/*.cpp)
 add_executable(ssao_cli ${SSAO_CLI_SOURCES})
 set_target_properties(ssao_cli PROPERTIES OUTPUT_NAME ssao)
 target_include_directories(ssao_cli PRIVATE ${CMAKE_SOURCE_DIR}/host/cli)
-target_link_libraries(ssao_cli PRIVATE ssao nlohmann_json::nlohmann_json)
+target_link_libraries(ssao_cli PRIVATE ssao ssao_scene nlohmann_json::nlohmann_json)
 
 if(SSAO_BUILD_TESTS)
   enable_testing()

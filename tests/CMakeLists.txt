@@ -13,7 +13,7 @@ target_link_libraries(ssao_test_support PUBLIC ssao_analytic_scene GTest::gtest)
 
 file(GLOB SSAO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(ssao_tests ${SSAO_TEST_SOURCES})
-target_link_libraries(ssao_tests PRIVATE ssao_test_support GTest::gtest_main OpenEXR::OpenEXR
+target_link_libraries(ssao_tests PRIVATE ssao_test_support ssao_scene GTest::gtest_main OpenEXR::OpenEXR
                                          PNG::PNG nlohmann_json::nlohmann_json)
 target_compile_definitions(ssao_tests PRIVATE SSAO_DATA_DIR="${CMAKE_SOURCE_DIR}/data"
                                               SSAO_CLI="$<TARGET_FILE:ssao_cli>")

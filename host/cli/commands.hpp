@@ -16,5 +16,7 @@ using Args = std::vector<std::string>;
 
 int renderCommand(const Args& args);   // render_command.cpp
 int devicesCommand(const Args& args);  // devices_command.cpp
+int sceneCommand(const Args& args);    // scene_command.cpp
+int compareCommand(const Args& args);  // compare_command.cpp
 
 }  // namespace ssao::cli

@@ -19,6 +19,8 @@ struct Command {
 const Command kCommands[] = {
     {"render", renderCommand},
     {"devices", devicesCommand},
+    {"scene", sceneCommand},
+    {"compare", compareCommand},
 };
 
 std::string oneLine(std::string s) {

@@ -228,51 +228,97 @@ std::string temporaryPath(const std::string& path) {
   return path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
 }
 
-void writeFile(const std::string& file_path, int width, int height,
-               const std::vector<float>& values, const std::string& channel,
-               const std::string& note) {
-  Imf::Header header(width, height);
+void writeFile(const std::string& file_path, const ExrChannels& image, const std::string& note) {
+  Imf::Header header(image.width, image.height);
   header.compression() = Imf::ZIP_COMPRESSION;
-  header.channels().insert(channel, Imf::Channel(Imf::FLOAT));
+  for (const std::string& name : image.names) header.channels().insert(name, Imf::Channel(Imf::FLOAT));
   if (!note.empty()) header.insert("Note", Imf::StringAttribute(note));
 
   Imf::FrameBuffer frame;
-  // OpenEXR's Slice takes a non-const pointer for both directions; an output file only reads.
-  char* base = reinterpret_cast<char*>(const_cast<float*>(values.data()));
-  frame.insert(channel, Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float) * width));
+  for (size_t c = 0; c < image.names.size(); ++c) {
+    // OpenEXR's Slice takes a non-const pointer for both directions; an output file only reads.
+    char* base = reinterpret_cast<char*>(const_cast<float*>(image.values[c].data()));
+    frame.insert(image.names[c],
+                 Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float) * image.width));
+  }
   Imf::OutputFile out(file_path.c_str(), header);
   out.setFrameBuffer(frame);
-  out.writePixels(height);
+  out.writePixels(image.height);
 }
 
-}  // namespace
-
-GBuffer readGBuffer(const std::string& path, const ChannelRequest& request) {
-  GBuffer gbuffer;
+template <typename F>
+auto withReadErrors(const std::string& path, F&& read) {
   try {
-    readInto(path, request, gbuffer);
+    return read();
   } catch (const Error&) {
     throw;
   } catch (const std::exception& e) {
     throw Error("cannot read EXR '" + path + "': " + oneLine(e.what()));
   }
-  return gbuffer;
 }
 
-void writeSingleChannelExr(const std::string& path, int width, int height,
-                           const std::vector<float>& values, const std::string& channel,
-                           const std::string& note) {
-  const std::string prefix = "cannot write EXR '" + path + "': ";
-  if (width <= 0 || height <= 0) throw Error(prefix + "image size must be positive");
-  if (values.size() != size_t(width) * size_t(height)) {
-    throw Error(prefix + std::to_string(values.size()) + " values for a " + std::to_string(width) +
-                "x" + std::to_string(height) + " image");
-  }
-  if (channel.empty()) throw Error(prefix + "channel name is empty");
+}  // namespace
 
+GBuffer readGBuffer(const std::string& path, const ChannelRequest& request) {
+  return withReadErrors(path, [&] {
+    GBuffer gbuffer;
+    readInto(path, request, gbuffer);
+    return gbuffer;
+  });
+}
+
+const std::vector<float>& ExrChannels::operator[](const std::string& name) const {
+  for (size_t i = 0; i < names.size(); ++i)
+    if (names[i] == name) return values[i];
+  throw Error("no channel '" + name + "' was read");
+}
+
+std::vector<std::string> exrChannelNames(const std::string& path) {
+  return withReadErrors(path, [&] {
+    Imf::InputFile file(path.c_str());
+    const ChannelSet set = channelNames(file.header().channels());
+    return std::vector<std::string>(set.begin(), set.end());
+  });
+}
+
+ExrChannels readExrChannels(const std::string& path, const std::vector<std::string>& names) {
+  return withReadErrors(path, [&] {
+    Imf::InputFile file(path.c_str());
+    const Imath::Box2i window = file.header().dataWindow();
+    GBuffer size;
+    sizeFromDataWindow(path, window, size);
+    const ChannelSet channels = channelNames(file.header().channels());
+    ExrChannels image;
+    image.width = size.width;
+    image.height = size.height;
+    image.names = names;
+    image.values.assign(names.size(), std::vector<float>(size_t(size.width) * size.height));
+    Imf::FrameBuffer frame;
+    for (size_t c = 0; c < names.size(); ++c) {
+      if (channels.count(names[c]) == 0) missing(path, "channel '" + names[c] + "'", channels);
+      addSlice(frame, names[c], image.values[c].data(), window, sizeof(float));
+    }
+    file.setFrameBuffer(frame);
+    file.readPixels(window.min.y, window.max.y);
+    return image;
+  });
+}
+
+void writeExr(const std::string& path, const ExrChannels& image, const std::string& note) {
+  const std::string prefix = "cannot write EXR '" + path + "': ";
+  if (image.width <= 0 || image.height <= 0) throw Error(prefix + "image size must be positive");
+  if (image.names.empty() || image.names.size() != image.values.size())
+    throw Error(prefix + "needs one value array per channel name");
+  for (size_t c = 0; c < image.names.size(); ++c) {
+    if (image.names[c].empty()) throw Error(prefix + "channel name is empty");
+    if (image.values[c].size() != size_t(image.width) * size_t(image.height)) {
+      throw Error(prefix + std::to_string(image.values[c].size()) + " values for a " +
+                  std::to_string(image.width) + "x" + std::to_string(image.height) + " image");
+    }
+  }
   const std::string temporary = temporaryPath(path);
   try {
-    writeFile(temporary, width, height, values, channel, note);
+    writeFile(temporary, image, note);
   } catch (const std::exception& e) {
     std::remove(temporary.c_str());
     throw Error(prefix + oneLine(replaceAll(e.what(), temporary, path)));
@@ -282,6 +328,17 @@ void writeSingleChannelExr(const std::string& path, int width, int height,
     std::remove(temporary.c_str());
     throw Error(prefix + reason);
   }
+}
+
+void writeSingleChannelExr(const std::string& path, int width, int height,
+                           const std::vector<float>& values, const std::string& channel,
+                           const std::string& note) {
+  ExrChannels image;
+  image.width = width;
+  image.height = height;
+  image.names = {channel};
+  image.values = {values};
+  writeExr(path, image, note);
 }
 
 }  // namespace ssao

@@ -13,6 +13,26 @@ namespace ssao {
 // absent, or an unreadable file throws ssao::Error with a one-line message.
 GBuffer readGBuffer(const std::string& path, const ChannelRequest& request);
 
+// Named FLOAT channels of one EXR, all of the data window's size (row 0 = top).
+struct ExrChannels {
+  int width = 0;
+  int height = 0;
+  std::vector<std::string> names;            // as requested, in order
+  std::vector<std::vector<float>> values;    // one per name
+  const std::vector<float>& operator[](const std::string& name) const;
+};
+
+// Reads the named channels (HALF or FLOAT, any data window). A missing channel or an
+// unreadable file throws ssao::Error listing the channels the file does have.
+ExrChannels readExrChannels(const std::string& path, const std::vector<std::string>& names);
+
+// All channel names of an EXR (sorted), for channel detection by callers.
+std::vector<std::string> exrChannelNames(const std::string& path);
+
+// Writes FLOAT channels via a temporary file renamed into place (nothing is left behind on
+// failure). Optional note -> "Note" string attribute.
+void writeExr(const std::string& path, const ExrChannels& image, const std::string& note = "");
+
 // Writes a single FLOAT channel (default "Y") to an EXR, via a temporary file renamed into
 // place, so a failed write leaves nothing behind. Optional note -> "Note" attribute.
 void writeSingleChannelExr(const std::string& path, int width, int height,

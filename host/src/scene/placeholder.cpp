@@ -1,0 +1,2 @@
+// Scene renderer sources live in this folder.
+namespace ssao::scene {}
