@@ -1,6 +1,7 @@
 // View-space normals for the ray-casting pass: either the renderer's normal buffer rotated into
 // view space, or, where there is none (or a pixel's normal is unusable), reconstructed from
-// the depth buffer. Output: float4 per pixel (xyz = unit normal facing the camera, w = 0).
+// the depth buffer. Normals are planar (all x, then all y, then all z: contiguous loads and
+// stores vectorise, float4 ones gather); out: unit view-space normals facing the camera.
 //
 // Scalar arithmetic and a single masked store, like raycast.cl, so PoCL vectorises it.
 #include "screen.h"
@@ -29,9 +30,10 @@ __kernel void ssao_normals(__global const float* depth, __global const float* no
   const float ez = ortho ? 1.0f : -pz * inv_p;
 
   // The renderer's normal rotated into view space, where usable (false for zero and NaN).
+  const int plane = width * height;
   const int in_idx = has_input ? idx : 0;
-  const float mx = normals_in[4 * in_idx], my = normals_in[4 * in_idx + 1];
-  const float mz = normals_in[4 * in_idx + 2];
+  const float mx = normals_in[in_idx], my = normals_in[plane + in_idx];
+  const float mz = normals_in[2 * plane + in_idx];
   const float vx = rot_row0.x * mx + rot_row0.y * my + rot_row0.z * mz;
   const float vy = rot_row1.x * mx + rot_row1.y * my + rot_row1.z * mz;
   const float vz = rot_row2.x * mx + rot_row2.y * my + rot_row2.z * mz;
@@ -76,9 +78,8 @@ __kernel void ssao_normals(__global const float* depth, __global const float* no
   ny = surface ? facing * ny : 0.0f;
   nz = surface ? facing * nz : 1.0f;
   if (gx < width && gy < height) {
-    normals_out[4 * idx] = nx;
-    normals_out[4 * idx + 1] = ny;
-    normals_out[4 * idx + 2] = nz;
-    normals_out[4 * idx + 3] = 0.0f;
+    normals_out[idx] = nx;
+    normals_out[plane + idx] = ny;
+    normals_out[2 * plane + idx] = nz;
   }
 }

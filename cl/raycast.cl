@@ -13,11 +13,12 @@
 //
 // Written for PoCL's work-item loop vectoriser as much as for GPUs: scalar float arithmetic
 // only (LLVM does not vectorise across work-items instructions of vector type), no calls to
-// transcendental functions in the body (the rotation comes from a table), fully unrolled
+// transcendental functions in the body (the rotation comes from polynomials), fully unrolled
 // inner loops, and no branch but the final masked store. Brightness/Contrast are applied
 // through a table indexed by the number of blocked rays (built on the host: tone_table[b] =
 // clamp(Brightness * (1 - b / RAY_COUNT)^Contrast, 0, 1)), which is exact and costs no pow().
 #include "hash.h"
+#include "rotation.h"
 #include "screen.h"
 
 #ifndef RAY_COUNT
@@ -28,10 +29,10 @@
 #endif
 
 __kernel void ssao_raycast(__global const float* depth, __global const float* normals,
-                           __constant float* directions, __constant float* rotations,
-                           __constant float* tone_table, __global float* ao_out, int width,
-                           int height, float scale_x, float scale_y, int ortho, float sky_depth,
-                           float radius, float depth_range, float expand_start, float expand_coef,
+                           __constant float* directions, __constant float* tone_table,
+                           __global float* ao_out, int width, int height, float scale_x,
+                           float scale_y, int ortho, float sky_depth, float radius,
+                           float depth_range, float expand_start, float expand_coef,
                            float thickness_scale, float normal_bias, float depth_epsilon,
                            uint seed) {
   const int gx = get_global_id(0);
@@ -47,7 +48,8 @@ __kernel void ssao_raycast(__global const float* depth, __global const float* no
   const float px = (2.0f * (x + 0.5f) / width - 1.0f) * scale_x * persp;
   const float py = (1.0f - 2.0f * (y + 0.5f) / height) * scale_y * persp;
   const float pz = -d;
-  const float nx = normals[4 * idx], ny = normals[4 * idx + 1], nz = normals[4 * idx + 2];
+  const int plane = width * height;  // normals are planar: x, then y, then z
+  const float nx = normals[idx], ny = normals[plane + idx], nz = normals[2 * plane + idx];
 
   // Orthonormal basis (t, b, n) without branches on n (Duff et al., 2017).
   const float sign = nz >= 0.0f ? 1.0f : -1.0f;
@@ -64,14 +66,16 @@ __kernel void ssao_raycast(__global const float* depth, __global const float* no
 
   // Per-pixel rotation of the direction set and jitter of the step positions.
   const uint h = ssao_pixel_hash((uint)x, (uint)y, seed);
-  const int rot = (int)(h >> 24);  // 256 (cos, sin) pairs: see rotationTable()
-  const float ca = rotations[2 * rot], sa = rotations[2 * rot + 1];
+  const float ca = ssao_rotation_cos(h), sa = ssao_rotation_sin(h);
   const float jitter = ((float)(ssao_hash(h) >> 8) + 0.5f) * (1.0f / 16777216.0f);
 
   // Projection to pixels: pixel = offset + ndc * half_size, ndc = v.xy / (scale * w).
   const float half_w = 0.5f * width, half_h = 0.5f * height;
   const float kx = half_w / scale_x, ky = half_h / scale_y;
   const float plane_epsilon = depth_epsilon * d;
+  // view.x of pixel column ix at depth 1 is ix * cx1 + cx0 (rows likewise): no division per step.
+  const float cx1 = 2.0f * scale_x / width, cx0 = (1.0f / width - 1.0f) * scale_x;
+  const float cy1 = -2.0f * scale_y / height, cy0 = (1.0f - 1.0f / height) * scale_y;
 
   int blocked = 0;
 #pragma unroll
@@ -97,8 +101,8 @@ __kernel void ssao_raycast(__global const float* depth, __global const float* no
       const float gap = -qz - db;  // > 0: the step is behind the visible surface
       // The visible point at that pixel's centre, relative to the tangent plane at p.
       const float persp_b = ortho ? 1.0f : db;
-      const float bx = (2.0f * (ix + 0.5f) / width - 1.0f) * scale_x * persp_b;
-      const float by = (1.0f - 2.0f * (iy + 0.5f) / height) * scale_y * persp_b;
+      const float bx = ((float)ix * cx1 + cx0) * persp_b;
+      const float by = ((float)iy * cy1 + cy0) * persp_b;
       const float above = (bx - px) * nx + (by - py) * ny + (-db - pz) * nz;
       hit |= inside & is_surface(db, sky_depth) & (gap > depth_epsilon * -qz) & (gap < thickness) &
              (above > plane_epsilon);

@@ -25,12 +25,6 @@ class KernelVsReference : public ::testing::TestWithParam<Size> {
   size_t n() const { return static_cast<size_t>(w()) * h(); }
 };
 
-std::vector<glm::vec4> withW(const std::vector<glm::vec3>& v) {
-  std::vector<glm::vec4> out;
-  for (const auto& x : v) out.emplace_back(x, 0.0f);
-  return out;
-}
-
 // Normals: reconstruction agrees to float rounding (both compute the same differences).
 constexpr float kNormalTolerance = 1e-4f;
 // Blur: a weighted mean of the same floats; exp() differs by a few ulp.
@@ -42,21 +36,21 @@ void runNormalsCase(const ScreenArgs& s, bool with_input, const glm::mat3& to_vi
   const size_t n = static_cast<size_t>(s.width) * s.height;
   const auto depth = structuredRandomDepth(s.width, s.height, 7);
   const auto normals_in = randomNormals(s.width, s.height, 11);
-  const auto normals_in4 = withW(normals_in);
+  const auto normals_in_planar = planarNormals(normals_in.data(), n);
   const NormalArgs args{with_input, to_view};
 
   GuardedBuffer<float> d_depth(dev, n, depth.data());
-  GuardedBuffer<glm::vec4> d_in(dev, n, normals_in4.data());
-  GuardedBuffer<glm::vec4> d_out(dev, n);
+  GuardedBuffer<float> d_in(dev, 3 * n, normals_in_planar.data());
+  GuardedBuffer<float> d_out(dev, 3 * n);
   kernels.normals(s, args, d_depth.buffer(), with_input ? &d_in.buffer() : nullptr, d_out.buffer());
-  const auto got = d_out.read();
-  std::vector<glm::vec4> want(n);
+  const auto got = interleavedNormals(d_out.read());
+  std::vector<glm::vec3> want(n);
   reference::normals(s, args, depth.data(), with_input ? normals_in.data() : nullptr, want.data());
 
   EXPECT_TRUE(d_out.intact()) << "write outside the output";
   size_t bad = 0;
   for (size_t i = 0; i < n; ++i) {
-    const float err = glm::length(glm::vec3(got[i]) - glm::vec3(want[i]));
+    const float err = glm::length(got[i] - want[i]);
     if (!(err <= kNormalTolerance)) ++bad;
     ASSERT_TRUE(std::isfinite(got[i].x) && std::isfinite(got[i].y) && std::isfinite(got[i].z));
   }
@@ -85,11 +79,12 @@ void runRaycastCase(const ScreenArgs& s, const RaycastArgs& args) {
   Kernels kernels(dev);
   const size_t n = static_cast<size_t>(s.width) * s.height;
   const auto depth = structuredRandomDepth(s.width, s.height, 3);
-  std::vector<glm::vec4> normals(n);
+  std::vector<glm::vec3> normals(n);
   reference::normals(s, NormalArgs{}, depth.data(), nullptr, normals.data());
+  const auto normals_planar = planarNormals(normals.data(), n);
 
   GuardedBuffer<float> d_depth(dev, n, depth.data());
-  GuardedBuffer<glm::vec4> d_normals(dev, n, normals.data());
+  GuardedBuffer<float> d_normals(dev, 3 * n, normals_planar.data());
   GuardedBuffer<float> d_ao(dev, n);
   kernels.raycast(s, args, d_depth.buffer(), d_normals.buffer(), d_ao.buffer());
   const auto got = d_ao.read();

@@ -9,7 +9,7 @@ namespace {
 
 // One fixed local size: PoCL compiles a work-group function per distinct size, and GPUs are
 // happy with 64-lane groups. The global size is rounded up; kernels guard x < w, y < h.
-constexpr size_t kLocalX = 16, kLocalY = 4;
+constexpr size_t kLocalX = 64, kLocalY = 4;
 
 size_t roundUp(int n, size_t to) {
   return (static_cast<size_t>(n) + to - 1) / to * to;
@@ -36,8 +36,7 @@ cl::Buffer constantBuffer(Device& device, const std::vector<T>& data) {
 Kernels::Kernels(Device& device)
     : device_(device),
       normals_(device.program("normals"), "ssao_normals"),
-      dummy_normals_(device.context(), CL_MEM_READ_ONLY, sizeof(cl_float4)),
-      rotations_(constantBuffer(device, rotationTable())) {}
+      dummy_normals_(device.context(), CL_MEM_READ_ONLY, 3 * sizeof(float)) {}
 
 cl::Event Kernels::launch(cl::Kernel& kernel, const ScreenArgs& s) {
   cl::Event event;
@@ -45,6 +44,21 @@ cl::Event Kernels::launch(cl::Kernel& kernel, const ScreenArgs& s) {
       kernel, cl::NullRange, cl::NDRange(roundUp(s.width, kLocalX), roundUp(s.height, kLocalY)),
       cl::NDRange(kLocalX, kLocalY), nullptr, &event);
   return event;
+}
+
+std::vector<float> planarNormals(const glm::vec3* normals, size_t count) {
+  std::vector<float> planar(3 * count);
+  for (size_t i = 0; i < count; ++i)
+    for (int c = 0; c < 3; ++c) planar[c * count + i] = normals[i][c];
+  return planar;
+}
+
+std::vector<glm::vec3> interleavedNormals(const std::vector<float>& planar) {
+  const size_t count = planar.size() / 3;
+  std::vector<glm::vec3> normals(count);
+  for (size_t i = 0; i < count; ++i)
+    for (int c = 0; c < 3; ++c) normals[i][c] = planar[c * count + i];
+  return normals;
 }
 
 cl::Event Kernels::normals(const ScreenArgs& s, const NormalArgs& a, const cl::Buffer& depth,
@@ -66,7 +80,7 @@ cl::Event Kernels::raycast(const ScreenArgs& s, const RaycastArgs& a, const cl::
   cl::Kernel k(device_.program("raycast", defines), "ssao_raycast");
   directions_ = constantBuffer(device_, cosineDirections(a.march.ray_count));
   tone_ = constantBuffer(device_, toneTable(a.march.ray_count, a.brightness, a.contrast));
-  setArgs(k, depth, normals, directions_, rotations_, tone_, ao_out, s.width, s.height, s.scale.x,
+  setArgs(k, depth, normals, directions_, tone_, ao_out, s.width, s.height, s.scale.x,
           s.scale.y, cl_int(s.ortho), s.sky_depth, a.radius, a.depth_range, a.expand_start,
           a.expand_coef, a.march.thickness_scale, a.march.normal_bias, a.march.depth_epsilon,
           cl_uint(a.seed));

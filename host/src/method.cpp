@@ -41,16 +41,6 @@ std::vector<glm::vec4> cosineDirections(int count) {
   return dirs;
 }
 
-std::vector<float> rotationTable() {
-  std::vector<float> table;
-  for (int j = 0; j < kRotationCount; ++j) {
-    const double angle = (j + 0.5) / kRotationCount * 2.0 * M_PI;
-    table.push_back(static_cast<float>(std::cos(angle)));
-    table.push_back(static_cast<float>(std::sin(angle)));
-  }
-  return table;
-}
-
 std::vector<float> toneTable(int ray_count, float brightness, float contrast) {
   std::vector<float> table;
   for (int b = 0; b <= ray_count; ++b) {

@@ -15,24 +15,24 @@ class OpenCLEffect final : public SSAOEffect {
     const size_t n = static_cast<size_t>(width) * height;
     const cl::Context& ctx = device.context();
     depth_ = cl::Buffer(ctx, CL_MEM_READ_ONLY, n * sizeof(float));
-    normals_in_ = cl::Buffer(ctx, CL_MEM_READ_ONLY, n * sizeof(cl_float4));
-    normals_ = cl::Buffer(ctx, CL_MEM_READ_WRITE, n * sizeof(cl_float4));
+    normals_in_ = cl::Buffer(ctx, CL_MEM_READ_ONLY, 3 * n * sizeof(float));
+    normals_ = cl::Buffer(ctx, CL_MEM_READ_WRITE, 3 * n * sizeof(float));
     ao_ = cl::Buffer(ctx, CL_MEM_READ_WRITE, n * sizeof(float));
     scratch_ = cl::Buffer(ctx, CL_MEM_READ_WRITE, n * sizeof(float));
-    staging_.resize(n);
   }
 
   void RenderSSAOEffect(const FrameInput& frame, const SSAOSettings& settings,
                         const ConfigVars& vars) override {
     checkFrame(frame, settings, vars);
     events_.clear();
-    const size_t n = staging_.size();
+    const size_t n = static_cast<size_t>(width_) * height_;
     cl::CommandQueue& q = device_.queue();
     q.enqueueWriteBuffer(depth_, CL_FALSE, 0, n * sizeof(float), frame.depth);
     NormalArgs normal_args;
     if (frame.normals) {
-      for (size_t i = 0; i < n; ++i) staging_[i] = glm::vec4(frame.normals[i], 0.0f);
-      q.enqueueWriteBuffer(normals_in_, CL_FALSE, 0, n * sizeof(cl_float4), staging_.data());
+      staging_ = planarNormals(frame.normals, n);
+      q.enqueueWriteBuffer(normals_in_, CL_FALSE, 0, staging_.size() * sizeof(float),
+                           staging_.data());
       normal_args = {true, normalsToView(frame)};
     }
     screen_ = screenArgs(frame.camera, width_, height_, frame.sky_depth);
@@ -56,7 +56,7 @@ class OpenCLEffect final : public SSAOEffect {
   }
 
   std::vector<float> ao() override {
-    std::vector<float> out(staging_.size());
+    std::vector<float> out(static_cast<size_t>(width_) * height_);
     device_.queue().enqueueReadBuffer(ao_, CL_TRUE, 0, out.size() * sizeof(float), out.data());
     return out;
   }
@@ -78,7 +78,7 @@ class OpenCLEffect final : public SSAOEffect {
   Device& device_;
   Kernels kernels_;
   cl::Buffer depth_, normals_in_, normals_, ao_, scratch_;
-  std::vector<glm::vec4> staging_;
+  std::vector<float> staging_;  // planar input normals, alive until the upload has run
   ScreenArgs screen_;
   std::vector<std::pair<std::string, cl::Event>> events_;
 };

@@ -6,7 +6,8 @@
 namespace ssao::reference {
 namespace {
 
-#include "hash.h"  // the kernels' integer hash, shared verbatim
+#include "hash.h"      // the kernels' integer hash, shared verbatim
+#include "rotation.h"  // and their polynomial cos/sin of the per-pixel angle
 
 bool isSurface(float d, float sky_depth) {
   return d > 0.0f && d < sky_depth;
@@ -61,13 +62,13 @@ void basisAround(const glm::vec3& n, glm::vec3* t, glm::vec3* b) {
 }  // namespace
 
 void normals(const ScreenArgs& s, const NormalArgs& args, const float* depth,
-             const glm::vec3* normals_in, glm::vec4* out) {
+             const glm::vec3* normals_in, glm::vec3* out) {
   for (int y = 0; y < s.height; ++y) {
     for (int x = 0; x < s.width; ++x) {
       const int idx = y * s.width + x;
       const float d0 = depth[idx];
       if (!isSurface(d0, s.sky_depth)) {
-        out[idx] = {0, 0, 1, 0};
+        out[idx] = {0, 0, 1};
         continue;
       }
       const glm::vec3 p0 = viewPosition(s, x + 0.5f, y + 0.5f, d0);
@@ -89,16 +90,15 @@ void normals(const ScreenArgs& s, const NormalArgs& args, const float* depth,
         n = ok && glm::dot(c, c) > 0.0f ? glm::normalize(c) : to_eye;
       }
       if (glm::dot(n, to_eye) < 0.0f) n = -n;
-      out[idx] = glm::vec4(n, 0.0f);
+      out[idx] = n;
     }
   }
 }
 
 void raycast(const ScreenArgs& s, const RaycastArgs& a, const float* depth,
-             const glm::vec4* normals, float* ao) {
+             const glm::vec3* normals, float* ao) {
   const int rays = a.march.ray_count, steps = a.march.step_count;
   const std::vector<glm::vec4> directions = cosineDirections(rays);
-  const std::vector<float> rotations = rotationTable();
   const std::vector<float> tone = toneTable(rays, a.brightness, a.contrast);
   for (int y = 0; y < s.height; ++y) {
     for (int x = 0; x < s.width; ++x) {
@@ -109,7 +109,7 @@ void raycast(const ScreenArgs& s, const RaycastArgs& a, const float* depth,
         continue;
       }
       const glm::vec3 p = viewPosition(s, x + 0.5f, y + 0.5f, d);
-      const glm::vec3 n(normals[idx]);
+      const glm::vec3 n = normals[idx];
       glm::vec3 t, b;
       basisAround(n, &t, &b);
 
@@ -119,7 +119,7 @@ void raycast(const ScreenArgs& s, const RaycastArgs& a, const float* depth,
 
       // Per-pixel rotation of the direction set and jitter of the step positions.
       const unsigned h = ssao_pixel_hash(x, y, a.seed);
-      const float ca = rotations[2 * (h >> 24)], sa = rotations[2 * (h >> 24) + 1];
+      const float ca = ssao_rotation_cos(h), sa = ssao_rotation_sin(h);
       const float jitter = (static_cast<float>(ssao_hash(h) >> 8) + 0.5f) / 16777216.0f;
 
       int blocked = 0;

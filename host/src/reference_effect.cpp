@@ -61,7 +61,7 @@ class ReferenceEffect final : public SSAOEffect {
   }
 
   std::vector<float> depth_;
-  std::vector<glm::vec4> normals_;
+  std::vector<glm::vec3> normals_;
   std::vector<float> ao_, scratch_;
   ScreenArgs screen_;
   std::vector<KernelTiming> timings_;

@@ -51,6 +51,5 @@ bool GuardedBuffer<T>::intact() {
 }
 
 template class GuardedBuffer<float>;
-template class GuardedBuffer<glm::vec4>;
 
 }  // namespace ssao::testing

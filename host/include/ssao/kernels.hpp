@@ -10,15 +10,21 @@ namespace ssao {
 // Typed launchers of the kernels in cl/, one per kernel, on caller-owned buffers. The effect
 // chains them; the kernel tests call them one by one against the C++ reference. Each returns
 // the event of its enqueue (for profiling); none waits.
+// Normals travel between kernels as planes (all x, then all y, then all z): on CPUs the
+// work-item loop then loads and stores whole vectors instead of gathering float4s.
+std::vector<float> planarNormals(const glm::vec3* normals, size_t count);
+std::vector<glm::vec3> interleavedNormals(const std::vector<float>& planar);
+
 class Kernels {
  public:
   explicit Kernels(Device& device);
 
-  // depth: float[w*h]; normals_in: float4[w*h] or null; out: float4[w*h].
+  // depth: float[w*h]; normals_in: planar float[3*w*h] (see planarNormals) or null;
+  // out: planar float[3*w*h].
   cl::Event normals(const ScreenArgs& screen, const NormalArgs& args, const cl::Buffer& depth,
                     const cl::Buffer* normals_in, cl::Buffer& out);
 
-  // normals: float4[w*h] from normals(); out: float[w*h]. The direction, rotation and tone
+  // normals: planar float[3*w*h] from normals(); out: float[w*h]. The direction, rotation and tone
   // tables (method.hpp) are uploaded here, a few hundred bytes per call.
   cl::Event raycast(const ScreenArgs& screen, const RaycastArgs& args, const cl::Buffer& depth,
                     const cl::Buffer& normals, cl::Buffer& ao_out);
@@ -33,7 +39,6 @@ class Kernels {
   Device& device_;
   cl::Kernel normals_;
   cl::Buffer dummy_normals_;  // bound when there are no input normals
-  cl::Buffer rotations_;
   cl::Buffer directions_, tone_, spatial_;  // tables of the last launches
 };
 

@@ -32,12 +32,6 @@ void validate(const RayMarch& march);
 // so equal weights give the cosine-weighted integral. w = 0.
 std::vector<glm::vec4> cosineDirections(int count);
 
-// (cos, sin) of 256 rotation angles, (j + 0.5) / 256 * 2 pi, flattened: the per-pixel hash's
-// top 8 bits pick one. A table rather than cos/sin in the kernel: bit-identical in the kernels
-// and the reference, and no transcendental call in the hot loop.
-constexpr int kRotationCount = 256;
-std::vector<float> rotationTable();
-
 // AO for b = 0..ray_count blocked rays: clamp(brightness * (1 - b / ray_count)^contrast, 0, 1).
 // The visibility takes only these values, so the tone curve is applied exactly by lookup.
 std::vector<float> toneTable(int ray_count, float brightness, float contrast);

@@ -8,14 +8,14 @@
 // `--device reference` path. Written to be read; each function mirrors one kernel.
 namespace ssao::reference {
 
-// cl/normals.cl. normals_in may be null (reconstruct everywhere). out: xyz = unit view-space
-// normal facing the camera.
+// cl/normals.cl. normals_in may be null (reconstruct everywhere). out: unit view-space normals
+// facing the camera.
 void normals(const ScreenArgs& screen, const NormalArgs& args, const float* depth,
-             const glm::vec3* normals_in, glm::vec4* out);
+             const glm::vec3* normals_in, glm::vec3* out);
 
 // cl/raycast.cl.
 void raycast(const ScreenArgs& screen, const RaycastArgs& args, const float* depth,
-             const glm::vec4* normals, float* ao);
+             const glm::vec3* normals, float* ao);
 
 // cl/blur.cl: one 1-D pass along (step_x, step_y).
 void blurPass(const ScreenArgs& screen, const BlurArgs& args, int step_x, int step_y,
