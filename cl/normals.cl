@@ -31,9 +31,10 @@ __kernel void ssao_normals(__global const float* depth, __global const float* no
 
   // The renderer's normal rotated into view space, where usable (false for zero and NaN).
   const int plane = width * height;
-  const int in_idx = has_input ? idx : 0;
-  const float mx = normals_in[in_idx], my = normals_in[plane + in_idx];
-  const float mz = normals_in[2 * plane + in_idx];
+  // Without input normals the buffer is a 3-float dummy: read its elements 0, 1, 2.
+  const int in_idx = has_input ? idx : 0, in_plane = has_input ? plane : 1;
+  const float mx = normals_in[in_idx], my = normals_in[in_plane + in_idx];
+  const float mz = normals_in[2 * in_plane + in_idx];
   const float vx = rot_row0.x * mx + rot_row0.y * my + rot_row0.z * mz;
   const float vy = rot_row1.x * mx + rot_row1.y * my + rot_row1.z * mz;
   const float vz = rot_row2.x * mx + rot_row2.y * my + rot_row2.z * mz;

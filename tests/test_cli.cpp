@@ -24,6 +24,8 @@
 #include <string>
 #include <vector>
 
+#include "ssao/camera.hpp"
+#include "ssao/camera_source.hpp"
 #include "ssao/exr_io.hpp"
 #include "ssao/gbuffer.hpp"
 #include "ssao/settings.hpp"
@@ -73,7 +75,13 @@ void writeBytes(const fs::path& path, const std::string& bytes) {
 // Runs `ssao ARGS...` with stdin from /dev/null, stdout to `stdout_path`, stderr to
 // `stderr_path`, and waits for it.
 RunResult runCli(const std::vector<std::string>& args, const fs::path& stdout_path,
-                 const fs::path& stderr_path) {
+                 const fs::path& stderr_path, const std::vector<std::string>& extra_env = {}) {
+  std::vector<std::string> env_strings(extra_env);
+  for (char** e = environ; *e; ++e) env_strings.emplace_back(*e);  // extra_env wins: first
+  std::vector<char*> envp;
+  for (std::string& e : env_strings) envp.push_back(e.data());
+  envp.push_back(nullptr);
+
   std::vector<std::string> strings = {kCli.string()};
   strings.insert(strings.end(), args.begin(), args.end());
   std::vector<char*> argv;
@@ -88,7 +96,7 @@ RunResult runCli(const std::vector<std::string>& args, const fs::path& stdout_pa
   posix_spawn_file_actions_addopen(&actions, 2, stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
                                    0644);
   pid_t pid = 0;
-  const int spawn_error = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  const int spawn_error = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), envp.data());
   posix_spawn_file_actions_destroy(&actions);
 
   RunResult result;
@@ -196,8 +204,9 @@ class CliTest : public ::testing::Test {
     return path(name);
   }
 
-  RunResult ssao(const std::vector<std::string>& args) const {
-    return runCli(args, root_ / "stdout", root_ / "stderr");
+  RunResult ssao(const std::vector<std::string>& args,
+                 const std::vector<std::string>& extra_env = {}) const {
+    return runCli(args, root_ / "stdout", root_ / "stderr", extra_env);
   }
   std::string capturedStdout() const { return readBytes(root_ / "stdout"); }
 
@@ -584,6 +593,50 @@ TEST_F(CliUsage, UnknownOptionIsUsageError) {
 
 TEST_F(CliUsage, UnknownCommandIsUsageError) {
   expectError(ssao({"paint"}), 2, "paint");
+}
+
+// No OpenCL platform at all (the ICD loader pointed at an empty vendor directory): a clear
+// message naming the package to install, and the reference path still renders.
+TEST_F(CliUsage, WithoutOpenCLTheReferencePathStillWorks) {
+  fs::create_directories(root_ / "no-vendors");
+  const std::vector<std::string> env = {"OCL_ICD_VENDORS=" + (root_ / "no-vendors").string()};
+  RunResult r = ssao({"devices"}, env);
+  EXPECT_EQ(r.exit_code, 1) << r;
+  EXPECT_TRUE(IsOneLine(r.err));
+  EXPECT_TRUE(Contains(r.err, "pocl-opencl-icd")) << r;
+  r = ssao({"render", kBlenderExr.string(), "-o", p("out.exr")}, env);
+  expectError(r, 1, "pocl-opencl-icd");
+  r = ssao({"render", kBlenderExr.string(), "-o", p("out.exr"), "--device", "reference"}, env);
+  expectSuccess(r);
+  EXPECT_TRUE(fs::exists(path("out.exr")));
+}
+
+// Camera-space normals: the frame's normals rotated into camera space by hand give the same AO
+// as the world-space ones.
+TEST_F(CliRender, CameraSpaceNormalsMatchWorldSpaceOnes) {
+  const GBuffer g = readGBuffer(kBlenderExr.string(), {});
+  const ResolvedCamera cam = resolveCamera({}, kBlenderExr.string(), g);
+  const glm::mat3 to_camera = worldToCameraRotation(cam.camera);
+  ExrChannels image;
+  image.width = g.width;
+  image.height = g.height;
+  image.names = {"Z", "N.X", "N.Y", "N.Z"};
+  image.values.assign(4, std::vector<float>(g.depth.size()));
+  for (size_t i = 0; i < g.depth.size(); ++i) {
+    const glm::vec3 n = to_camera * g.normals[i];
+    image.values[0][i] = g.depth[i];
+    for (int c = 0; c < 3; ++c) image.values[1 + c][i] = n[c];
+  }
+  writeExr(p("camera_space.exr"), image);
+  const std::string camera_json = (kBlenderExr.parent_path() / "sphere_on_floor.json").string();
+  expectSuccess(ssao({"render", kBlenderExr.string(), "-o", p("world.exr")}));
+  expectSuccess(ssao({"render", p("camera_space.exr"), "-o", p("camera.exr"), "--camera",
+                      camera_json, "--normal-space", "camera"}));
+  const GBuffer world = readAo(path("world.exr")), camera = readAo(path("camera.exr"));
+  double mean_abs = 0;
+  for (size_t i = 0; i < world.depth.size(); ++i)
+    mean_abs += std::fabs(world.depth[i] - camera.depth[i]) / world.depth.size();
+  EXPECT_LT(mean_abs, 0.002);  // identical up to the rounding of the rotated normals
 }
 
 }  // namespace
