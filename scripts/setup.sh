@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 packages=(
   build-essential cmake pkg-config
   ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers pocl-opencl-icd clinfo
-  libopenexr-dev libpng-dev libglm-dev nlohmann-json3-dev libgtest-dev libembree-dev
+  libopenexr-dev libpng-dev libglm-dev nlohmann-json3-dev libgtest-dev libembree-dev oclgrind
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -23,3 +23,13 @@ add_dependencies(ssao_tests ssao_cli)
 set(SSAO_TEST_ENV POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache
                   SSAO_KERNEL_CACHE=${CMAKE_BINARY_DIR}/kernel-cache)
 gtest_discover_tests(ssao_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${SSAO_TEST_ENV}")
+
+# The same kernel tests on tiny images under Oclgrind (label "oclgrind"), when it is installed.
+find_program(OCLGRIND oclgrind)
+if(OCLGRIND)
+  add_test(NAME oclgrind.kernels
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/oclgrind_check.sh $<TARGET_FILE:ssao_tests>
+                   ${CMAKE_BINARY_DIR}/oclgrind.log)
+  set_tests_properties(oclgrind.kernels PROPERTIES LABELS oclgrind ENVIRONMENT
+                       "SSAO_KERNEL_CACHE=${CMAKE_BINARY_DIR}/kernel-cache-oclgrind")
+endif()

@@ -3,14 +3,15 @@
 #include <cstdlib>
 #include <cstring>
 #include <glm/glm.hpp>
-#include <memory>
 
 namespace ssao::testing {
 
 Device& testDevice() {
-  static std::unique_ptr<Device> device = [] {
+  // Never destroyed: OpenCL runtimes (Oclgrind among them) may tear themselves down before
+  // static destructors run, and releasing a context after that corrupts their heap.
+  static Device* device = [] {
     const char* selector = std::getenv("SSAO_DEVICE");
-    return std::make_unique<Device>(selector ? selector : "");
+    return new Device(selector ? selector : "");
   }();
   return *device;
 }
