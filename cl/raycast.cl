@@ -1,6 +1,19 @@
-// The SSAO ray-casting pass. For each pixel, RAY_COUNT directions from a cosine-distributed
-// table (tangent space, z along the normal) are rotated by a per-pixel random angle, and each is
-// marched in STEP_COUNT steps against the depth buffer. A step is evidence of an occluder when
+// The SSAO ray casting, in two compiled variants of this one file:
+//  - ssao_raycast (the base pass): AO = unblocked fraction of RAY_COUNT rays within Radius,
+//    through Brightness/Contrast, which with neutral settings estimates the cosine-weighted
+//    visibility within Radius;
+//  - ssao_detail (built with -D DETAIL_PATH; the detail path of SSM_HQ): a second ray casting
+//    with the Detail* settings, mixed into the base AO in place:
+//      ao *= 1 - DetailStrength * fade * (1 - detail_visibility),
+//      fade = max(0, 1 - DetailFadeOut * depth)
+//    so detail shadowing darkens small creases the base radius smooths over, and is gone beyond
+//    depth 1 / DetailFadeOut, where its small radius covers less than a pixel and would only
+//    add noise.
+// Sky stays exactly 1 in both.
+//
+// Per pixel, RAY_COUNT directions from a cosine-distributed table (tangent space, z along the
+// normal) are rotated by a per-pixel random angle, and each is marched in STEP_COUNT steps
+// against the depth buffer. A step is evidence of an occluder when
 //  - it lands behind the visible surface (by more than the depth epsilon) ...
 //  - ... but by less than the occluder thickness (a depth buffer has no back faces: beyond
 //    that, the step is more likely behind a thin object than inside a solid one), and
@@ -8,15 +21,15 @@
 //    plane can block a ray of the hemisphere, and this is what keeps flat and convex surfaces
 //    free of self-occlusion at grazing angles, where snapping a step to its pixel centre alone
 //    moves the buffer depth by more than any fixed bias.
-// AO is the unblocked fraction, which with neutral settings estimates the cosine-weighted
-// visibility within Radius.
+// Off-screen steps carry no evidence either way and count as open.
 //
 // Written for PoCL's work-item loop vectoriser as much as for GPUs: scalar float arithmetic
-// only (LLVM does not vectorise across work-items instructions of vector type), no calls to
-// transcendental functions in the body (the rotation comes from polynomials), fully unrolled
-// inner loops, and no branch but the final masked store. Brightness/Contrast are applied
-// through a table indexed by the number of blocked rays (built on the host: tone_table[b] =
-// clamp(Brightness * (1 - b / RAY_COUNT)^Contrast, 0, 1)), which is exact and costs no pow().
+// only, no calls to transcendental functions (the rotation comes from polynomials), fully
+// unrolled loops (RAY_COUNT and STEP_COUNT are build options), one body in the kernel itself
+// (moved into a helper function, the same code stops vectorising), and no branch but the final
+// masked store. Brightness/Contrast come from a table indexed by the number of blocked rays
+// (tone_table[b] = clamp(Brightness * (1 - b / RAY_COUNT)^Contrast, 0, 1), built on the host):
+// exact, and no pow().
 #include "hash.h"
 #include "rotation.h"
 #include "screen.h"
@@ -28,6 +41,14 @@
 #define STEP_COUNT 4
 #endif
 
+#ifdef DETAIL_PATH
+__kernel void ssao_detail(__global const float* depth, __global const float* normals,
+                          __constant float* directions, __global float* ao_out, int width,
+                          int height, float scale_x, float scale_y, int ortho, float sky_depth,
+                          float radius, float depth_range, float expand_start, float expand_coef,
+                          float thickness_scale, float normal_bias, float depth_epsilon, uint seed,
+                          float strength, float fade_out) {
+#else
 __kernel void ssao_raycast(__global const float* depth, __global const float* normals,
                            __constant float* directions, __constant float* tone_table,
                            __global float* ao_out, int width, int height, float scale_x,
@@ -35,6 +56,7 @@ __kernel void ssao_raycast(__global const float* depth, __global const float* no
                            float depth_range, float expand_start, float expand_coef,
                            float thickness_scale, float normal_bias, float depth_epsilon,
                            uint seed) {
+#endif
   const int gx = get_global_id(0);
   const int gy = get_global_id(1);
   const int x = min(gx, width - 1), y = min(gy, height - 1);
@@ -101,14 +123,21 @@ __kernel void ssao_raycast(__global const float* depth, __global const float* no
       const float gap = -qz - db;  // > 0: the step is behind the visible surface
       // The visible point at that pixel's centre, relative to the tangent plane at p.
       const float persp_b = ortho ? 1.0f : db;
-      const float bx = ((float)ix * cx1 + cx0) * persp_b;
-      const float by = ((float)iy * cy1 + cy0) * persp_b;
-      const float above = (bx - px) * nx + (by - py) * ny + (-db - pz) * nz;
+      const float vx = ((float)ix * cx1 + cx0) * persp_b;
+      const float vy = ((float)iy * cy1 + cy0) * persp_b;
+      const float above = (vx - px) * nx + (vy - py) * ny + (-db - pz) * nz;
       hit |= inside & is_surface(db, sky_depth) & (gap > depth_epsilon * -qz) & (gap < thickness) &
              (above > plane_epsilon);
     }
     blocked += hit;
   }
+#ifdef DETAIL_PATH
+  const float occlusion = (float)blocked * (1.0f / RAY_COUNT);
+  const float fade = fmax(0.0f, 1.0f - fade_out * d);
+  const float factor = surface ? 1.0f - strength * fade * occlusion : 1.0f;
+  const float ao = ao_out[idx] * factor;
+#else
   const float ao = surface ? tone_table[blocked] : 1.0f;  // sky: open, exactly
+#endif
   if (gx < width && gy < height) ao_out[idx] = ao;
 }

@@ -26,18 +26,26 @@ static inline float ssao_rotation_angle_in_quadrant(unsigned int h) {
   return (float)(h >> 10) * (1.57079632679f / 4194304.0f);
 }
 
+// The quadrant q = 0..3 rotates (c, s) by q * 90 degrees: odd q swaps to (-s, c), q >= 2
+// negates. Blended arithmetically: nested selects on q compile to a switch, which stops PoCL
+// vectorising the work-item loop.
+static inline float ssao_quadrant_odd(unsigned int h) {
+  return (float)((h >> 8) & 1u);
+}
+static inline float ssao_quadrant_sign(unsigned int h) {
+  return 1.0f - 2.0f * (float)((h >> 9) & 1u);
+}
+
 static inline float ssao_rotation_cos(unsigned int h) {
-  const float a = ssao_rotation_angle_in_quadrant(h);
-  const unsigned int q = (h >> 8) & 3u;
+  const float a = ssao_rotation_angle_in_quadrant(h), odd = ssao_quadrant_odd(h);
   const float c = ssao_quarter_cos(a), s = ssao_quarter_sin(a);
-  return q == 0u ? c : (q == 1u ? -s : (q == 2u ? -c : s));
+  return ssao_quadrant_sign(h) * (c + odd * (-s - c));
 }
 
 static inline float ssao_rotation_sin(unsigned int h) {
-  const float a = ssao_rotation_angle_in_quadrant(h);
-  const unsigned int q = (h >> 8) & 3u;
+  const float a = ssao_rotation_angle_in_quadrant(h), odd = ssao_quadrant_odd(h);
   const float c = ssao_quarter_cos(a), s = ssao_quarter_sin(a);
-  return q == 0u ? s : (q == 1u ? c : (q == 2u ? -s : -c));
+  return ssao_quadrant_sign(h) * (s + odd * (c - s));
 }
 
 #endif

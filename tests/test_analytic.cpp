@@ -151,3 +151,47 @@ TEST(Analytic, SphereOnAPlaneDarkensTheContact) {
 
 }  // namespace
 }  // namespace ssao::testing
+
+namespace ssao::testing {
+namespace {
+
+// SSM_HQ's detail path darkens the crease, and its shadowing fades with depth as
+// DetailFadeOut sets: gone entirely beyond depth 1 / DetailFadeOut.
+TEST(AnalyticDetail, DetailShadowingFadesOutWithDistance) {
+  AnalyticScene scene;
+  scene.planes.push_back({{0, 0, 0}, {0, 1, 0}, {1, 0, 0, 0}});  // floor, x >= 0
+  scene.planes.push_back({{0, 0, 0}, {1, 0, 0}, {0, 1, 0, 0}});  // wall x = 0, y >= 0
+  // Looking along the crease (the -Z direction), so it recedes from depth ~1 to far away.
+  const Camera cam = lookAt({1.5f, 1.2f, 2.0f}, {0.0f, 0.0f, -30.0f}, 70.0f);
+  const auto g = renderGBuffer(scene, cam, kW, kH);
+  ConfigVars hq;
+  hq.r_ssao_method = SSM_HQ;
+  SSAOSettings with = neutralSSAOSettings(kR);
+  with.DetailPathEnable = 1;
+  with.DetailStrength = 1.0f;
+  with.DetailRadius = 0.3f;
+  with.DetailFadeOut = 0.1f;  // no detail shadowing beyond depth 10
+  SSAOSettings without = with;
+  without.DetailStrength = 0.0f;
+  const auto ao_with = runEffect(g, cam, with, hq), ao_without = runEffect(g, cam, without, hq);
+
+  double near_diff = 0, near_n = 0, far_max = 0, far_n = 0;
+  for (int i = 0; i < kW * kH; ++i) {
+    if (g.depth[i] > 1e9f) continue;
+    const glm::vec3 p = worldPosition(cam, kW, kH, i % kW, i / kW, g.depth[i]);
+    if (p.x > 0.2f || g.normals[i].y < 0.5f) continue;  // floor within 0.2 of the crease
+    const double diff = ao_without[i] - ao_with[i];
+    ASSERT_GE(diff, -1e-6) << "the detail path only darkens";
+    if (g.depth[i] > 2.0f && g.depth[i] < 5.0f) near_diff += diff, ++near_n;
+    if (g.depth[i] > 10.0f) far_max = std::max(far_max, diff), ++far_n;
+  }
+  ASSERT_GT(near_n, 50);
+  ASSERT_GT(far_n, 50);
+  EXPECT_GT(near_diff / near_n, 0.05);  // measured 0.083 (the fade is 0.5..0.8 at depth 2..5)
+  EXPECT_EQ(far_max, 0.0);
+  std::printf("detail darkening near %.3f, beyond 1/DetailFadeOut %.3f\n", near_diff / near_n,
+              far_max);
+}
+
+}  // namespace
+}  // namespace ssao::testing

@@ -20,7 +20,9 @@ struct Errors {
   size_t pixels;
 };
 
-Errors compareWithCycles(const std::string& name) {
+// Neutral settings with Radius = R, on top of the method's settings instance (the Detail* fields
+// of HQ stay as they are: the detail path is what SSM_HQ adds).
+Errors compareWithCycles(const std::string& name, const ConfigVars& vars = {}) {
   const std::string base = std::string(SSAO_DATA_DIR) + "/blender/" + name;
   std::ifstream json_file(base + ".json");
   std::stringstream text;
@@ -34,7 +36,15 @@ Errors compareWithCycles(const std::string& name) {
   const std::vector<float> cycles = readGBuffer(base + ".exr", ao_channel).depth;
 
   RenderedGBuffer input{g.width, g.height, g.depth, g.normals};
-  const auto ao = runEffect(input, cam, neutralSSAOSettings(radius));
+  SSAOSettings settings = neutralSSAOSettings(radius);
+  if (vars.r_ssao_method == SSM_HQ) {
+    const SSAOSettings& hq = kHQSSAOSettings;
+    settings.DetailPathEnable = hq.DetailPathEnable;
+    settings.DetailStrength = hq.DetailStrength;
+    settings.DetailRadius = hq.DetailRadius;
+    settings.DetailFadeOut = hq.DetailFadeOut;
+  }
+  const auto ao = runEffect(input, cam, settings, vars);
   double se = 0, se_base = 0;
   size_t n = 0;
   for (size_t i = 0; i < ao.size(); ++i) {
@@ -68,6 +78,15 @@ TEST_P(CyclesFixture, BeatsNoAOByAClearMargin) {
               e.pixels);
   ASSERT_GT(e.pixels, 10000u);
   EXPECT_LT(e.rmse, f.max_fraction_of_baseline * e.baseline_rmse);
+}
+
+TEST_P(CyclesFixture, HQIsMoreAccurateThanDefault) {
+  const Fixture f = GetParam();
+  ConfigVars hq;
+  hq.r_ssao_method = SSM_HQ;
+  const Errors e_default = compareWithCycles(f.name), e_hq = compareWithCycles(f.name, hq);
+  std::printf("%s: RMSE Default %.4f, HQ %.4f\n", f.name, e_default.rmse, e_hq.rmse);
+  EXPECT_LT(e_hq.rmse, e_default.rmse);
 }
 
 INSTANTIATE_TEST_SUITE_P(Blender, CyclesFixture,

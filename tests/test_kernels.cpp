@@ -130,6 +130,41 @@ TEST_P(KernelVsReference, RaycastToneAndExpansion) {
   runRaycastCase(testScreen(w(), h()), a);
 }
 
+TEST_P(KernelVsReference, DetailPath) {
+  Device& dev = testDevice();
+  Kernels kernels(dev);
+  const ScreenArgs s = testScreen(w(), h());
+  const auto depth = structuredRandomDepth(w(), h(), 13);
+  std::vector<glm::vec3> normals(n());
+  reference::normals(s, NormalArgs{}, depth.data(), nullptr, normals.data());
+  const auto normals_planar = planarNormals(normals.data(), n());
+  std::vector<float> base(n());
+  for (size_t i = 0; i < n(); ++i) base[i] = 0.5f + 0.5f * static_cast<float>(i % 7) / 6.0f;
+  SSAOSettings st = kHQSSAOSettings;
+  st.DetailStrength = 0.8f;
+  st.DetailFadeOut = 0.1f;  // fades out between depth 0 and 10: spans the test depths
+  const DetailArgs args = detailArgs(st, detailRayMarch(), 99u);
+
+  GuardedBuffer<float> d_depth(dev, n(), depth.data());
+  GuardedBuffer<float> d_normals(dev, 3 * n(), normals_planar.data());
+  GuardedBuffer<float> d_ao(dev, n(), base.data());
+  kernels.detail(s, args, d_depth.buffer(), d_normals.buffer(), d_ao.buffer());
+  const auto got = d_ao.read();
+  std::vector<float> want = base;
+  reference::detail(s, args, depth.data(), normals.data(), want.data());
+  EXPECT_TRUE(d_ao.intact());
+  // As for the base pass: a flipped ray changes the factor by strength / ray_count at most.
+  const float one_ray = args.strength / args.rays.march.ray_count;
+  size_t differing = 0;
+  for (size_t i = 0; i < n(); ++i) {
+    ASSERT_TRUE(got[i] >= 0.0f && got[i] <= 1.0f) << i;
+    const float err = std::fabs(got[i] - want[i]);
+    if (err > 1e-5f) ++differing;
+    ASSERT_LE(err, one_ray + 1e-5f) << i;
+  }
+  EXPECT_LE(differing, n() / 500 + 1);
+}
+
 TEST_P(KernelVsReference, BlurBothDirections) {
   Device& dev = testDevice();
   Kernels kernels(dev);

@@ -120,8 +120,10 @@ TEST(ConfigVars, UnknownBadAndUnimplemented) {
       EXPECT_NE(std::string(e.what()).find("not implemented yet"), std::string::npos);
     }
   }
-  EXPECT_THROW(setConfigVar(v, "r_ssao_method", "2"), Error);
+  EXPECT_THROW(setConfigVar(v, "r_ssao_method", "0"), Error);
   EXPECT_EQ(v.r_ssao_method, SSM_DEFAULT);  // a rejected value leaves the variable as it was
+  EXPECT_TRUE(setConfigVar(v, "r_ssao_method", "2"));
+  EXPECT_EQ(v.r_ssao_method, SSM_HQ);
 }
 
 TEST(Method, CosineDirectionsAreUnitAndCosineDistributed) {

@@ -23,7 +23,7 @@ void SSAOEffect::checkFrame(const FrameInput& frame, const SSAOSettings& setting
   validate(settings);
   validate(rayMarchFor(vars));
   // Guard against a registry bypass: only the implemented method may reach the kernels.
-  if (vars.r_ssao_method != SSM_DEFAULT || vars.r_half_scale_ssao || vars.r_optimized_ssao ||
+  if (vars.r_half_scale_ssao || vars.r_optimized_ssao ||
       vars.r_ssao_quality || vars.r_double_depth_ssao)
     throw Error("this configuration of the config variables is not implemented yet");
 }

@@ -87,6 +87,21 @@ cl::Event Kernels::raycast(const ScreenArgs& s, const RaycastArgs& a, const cl::
   return launch(k, s);
 }
 
+cl::Event Kernels::detail(const ScreenArgs& s, const DetailArgs& a, const cl::Buffer& depth,
+                          const cl::Buffer& normals, cl::Buffer& ao) {
+  const RaycastArgs& r = a.rays;
+  validate(r.march);
+  const std::string defines = "-D DETAIL_PATH -D RAY_COUNT=" + std::to_string(r.march.ray_count) +
+                              " -D STEP_COUNT=" + std::to_string(r.march.step_count);
+  cl::Kernel k(device_.program("raycast", defines), "ssao_detail");
+  detail_directions_ = constantBuffer(device_, cosineDirections(r.march.ray_count));
+  setArgs(k, depth, normals, detail_directions_, ao, s.width, s.height, s.scale.x, s.scale.y,
+          cl_int(s.ortho), s.sky_depth, r.radius, r.depth_range, r.expand_start, r.expand_coef,
+          r.march.thickness_scale, r.march.normal_bias, r.march.depth_epsilon, cl_uint(r.seed),
+          a.strength, a.fade_out);
+  return launch(k, s);
+}
+
 cl::Event Kernels::blurPass(const ScreenArgs& s, const BlurArgs& a, int step_x, int step_y,
                             const cl::Buffer& ao_in, const cl::Buffer& depth, cl::Buffer& ao_out) {
   if (a.taps < 1 || a.taps > kMaxBlurTapCount)

@@ -16,6 +16,12 @@ RayMarch rayMarchFor(const ConfigVars& vars) {
   return {8, 6, 0.35f, 0.02f, 1e-3f};
 }
 
+RayMarch detailRayMarch() { return {8, 4, 0.35f, 0.02f, 1e-3f}; }
+
+bool usesDetailPath(const ConfigVars& vars, const SSAOSettings& settings) {
+  return vars.r_ssao_method == SSM_HQ && settings.DetailPathEnable != 0;
+}
+
 void validate(const RayMarch& m) {
   auto fail = [](const std::string& what) { throw Error("ray march: " + what); };
   if (m.ray_count < 1 || m.ray_count > kMaxRayCount)

@@ -42,6 +42,9 @@ class OpenCLEffect final : public SSAOEffect {
                                        frame.normals ? &normals_in_ : nullptr, normals_));
     record("raycast", kernels_.raycast(screen_, raycastArgs(settings, march, frame.seed), depth_,
                                        normals_, ao_));
+    if (usesDetailPath(vars, settings))
+      record("detail", kernels_.detail(screen_, detailArgs(settings, detailRayMarch(), frame.seed),
+                                       depth_, normals_, ao_));
     // The host copy of the normals must outlive the non-blocking upload.
     q.finish();
   }

@@ -95,58 +95,83 @@ void normals(const ScreenArgs& s, const NormalArgs& args, const float* depth,
   }
 }
 
+namespace {
+
+// The rays of pixel (x, y) blocked within the radius (cl/raycast.cl's march).
+int blockedRays(const ScreenArgs& s, const RaycastArgs& a,
+                const std::vector<glm::vec4>& directions, const float* depth,
+                const glm::vec3* normals, int x, int y) {
+  const int steps = a.march.step_count;
+  const float d = depth[y * s.width + x];
+  const glm::vec3 p = viewPosition(s, x + 0.5f, y + 0.5f, d);
+  const glm::vec3 n = normals[y * s.width + x];
+  glm::vec3 t, b;
+  basisAround(n, &t, &b);
+
+  const float r = a.radius * (1.0f + a.expand_coef * std::max(0.0f, d - a.expand_start));
+  const float thickness = a.march.thickness_scale * r;
+  const glm::vec3 origin = p + n * a.march.normal_bias * r;
+
+  // Per-pixel rotation of the direction set and jitter of the step positions.
+  const unsigned h = ssao_pixel_hash(x, y, a.seed);
+  const float ca = ssao_rotation_cos(h), sa = ssao_rotation_sin(h);
+  const float jitter = (static_cast<float>(ssao_hash(h) >> 8) + 0.5f) / 16777216.0f;
+
+  int blocked = 0;
+  for (const glm::vec4& tap : directions) {
+    const float ru = ca * tap.x - sa * tap.y, rv = sa * tap.x + ca * tap.y;
+    glm::vec3 dir = (t * ru + b * rv + n * tap.z) * r;
+    dir.z *= a.depth_range;
+    bool hit = false;
+    for (int k = 0; k < steps && !hit; ++k) {
+      const glm::vec3 q = origin + dir * ((k + jitter) * (1.0f / steps));
+      if (q.z >= 0.0f) continue;  // behind the camera: no evidence
+      const glm::vec2 pix = projectToPixel(s, q);
+      if (!(pix.x >= 0.0f && pix.x < s.width && pix.y >= 0.0f && pix.y < s.height))
+        continue;  // off screen: no evidence either way, counted as open
+      const int ix = static_cast<int>(pix.x), iy = static_cast<int>(pix.y);
+      const float db = depth[iy * s.width + ix];
+      const float gap = -q.z - db;  // > 0: the step is behind the visible surface
+      // Only a visible point above the tangent plane at p can block a hemisphere ray.
+      const glm::vec3 visible = viewPosition(s, ix + 0.5f, iy + 0.5f, db);
+      const float above = glm::dot(visible - p, n);
+      hit = isSurface(db, s.sky_depth) && gap > a.march.depth_epsilon * -q.z &&
+            gap < thickness && above > a.march.depth_epsilon * d;
+    }
+    blocked += hit;
+  }
+  return blocked;
+}
+
+}  // namespace
+
 void raycast(const ScreenArgs& s, const RaycastArgs& a, const float* depth,
              const glm::vec3* normals, float* ao) {
-  const int rays = a.march.ray_count, steps = a.march.step_count;
-  const std::vector<glm::vec4> directions = cosineDirections(rays);
-  const std::vector<float> tone = toneTable(rays, a.brightness, a.contrast);
+  const std::vector<glm::vec4> directions = cosineDirections(a.march.ray_count);
+  const std::vector<float> tone = toneTable(a.march.ray_count, a.brightness, a.contrast);
+  for (int y = 0; y < s.height; ++y) {
+    for (int x = 0; x < s.width; ++x) {
+      const int idx = y * s.width + x;
+      ao[idx] = isSurface(depth[idx], s.sky_depth)
+                    ? tone[blockedRays(s, a, directions, depth, normals, x, y)]
+                    : 1.0f;
+    }
+  }
+}
+
+void detail(const ScreenArgs& s, const DetailArgs& a, const float* depth,
+            const glm::vec3* normals, float* ao) {
+  const std::vector<glm::vec4> directions = cosineDirections(a.rays.march.ray_count);
   for (int y = 0; y < s.height; ++y) {
     for (int x = 0; x < s.width; ++x) {
       const int idx = y * s.width + x;
       const float d = depth[idx];
-      if (!isSurface(d, s.sky_depth)) {
-        ao[idx] = 1.0f;
-        continue;
-      }
-      const glm::vec3 p = viewPosition(s, x + 0.5f, y + 0.5f, d);
-      const glm::vec3 n = normals[idx];
-      glm::vec3 t, b;
-      basisAround(n, &t, &b);
-
-      const float r = a.radius * (1.0f + a.expand_coef * std::max(0.0f, d - a.expand_start));
-      const float thickness = a.march.thickness_scale * r;
-      const glm::vec3 origin = p + n * a.march.normal_bias * r;
-
-      // Per-pixel rotation of the direction set and jitter of the step positions.
-      const unsigned h = ssao_pixel_hash(x, y, a.seed);
-      const float ca = ssao_rotation_cos(h), sa = ssao_rotation_sin(h);
-      const float jitter = (static_cast<float>(ssao_hash(h) >> 8) + 0.5f) / 16777216.0f;
-
-      int blocked = 0;
-      for (int i = 0; i < rays; ++i) {
-        const glm::vec4& tap = directions[i];
-        const float ru = ca * tap.x - sa * tap.y, rv = sa * tap.x + ca * tap.y;
-        glm::vec3 dir = (t * ru + b * rv + n * tap.z) * r;
-        dir.z *= a.depth_range;
-        bool hit = false;
-        for (int k = 0; k < steps && !hit; ++k) {
-          const glm::vec3 q = origin + dir * ((k + jitter) * (1.0f / steps));
-          if (q.z >= 0.0f) continue;  // behind the camera: no evidence
-          const glm::vec2 pix = projectToPixel(s, q);
-          if (!(pix.x >= 0.0f && pix.x < s.width && pix.y >= 0.0f && pix.y < s.height))
-            continue;  // off screen: no evidence either way, counted as open
-          const int ix = static_cast<int>(pix.x), iy = static_cast<int>(pix.y);
-          const float db = depth[iy * s.width + ix];
-          const float gap = -q.z - db;  // > 0: the step is behind the visible surface
-          // Only a visible point above the tangent plane at p can block a hemisphere ray.
-          const glm::vec3 visible = viewPosition(s, ix + 0.5f, iy + 0.5f, db);
-          const float above = glm::dot(visible - p, n);
-          hit = isSurface(db, s.sky_depth) && gap > a.march.depth_epsilon * -q.z &&
-                gap < thickness && above > a.march.depth_epsilon * d;
-        }
-        blocked += hit;
-      }
-      ao[idx] = tone[blocked];
+      if (!isSurface(d, s.sky_depth)) continue;  // sky keeps its 1
+      const float occlusion = static_cast<float>(blockedRays(s, a.rays, directions, depth,
+                                                             normals, x, y)) /
+                              a.rays.march.ray_count;
+      const float fade = std::max(0.0f, 1.0f - a.fade_out * d);
+      ao[idx] *= 1.0f - a.strength * fade * occlusion;
     }
   }
 }

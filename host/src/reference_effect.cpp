@@ -32,6 +32,14 @@ class ReferenceEffect final : public SSAOEffect {
       reference::raycast(screen_, raycastArgs(settings, march, frame.seed), depth_.data(),
                          normals_.data(), ao_.data());
     });
+    if (usesDetailPath(vars, settings)) detailPass(frame, settings);
+  }
+
+  void detailPass(const FrameInput& frame, const SSAOSettings& settings) {  // see cl/raycast.cl
+    timed("detail", [&] {
+      reference::detail(screen_, detailArgs(settings, detailRayMarch(), frame.seed),
+                        depth_.data(), normals_.data(), ao_.data());
+    });
   }
 
   void BlurSSAO(const SSAOSettings& settings) override {

@@ -14,7 +14,7 @@ struct VarSpec {
 };
 
 const VarSpec kVars[] = {
-    {"r_ssao_method", &ConfigVars::r_ssao_method, SSM_DEFAULT, SSM_HQ, SSM_DEFAULT},
+    {"r_ssao_method", &ConfigVars::r_ssao_method, SSM_DEFAULT, SSM_HQ, SSM_HQ},
     {"r_half_scale_ssao", &ConfigVars::r_half_scale_ssao, 0, 1, 0},
     {"r_optimized_ssao", &ConfigVars::r_optimized_ssao, 0, 1, 0},
     {"r_ssao_quality", &ConfigVars::r_ssao_quality, 0, 4, 0},

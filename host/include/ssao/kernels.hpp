@@ -29,6 +29,10 @@ class Kernels {
   cl::Event raycast(const ScreenArgs& screen, const RaycastArgs& args, const cl::Buffer& depth,
                     const cl::Buffer& normals, cl::Buffer& ao_out);
 
+  // The detail path: ao (float[w*h]) is multiplied in place by the detail shadowing.
+  cl::Event detail(const ScreenArgs& screen, const DetailArgs& args, const cl::Buffer& depth,
+                   const cl::Buffer& normals, cl::Buffer& ao);
+
   // One 1-D pass along (step_x, step_y); ao_in and ao_out must differ.
   cl::Event blurPass(const ScreenArgs& screen, const BlurArgs& args, int step_x, int step_y,
                      const cl::Buffer& ao_in, const cl::Buffer& depth, cl::Buffer& ao_out);
@@ -39,7 +43,7 @@ class Kernels {
   Device& device_;
   cl::Kernel normals_;
   cl::Buffer dummy_normals_;  // bound when there are no input normals
-  cl::Buffer directions_, tone_, spatial_;  // tables of the last launches
+  cl::Buffer directions_, detail_directions_, tone_, spatial_;  // tables of the last launches
 };
 
 }  // namespace ssao

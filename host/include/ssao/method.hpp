@@ -23,6 +23,10 @@ constexpr int kMaxRayCount = 64;
 constexpr int kMaxStepCount = 32;
 
 RayMarch rayMarchFor(const ConfigVars& vars);
+// The detail path's sampling (SSM_HQ with DetailPathEnable).
+RayMarch detailRayMarch();
+// Whether the frame runs the detail path: SSM_HQ and DetailPathEnable.
+bool usesDetailPath(const ConfigVars& vars, const SSAOSettings& settings);
 
 // Throws ssao::Error when a count or scale is outside its documented range.
 void validate(const RayMarch& march);

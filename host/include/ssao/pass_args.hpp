@@ -37,6 +37,15 @@ struct RaycastArgs {
 
 RaycastArgs raycastArgs(const SSAOSettings& settings, const RayMarch& march, unsigned int seed);
 
+// The detail path of SSM_HQ: a ray casting with the Detail* settings, mixed in by
+// DetailStrength and faded with depth by DetailFadeOut (see cl/raycast.cl).
+struct DetailArgs {
+  RaycastArgs rays;  // brightness/contrast unused: the detail factor multiplies the toned AO
+  float strength, fade_out;
+};
+
+DetailArgs detailArgs(const SSAOSettings& settings, const RayMarch& march, unsigned int seed);
+
 struct BlurArgs {
   int taps;
   float strength, depth_sensitivity;

@@ -17,6 +17,10 @@ void normals(const ScreenArgs& screen, const NormalArgs& args, const float* dept
 void raycast(const ScreenArgs& screen, const RaycastArgs& args, const float* depth,
              const glm::vec3* normals, float* ao);
 
+// cl/raycast.cl built with DETAIL_PATH: multiplies ao in place by the detail shadowing.
+void detail(const ScreenArgs& screen, const DetailArgs& args, const float* depth,
+            const glm::vec3* normals, float* ao);
+
 // cl/blur.cl: one 1-D pass along (step_x, step_y).
 void blurPass(const ScreenArgs& screen, const BlurArgs& args, int step_x, int step_y,
               const float* ao_in, const float* depth, float* ao_out);
