@@ -1,6 +1,124 @@
-// `ssao scene SCENE.json -o OUT.exr`: placeholder until the scene renderer lands.
+// `ssao scene SCENE.json -o OUT.exr`: ray traces an analytic scene into a G-buffer EXR with its
+// ground-truth AO, and writes the camera JSON beside it so that `ssao render OUT.exr` works.
+#include <unistd.h>
+
+#include <cctype>
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <string>
+
 #include "commands.hpp"
+#include "output_files.hpp"
+#include "ssao/error.hpp"
+#include "ssao/scene.hpp"
 
 namespace ssao::cli {
-int sceneCommand(const Args&) { throw UsageError("scene: not implemented yet"); }
+namespace {
+
+const char* kSceneUsage =
+    "usage: ssao scene SCENE.json -o OUT.exr [options]\n"
+    "Writes Z, N.X/N.Y/N.Z, id, terrain.Z, AO.Y (ground truth) and AO.stderr to OUT.exr and\n"
+    "the camera JSON to OUT.json.\n"
+    "  --width W, --height H   image size (default: the scene's; one alone keeps its aspect)\n"
+    "  --spp N                 AO rays per pixel (default 256)\n"
+    "  --seed S                seed of the AO rays (default 1)\n"
+    "  --threads T             worker threads (default: all)\n"
+    "  --progress              progress bar on stderr even when it is not a terminal\n";
+
+struct SceneOptions {
+  std::string input, output;
+  SceneRenderOptions render;
+  bool help = false;
+};
+
+long parseLong(const std::string& option, const std::string& text, long lo, long hi) {
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || errno != 0 || v < lo || v > hi ||
+      std::isspace(static_cast<unsigned char>(text[0])))
+    throw UsageError(option + ": '" + text + "' is not an integer in [" + std::to_string(lo) +
+                     ", " + std::to_string(hi) + "]");
+  return v;
+}
+
+SceneOptions parseSceneOptions(const Args& args) {
+  SceneOptions o;
+  o.render.progress = ::isatty(STDERR_FILENO) != 0;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> const std::string& {
+      if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
+      return args[++i];
+    };
+    if (a == "-h" || a == "--help") {
+      o.help = true;
+    } else if (a == "-o" || a == "--output") {
+      o.output = value();
+    } else if (a == "--width") {
+      o.render.width = static_cast<int>(parseLong(a, value(), 1, 16384));
+    } else if (a == "--height") {
+      o.render.height = static_cast<int>(parseLong(a, value(), 1, 16384));
+    } else if (a == "--spp") {
+      o.render.spp = static_cast<int>(parseLong(a, value(), 1, 1 << 20));
+    } else if (a == "--seed") {
+      o.render.seed = static_cast<unsigned>(parseLong(a, value(), 0, 0xffffffffL));
+    } else if (a == "--threads") {
+      o.render.threads = static_cast<int>(parseLong(a, value(), 1, 1024));
+    } else if (a == "--progress") {
+      o.render.progress = true;
+    } else if (!a.empty() && a[0] == '-') {
+      throw UsageError("unknown option '" + a + "'");
+    } else if (o.input.empty()) {
+      o.input = a;
+    } else {
+      throw UsageError("unexpected argument '" + a + "'");
+    }
+  }
+  if (o.help) return o;
+  if (o.input.empty()) throw UsageError("scene needs a scene file (SCENE.json)");
+  if (o.output.empty()) throw UsageError("scene needs -o OUT.exr");
+  return o;
+}
+
+// OUT.json beside OUT.exr: where `ssao render` looks for the camera first.
+std::string cameraPathFor(const std::string& output) {
+  std::string extension = std::filesystem::path(output).extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const size_t keep = extension == ".exr" ? output.size() - extension.size() : output.size();
+  return output.substr(0, keep) + ".json";
+}
+
+}  // namespace
+
+int sceneCommand(const Args& args) {
+  const SceneOptions o = parseSceneOptions(args);
+  if (o.help) {
+    std::cout << kSceneUsage;
+    return 0;
+  }
+  const std::string camera_path = cameraPathFor(o.output);
+  if (samePath(o.output, o.input))
+    throw Error("refusing to write over the scene file '" + o.input + "'");
+  if (samePath(camera_path, o.input))
+    throw Error("the camera JSON '" + camera_path +
+                "' would overwrite the scene file: " + "choose another output name");
+
+  const Scene scene = loadScene(o.input);
+  const SceneRender render = renderScene(scene, o.render);
+
+  StagedOutputs outputs;
+  writeSceneExr(outputs.stage(o.output), render);
+  writeText(outputs.stage(camera_path), sceneCameraJson(render));
+  outputs.commit();
+
+  std::printf("%s: %dx%d, %d spp, %.2f s, %.1f Mrays/s -> %s\n", o.input.c_str(), render.width,
+              render.height, render.spp, render.seconds, render.rays_per_second * 1e-6,
+              o.output.c_str());
+  return 0;
+}
+
 }  // namespace ssao::cli

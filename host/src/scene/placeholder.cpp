@@ -1,2 +1,0 @@
-// Scene renderer sources live in this folder.
-namespace ssao::scene {}

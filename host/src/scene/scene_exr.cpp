@@ -1,0 +1,43 @@
+// A scene render as a G-buffer EXR that `ssao render` reads directly.
+#include <cstdio>
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+
+#include "ssao/exr_io.hpp"
+#include "ssao/scene.hpp"
+
+namespace ssao {
+namespace {
+
+// Shortest decimal that reads back as the same float: 0.3 rather than 0.30000001192092896.
+double shortestDouble(float value) {
+  char text[32];
+  for (int digits = 6; digits < 9; ++digits) {
+    std::snprintf(text, sizeof(text), "%.*g", digits, static_cast<double>(value));
+    if (std::strtof(text, nullptr) == value) return std::strtod(text, nullptr);
+  }
+  return static_cast<double>(value);
+}
+
+}  // namespace
+
+std::string sceneCameraJson(const SceneRender& render) {
+  // Ordered, so the file reads like cameraToJson's with the scene's fields after it.
+  nlohmann::ordered_json object = nlohmann::ordered_json::parse(cameraToJson(render.camera));
+  object["ao_distance"] = shortestDouble(render.ao_distance);
+  object["spp"] = render.spp;
+  object["seed"] = render.seed;
+  return object.dump(2) + "\n";
+}
+
+void writeSceneExr(const std::string& path, const SceneRender& render) {
+  ExrChannels image;
+  image.width = render.width;
+  image.height = render.height;
+  image.names = {"Z", "N.X", "N.Y", "N.Z", "id", "terrain.Z", "AO.Y", "AO.stderr"};
+  image.values = {render.depth,         render.nx, render.ny,       render.nz, render.object_id,
+                  render.terrain_depth, render.ao, render.ao_stderr};
+  writeExr(path, image, sceneCameraJson(render));
+}
+
+}  // namespace ssao
