@@ -9,7 +9,10 @@
 //    so detail shadowing darkens small creases the base radius smooths over, and is gone beyond
 //    depth 1 / DetailFadeOut, where its small radius covers less than a pixel and would only
 //    add noise.
-// Sky stays exactly 1 in both.
+// Sky stays exactly 1 in both. Built with -D TILED_RANDOMIZATION (r_optimized_ssao), the
+// rotation and jitter come from a 4x4 tile (rotation.h) and the host halves RAY_COUNT: each
+// pixel casts half the rays, the 16 rotations of a tile together cover the circle, and the blur
+// gathers them; cheaper, at the price of a periodic, less uniform noise.
 //
 // Per pixel, RAY_COUNT directions from a cosine-distributed table (tangent space, z along the
 // normal) are rotated by a per-pixel random angle, and each is marched in STEP_COUNT steps
@@ -87,9 +90,15 @@ __kernel void ssao_raycast(__global const float* depth, __global const float* no
   const float oz = pz + nz * normal_bias * r;
 
   // Per-pixel rotation of the direction set and jitter of the step positions.
+#ifdef TILED_RANDOMIZATION
+  const uint k = ssao_tile_rank((uint)x, (uint)y, seed);
+  const uint h = ssao_tile_rotation_hash(k);
+  const float jitter = ssao_tile_jitter(k);
+#else
   const uint h = ssao_pixel_hash((uint)x, (uint)y, seed);
-  const float ca = ssao_rotation_cos(h), sa = ssao_rotation_sin(h);
   const float jitter = ((float)(ssao_hash(h) >> 8) + 0.5f) * (1.0f / 16777216.0f);
+#endif
+  const float ca = ssao_rotation_cos(h), sa = ssao_rotation_sin(h);
 
   // Projection to pixels: pixel = offset + ndc * half_size, ndc = v.xy / (scale * w).
   const float half_w = 0.5f * width, half_h = 0.5f * height;

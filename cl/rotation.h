@@ -48,4 +48,27 @@ static inline float ssao_rotation_sin(unsigned int h) {
   return ssao_quadrant_sign(h) * (s + odd * (c - s));
 }
 
+// r_optimized_ssao: the rotation and the step jitter come from a 4x4 tile instead of a
+// per-pixel hash. The pixel's rank k in the tile is the 4x4 Bayer order (neighbours differ as
+// much as possible), its rotation (k + 0.5) / 16 of a turn, expressed as the h that
+// ssao_rotation_cos/sin decode: quadrant k / 4 in bits 8-9, the fraction of the quadrant in the
+// top bits. The seed turns the whole pattern.
+static inline unsigned int ssao_bayer4(unsigned int x, unsigned int y) {
+  const unsigned int a = x ^ y;
+  return ((a & 1u) << 3) | ((y & 1u) << 2) | (a & 2u) | ((y & 2u) >> 1);
+}
+
+static inline unsigned int ssao_tile_rank(unsigned int x, unsigned int y, unsigned int seed) {
+  return (ssao_bayer4(x & 3u, y & 3u) + seed) & 15u;
+}
+
+static inline unsigned int ssao_tile_rotation_hash(unsigned int k) {
+  return ((k >> 2) << 8) | ((2u * (k & 3u) + 1u) << 29);
+}
+
+// A second permutation of the rank, so the jitter is not in step with the rotation.
+static inline float ssao_tile_jitter(unsigned int k) {
+  return ((float)((k * 7u + 3u) & 15u) + 0.5f) * (1.0f / 16.0f);
+}
+
 #endif

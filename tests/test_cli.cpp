@@ -384,7 +384,7 @@ TEST_F(CliSettings, BadSetOrPresetIsUsageError) {
       {{"--set", "Radius=-1"}, "Radius"},
       {{"--set", "NoSuchField=1"}, "NoSuchField"},
       {{"--set", "Radius"}, "Radius"},
-      {{"--set", "r_half_scale_ssao=1"}, "not implemented yet"},
+      {{"--set", "r_ssao_quality=9"}, "r_ssao_quality"},
       {{"--set", "BlurTapCount=0"}, "BlurTapCount"},
       {{"--preset", "ultra"}, "ultra"},
   };
@@ -483,7 +483,7 @@ TEST_F(CliOutput, FailedRendersLeaveNoTemporaryFiles) {
       {kBlenderExr.string(), "--fov-x", "60"},                // normals need a rotation
       {p("x.exr"), "--fov-x", "60"},                          // not an EXR
       {kBlenderExr.string(), "--set", "Radius=0"},            // bad setting
-      {kBlenderExr.string(), "--set", "r_optimized_ssao=1"},  // not implemented
+      {kBlenderExr.string(), "--set", "r_double_depth_ssao=1"},  // no terrain depth
   };
   for (const auto& input : cases) {
     std::vector<std::string> args = {"render"};

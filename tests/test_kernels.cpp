@@ -143,7 +143,7 @@ TEST_P(KernelVsReference, DetailPath) {
   SSAOSettings st = kHQSSAOSettings;
   st.DetailStrength = 0.8f;
   st.DetailFadeOut = 0.1f;  // fades out between depth 0 and 10: spans the test depths
-  const DetailArgs args = detailArgs(st, detailRayMarch(), 99u);
+  const DetailArgs args = detailArgs(st, detailRayMarch(ConfigVars{}), 99u);
 
   GuardedBuffer<float> d_depth(dev, n(), depth.data());
   GuardedBuffer<float> d_normals(dev, 3 * n(), normals_planar.data());

@@ -106,24 +106,52 @@ TEST(ConfigVars, DefaultsAndNames) {
   EXPECT_EQ(SSM_HQ, 2);
 }
 
-TEST(ConfigVars, UnknownBadAndUnimplemented) {
+TEST(ConfigVars, UnknownAndBadValues) {
   ConfigVars v;
   EXPECT_FALSE(setConfigVar(v, "r_no_such_var", "1"));
   EXPECT_THROW(setConfigVar(v, "r_ssao_method", "x"), Error);
   EXPECT_THROW(setConfigVar(v, "r_ssao_method", "3"), Error);
-  EXPECT_TRUE(setConfigVar(v, "r_half_scale_ssao", "0"));
-  for (const char* name : {"r_half_scale_ssao", "r_optimized_ssao", "r_double_depth_ssao"}) {
-    try {
-      setConfigVar(v, name, "1");
-      FAIL() << name;
-    } catch (const Error& e) {
-      EXPECT_NE(std::string(e.what()).find("not implemented yet"), std::string::npos);
-    }
-  }
+  EXPECT_THROW(setConfigVar(v, "r_ssao_quality", "5"), Error);
+  EXPECT_THROW(setConfigVar(v, "r_half_scale_ssao", "yes"), Error);
+  // The specification's switches: "set to non-zero value" enables, whatever the value.
+  EXPECT_TRUE(setConfigVar(v, "r_half_scale_ssao", "-1"));
+  EXPECT_TRUE(setConfigVar(v, "r_optimized_ssao", "7"));
+  EXPECT_TRUE(setConfigVar(v, "r_double_depth_ssao", "1"));
+  EXPECT_EQ(v.r_half_scale_ssao, 1);
+  EXPECT_EQ(v.r_optimized_ssao, 1);
+  EXPECT_EQ(v.r_double_depth_ssao, 1);
+  v = ConfigVars{};
   EXPECT_THROW(setConfigVar(v, "r_ssao_method", "0"), Error);
   EXPECT_EQ(v.r_ssao_method, SSM_DEFAULT);  // a rejected value leaves the variable as it was
   EXPECT_TRUE(setConfigVar(v, "r_ssao_method", "2"));
   EXPECT_EQ(v.r_ssao_method, SSM_HQ);
+}
+
+TEST(ConfigVars, QualityLevelsApplyTheirRowAndLaterSetsOverride) {
+  ConfigVars v;
+  EXPECT_EQ(v.r_ssao_quality, 3);  // "high" is the default, and matches the other defaults
+  for (int level = 0; level < 5; ++level) {
+    ASSERT_TRUE(setConfigVar(v, "r_ssao_quality", std::to_string(level)));
+    EXPECT_EQ(v.r_ssao_method, kQualityLevels[level].r_ssao_method) << level;
+    EXPECT_EQ(v.r_half_scale_ssao, kQualityLevels[level].r_half_scale_ssao) << level;
+    EXPECT_EQ(v.r_optimized_ssao, kQualityLevels[level].r_optimized_ssao) << level;
+  }
+  ASSERT_TRUE(setConfigVar(v, "r_ssao_quality", "1"));  // low: half scale + optimized
+  EXPECT_EQ(v.r_half_scale_ssao, 1);
+  ASSERT_TRUE(setConfigVar(v, "r_half_scale_ssao", "0"));  // an explicit set afterwards wins
+  EXPECT_EQ(v.r_half_scale_ssao, 0);
+  EXPECT_EQ(v.r_optimized_ssao, 1);
+  EXPECT_EQ(v.r_ssao_quality, 1);
+}
+
+TEST(Method, OptimizedHalvesTheRaysAndTilesTheRandomization) {
+  ConfigVars v;
+  const RayMarch full = rayMarchFor(v);
+  v.r_optimized_ssao = 1;
+  const RayMarch opt = rayMarchFor(v);
+  EXPECT_EQ(opt.ray_count, full.ray_count / 2);
+  EXPECT_TRUE(opt.tiled);
+  EXPECT_FALSE(full.tiled);
 }
 
 TEST(Method, CosineDirectionsAreUnitAndCosineDistributed) {

@@ -12,8 +12,8 @@ SSAOEffect::SSAOEffect(int width, int height) : width_(width), height_(height) {
                 " is outside 1.." + std::to_string(kMaxImageSide) + " per side");
 }
 
-void SSAOEffect::checkFrame(const FrameInput& frame, const SSAOSettings& settings,
-                            const ConfigVars& vars) const {
+FramePlan SSAOEffect::planFrame(const FrameInput& frame, const SSAOSettings& settings,
+                                const ConfigVars& vars) const {
   if (frame.width != width_ || frame.height != height_)
     throw Error("frame is " + std::to_string(frame.width) + "x" + std::to_string(frame.height) +
                 " but the effect was made for " + std::to_string(width_) + "x" +
@@ -21,11 +21,22 @@ void SSAOEffect::checkFrame(const FrameInput& frame, const SSAOSettings& setting
   if (!frame.depth) throw Error("frame has no depth buffer");
   if (!(frame.sky_depth > 0.0f)) throw Error("sky depth threshold must be > 0");
   validate(settings);
-  validate(rayMarchFor(vars));
-  // Guard against a registry bypass: only the implemented method may reach the kernels.
-  if (vars.r_half_scale_ssao || vars.r_optimized_ssao ||
-      vars.r_ssao_quality || vars.r_double_depth_ssao)
-    throw Error("this configuration of the config variables is not implemented yet");
+  if (vars.r_double_depth_ssao && !frame.terrain_depth)
+    throw Error("r_double_depth_ssao needs a terrain depth buffer (--terrain-depth CH)");
+
+  FramePlan plan;
+  plan.off = vars.r_ssao_quality == kQualityOff;
+  plan.double_depth = vars.r_double_depth_ssao != 0;
+  plan.half = vars.r_half_scale_ssao != 0;
+  plan.full = screenArgs(frame.camera, width_, height_, frame.sky_depth);
+  plan.work = plan.half ? halfScreen(plan.full) : plan.full;
+  plan.normals = {frame.normals != nullptr, normalsToView(frame)};
+  const RayMarch march = rayMarchFor(vars);
+  validate(march);
+  plan.raycast = raycastArgs(settings, march, frame.seed);
+  plan.detail = usesDetailPath(vars, settings);
+  if (plan.detail) plan.detail_args = detailArgs(settings, detailRayMarch(vars), frame.seed);
+  return plan;
 }
 
 glm::mat3 normalsToView(const FrameInput& frame) {

@@ -36,6 +36,9 @@ cl::Buffer constantBuffer(Device& device, const std::vector<T>& data) {
 Kernels::Kernels(Device& device)
     : device_(device),
       normals_(device.program("normals"), "ssao_normals"),
+      downsample_(device.program("resample"), "ssao_downsample"),
+      upsample_(device.program("resample"), "ssao_upsample"),
+      combine_(device.program("terrain"), "ssao_combine_terrain"),
       dummy_normals_(device.context(), CL_MEM_READ_ONLY, 3 * sizeof(float)) {}
 
 cl::Event Kernels::launch(cl::Kernel& kernel, const ScreenArgs& s) {
@@ -76,7 +79,8 @@ cl::Event Kernels::raycast(const ScreenArgs& s, const RaycastArgs& a, const cl::
   // Ray and step counts are compile-time constants so the loops unroll; each variant is built
   // once per process and cached on disk.
   const std::string defines = "-D RAY_COUNT=" + std::to_string(a.march.ray_count) +
-                              " -D STEP_COUNT=" + std::to_string(a.march.step_count);
+                              " -D STEP_COUNT=" + std::to_string(a.march.step_count) +
+                              (a.march.tiled ? " -D TILED_RANDOMIZATION" : "");
   cl::Kernel k(device_.program("raycast", defines), "ssao_raycast");
   directions_ = constantBuffer(device_, cosineDirections(a.march.ray_count));
   tone_ = constantBuffer(device_, toneTable(a.march.ray_count, a.brightness, a.contrast));
@@ -100,6 +104,33 @@ cl::Event Kernels::detail(const ScreenArgs& s, const DetailArgs& a, const cl::Bu
           r.march.thickness_scale, r.march.normal_bias, r.march.depth_epsilon, cl_uint(r.seed),
           a.strength, a.fade_out);
   return launch(k, s);
+}
+
+cl::Event Kernels::downsample(const ScreenArgs& full, const cl::Buffer& depth,
+                              const cl::Buffer* normals, cl::Buffer& half_depth,
+                              cl::Buffer& half_normals) {
+  const ScreenArgs half = halfScreen(full);
+  setArgs(downsample_, depth, normals ? *normals : dummy_normals_, half_depth, half_normals,
+          full.width, full.height, half.width, half.height, full.sky_depth,
+          cl_int(normals != nullptr));
+  return launch(downsample_, half);
+}
+
+cl::Event Kernels::upsample(const ScreenArgs& full, const cl::Buffer& half_ao,
+                            const cl::Buffer& half_depth, const cl::Buffer& depth,
+                            cl::Buffer& ao) {
+  const ScreenArgs half = halfScreen(full);
+  setArgs(upsample_, half_ao, half_depth, depth, ao, full.width, full.height, half.width,
+          half.height, full.sky_depth, kUpsampleDepthTolerance);
+  return launch(upsample_, full);
+}
+
+cl::Event Kernels::combineTerrain(const ScreenArgs& s, const cl::Buffer& depth,
+                                  const cl::Buffer& terrain, const cl::Buffer& terrain_smooth,
+                                  cl::Buffer& combined, cl::Buffer* normals) {
+  setArgs(combine_, depth, terrain, terrain_smooth, combined, normals ? *normals : dummy_normals_,
+          s.width, s.height, s.sky_depth, kTerrainEpsilon, cl_int(normals != nullptr));
+  return launch(combine_, s);
 }
 
 cl::Event Kernels::blurPass(const ScreenArgs& s, const BlurArgs& a, int step_x, int step_y,

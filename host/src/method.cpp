@@ -12,11 +12,24 @@ RayMarch rayMarchFor(const ConfigVars& vars) {
   // Occluder thickness 0.35 R: the best total RMSE against Cycles over the three Blender
   // fixtures among 0.25 .. 0.5 R (tests/test_blender_fixtures.cpp). Thicker registers solid
   // occluders better (sphere on floor), thinner casts less halo behind thin ones (pillars).
-  if (vars.r_ssao_method == SSM_HQ) return {16, 8, 0.35f, 0.02f, 1e-3f};
-  return {8, 6, 0.35f, 0.02f, 1e-3f};
+  RayMarch m = vars.r_ssao_method == SSM_HQ ? RayMarch{16, 8, 0.35f, 0.02f, 1e-3f}
+                                            : RayMarch{8, 6, 0.35f, 0.02f, 1e-3f};
+  if (vars.r_optimized_ssao) {
+    // Half the rays per pixel; the 4x4 tile of rotations makes up for it after the blur.
+    m.ray_count = std::max(1, m.ray_count / 2);
+    m.tiled = true;
+  }
+  return m;
 }
 
-RayMarch detailRayMarch() { return {8, 4, 0.35f, 0.02f, 1e-3f}; }
+RayMarch detailRayMarch(const ConfigVars& vars) {
+  RayMarch m{8, 4, 0.35f, 0.02f, 1e-3f};
+  if (vars.r_optimized_ssao) {
+    m.ray_count /= 2;
+    m.tiled = true;
+  }
+  return m;
+}
 
 bool usesDetailPath(const ConfigVars& vars, const SSAOSettings& settings) {
   return vars.r_ssao_method == SSM_HQ && settings.DetailPathEnable != 0;

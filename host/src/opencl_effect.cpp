@@ -7,59 +7,73 @@
 namespace ssao {
 namespace {
 
-// The effect on an OpenCL device: buffers for one resolution, allocated once.
+// The effect on an OpenCL device: buffers for one resolution, allocated once (the half-scale
+// and double-depth ones on first use), reused across frames.
 class OpenCLEffect final : public SSAOEffect {
  public:
   OpenCLEffect(Device& device, int width, int height)
       : SSAOEffect(width, height), device_(device), kernels_(device) {
-    const size_t n = static_cast<size_t>(width) * height;
-    const cl::Context& ctx = device.context();
-    depth_ = cl::Buffer(ctx, CL_MEM_READ_ONLY, n * sizeof(float));
-    normals_in_ = cl::Buffer(ctx, CL_MEM_READ_ONLY, 3 * n * sizeof(float));
-    normals_ = cl::Buffer(ctx, CL_MEM_READ_WRITE, 3 * n * sizeof(float));
-    ao_ = cl::Buffer(ctx, CL_MEM_READ_WRITE, n * sizeof(float));
-    scratch_ = cl::Buffer(ctx, CL_MEM_READ_WRITE, n * sizeof(float));
+    depth_in_ = buffer(pixels());
+    normals_in_ = buffer(3 * pixels());
+    ao_ = buffer(pixels());
+    full_ = {depth_in_, normals_in_, buffer(3 * pixels()), ao_, buffer(pixels())};
   }
 
   void RenderSSAOEffect(const FrameInput& frame, const SSAOSettings& settings,
                         const ConfigVars& vars) override {
-    checkFrame(frame, settings, vars);
+    plan_ = planFrame(frame, settings, vars);
     events_.clear();
-    const size_t n = static_cast<size_t>(width_) * height_;
+    upsampled_ = true;
     cl::CommandQueue& q = device_.queue();
-    q.enqueueWriteBuffer(depth_, CL_FALSE, 0, n * sizeof(float), frame.depth);
-    NormalArgs normal_args;
+    if (plan_.off) {
+      q.enqueueFillBuffer(ao_, 1.0f, 0, pixels() * sizeof(float));
+      return;
+    }
+    q.enqueueWriteBuffer(depth_in_, CL_FALSE, 0, pixels() * sizeof(float), frame.depth);
     if (frame.normals) {
-      staging_ = planarNormals(frame.normals, n);
+      staging_ = planarNormals(frame.normals, pixels());
       q.enqueueWriteBuffer(normals_in_, CL_FALSE, 0, staging_.size() * sizeof(float),
                            staging_.data());
-      normal_args = {true, normalsToView(frame)};
     }
-    screen_ = screenArgs(frame.camera, width_, height_, frame.sky_depth);
-    const RayMarch march = rayMarchFor(vars);
+    cl::Buffer* normals_in = frame.normals ? &normals_in_ : nullptr;
 
-    record("normals", kernels_.normals(screen_, normal_args, depth_,
-                                       frame.normals ? &normals_in_ : nullptr, normals_));
-    record("raycast", kernels_.raycast(screen_, raycastArgs(settings, march, frame.seed), depth_,
-                                       normals_, ao_));
-    if (usesDetailPath(vars, settings))
-      record("detail", kernels_.detail(screen_, detailArgs(settings, detailRayMarch(), frame.seed),
-                                       depth_, normals_, ao_));
-    // The host copy of the normals must outlive the non-blocking upload.
-    q.finish();
+    full_.depth = depth_in_;
+    if (plan_.double_depth) combineTerrain(frame.terrain_depth, normals_in);
+    work_ = &full_;
+    if (plan_.half) {
+      allocateHalf();
+      record("downsample", kernels_.downsample(plan_.full, full_.depth, normals_in, half_.depth,
+                                               half_.normals_in));
+      work_ = &half_;
+      upsampled_ = false;
+    }
+    const cl::Buffer* work_normals_in = normals_in ? &work_->normals_in : nullptr;
+    record("normals", kernels_.normals(plan_.work, plan_.normals, work_->depth, work_normals_in,
+                                       work_->normals));
+    record("raycast",
+           kernels_.raycast(plan_.work, plan_.raycast, work_->depth, work_->normals, work_->ao));
+    if (plan_.detail)
+      record("detail", kernels_.detail(plan_.work, plan_.detail_args, work_->depth,
+                                       work_->normals, work_->ao));
+    q.finish();  // the host copies (normals, terrain) must outlive the non-blocking uploads
   }
 
   void BlurSSAO(const SSAOSettings& settings) override {
     validate(settings);
+    if (plan_.off) return;
     const BlurArgs args = blurArgs(settings);
     for (int pass = 0; pass < settings.BlurPassCount; ++pass) {
-      record("blur_h", kernels_.blurPass(screen_, args, 1, 0, ao_, depth_, scratch_));
-      record("blur_v", kernels_.blurPass(screen_, args, 0, 1, scratch_, depth_, ao_));
+      record("blur_h", kernels_.blurPass(plan_.work, args, 1, 0, work_->ao, work_->depth,
+                                         work_->scratch));
+      record("blur_v", kernels_.blurPass(plan_.work, args, 0, 1, work_->scratch, work_->depth,
+                                         work_->ao));
     }
+    upsample();
   }
 
   std::vector<float> ao() override {
-    std::vector<float> out(static_cast<size_t>(width_) * height_);
+    upsample();  // a frame that skipped BlurSSAO still comes back at full resolution
+    std::vector<float> out(pixels());
     device_.queue().enqueueReadBuffer(ao_, CL_TRUE, 0, out.size() * sizeof(float), out.data());
     return out;
   }
@@ -76,13 +90,63 @@ class OpenCLEffect final : public SSAOEffect {
   }
 
  private:
+  // The buffers of one resolution: depth, input normals, view normals, AO, blur scratch.
+  struct Level {
+    cl::Buffer depth, normals_in, normals, ao, scratch;
+  };
+
+  size_t pixels() const { return static_cast<size_t>(width_) * height_; }
+  cl::Buffer buffer(size_t floats) {
+    return cl::Buffer(device_.context(), CL_MEM_READ_WRITE, floats * sizeof(float));
+  }
+
+  void allocateHalf() {
+    if (half_.depth()) return;
+    const size_t m = static_cast<size_t>(plan_.work.width) * plan_.work.height;
+    half_ = {buffer(m), buffer(3 * m), buffer(3 * m), buffer(m), buffer(m)};
+  }
+
+  // Terrain depth -> blurred (blur.cl on itself, guided by the raw terrain) -> laid under the
+  // scene's depth; terrain pixels lose their input normals.
+  void combineTerrain(const float* terrain, cl::Buffer* normals_in) {
+    if (!terrain_()) {
+      terrain_ = buffer(pixels());
+      terrain_smooth_ = buffer(pixels());
+      terrain_scratch_ = buffer(pixels());
+      combined_ = buffer(pixels());
+    }
+    device_.queue().enqueueWriteBuffer(terrain_, CL_FALSE, 0, pixels() * sizeof(float), terrain);
+    const BlurArgs args = terrainBlurArgs();
+    const cl::Buffer* source = &terrain_;
+    for (int pass = 0; pass < kTerrainBlurPasses; ++pass) {
+      record("terrain_blur_h", kernels_.blurPass(plan_.full, args, 1, 0, *source, terrain_,
+                                                 terrain_scratch_));
+      record("terrain_blur_v", kernels_.blurPass(plan_.full, args, 0, 1, terrain_scratch_,
+                                                 terrain_, terrain_smooth_));
+      source = &terrain_smooth_;
+    }
+    record("terrain_combine", kernels_.combineTerrain(plan_.full, depth_in_, terrain_,
+                                                      terrain_smooth_, combined_, normals_in));
+    full_.depth = combined_;
+  }
+
+  void upsample() {
+    if (upsampled_) return;
+    record("upsample", kernels_.upsample(plan_.full, half_.ao, half_.depth, full_.depth, ao_));
+    upsampled_ = true;
+  }
+
   void record(const char* name, cl::Event event) { events_.emplace_back(name, event); }
 
   Device& device_;
   Kernels kernels_;
-  cl::Buffer depth_, normals_in_, normals_, ao_, scratch_;
+  cl::Buffer depth_in_, normals_in_, ao_;
+  cl::Buffer terrain_, terrain_smooth_, terrain_scratch_, combined_;
+  Level full_, half_;
+  Level* work_ = &full_;
+  FramePlan plan_;
+  bool upsampled_ = true;
   std::vector<float> staging_;  // planar input normals, alive until the upload has run
-  ScreenArgs screen_;
   std::vector<std::pair<std::string, cl::Event>> events_;
 };
 

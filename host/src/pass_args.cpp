@@ -12,6 +12,13 @@ ScreenArgs screenArgs(const Camera& camera, int width, int height, float sky_dep
   return s;
 }
 
+ScreenArgs halfScreen(const ScreenArgs& full) {
+  ScreenArgs half = full;
+  half.width = (full.width + 1) / 2;
+  half.height = (full.height + 1) / 2;
+  return half;
+}
+
 RaycastArgs raycastArgs(const SSAOSettings& st, const RayMarch& march, unsigned int seed) {
   return {st.Radius,
           st.DepthRange,

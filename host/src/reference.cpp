@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace ssao::reference {
 namespace {
@@ -113,9 +114,17 @@ int blockedRays(const ScreenArgs& s, const RaycastArgs& a,
   const glm::vec3 origin = p + n * a.march.normal_bias * r;
 
   // Per-pixel rotation of the direction set and jitter of the step positions.
-  const unsigned h = ssao_pixel_hash(x, y, a.seed);
+  unsigned h;
+  float jitter;
+  if (a.march.tiled) {  // r_optimized_ssao: from the 4x4 tile
+    const unsigned k = ssao_tile_rank(x, y, a.seed);
+    h = ssao_tile_rotation_hash(k);
+    jitter = ssao_tile_jitter(k);
+  } else {
+    h = ssao_pixel_hash(x, y, a.seed);
+    jitter = (static_cast<float>(ssao_hash(h) >> 8) + 0.5f) / 16777216.0f;
+  }
   const float ca = ssao_rotation_cos(h), sa = ssao_rotation_sin(h);
-  const float jitter = (static_cast<float>(ssao_hash(h) >> 8) + 0.5f) / 16777216.0f;
 
   int blocked = 0;
   for (const glm::vec4& tap : directions) {
@@ -173,6 +182,79 @@ void detail(const ScreenArgs& s, const DetailArgs& a, const float* depth,
       const float fade = std::max(0.0f, 1.0f - a.fade_out * d);
       ao[idx] *= 1.0f - a.strength * fade * occlusion;
     }
+  }
+}
+
+void downsample(const ScreenArgs& full, const float* depth, const glm::vec3* normals,
+                float* half_depth, glm::vec3* half_normals) {
+  const ScreenArgs half = halfScreen(full);
+  for (int hy = 0; hy < half.height; ++hy) {
+    for (int hx = 0; hx < half.width; ++hx) {
+      // The 2x2 block's nearest surface on even pixels, farthest on odd ones (checkerboard);
+      // sky only when the whole block is sky. Ties keep the first in x-major block order.
+      const bool want_far = ((hx + hy) & 1) != 0;
+      const int xs[2] = {2 * hx, std::min(2 * hx + 1, full.width - 1)};
+      const int ys[2] = {2 * hy, std::min(2 * hy + 1, full.height - 1)};
+      const int order[4][2] = {{0, 0}, {1, 0}, {0, 1}, {1, 1}};
+      int best = ys[0] * full.width + xs[0];
+      bool best_surface = false;
+      for (const auto& o : order) {
+        const int i = ys[o[1]] * full.width + xs[o[0]];
+        if (!isSurface(depth[i], full.sky_depth)) continue;
+        const bool better = !best_surface || (want_far ? depth[i] > depth[best]
+                                                       : depth[i] < depth[best]);
+        if (better) best = i, best_surface = true;
+      }
+      const int out = hy * half.width + hx;
+      half_depth[out] = depth[best];
+      if (normals) half_normals[out] = normals[best];
+    }
+  }
+}
+
+void upsample(const ScreenArgs& full, const float* half_ao, const float* half_depth,
+              const float* depth, float* ao) {
+  const ScreenArgs half = halfScreen(full);
+  for (int y = 0; y < full.height; ++y) {
+    for (int x = 0; x < full.width; ++x) {
+      const float d = depth[y * full.width + x];
+      if (!isSurface(d, full.sky_depth)) {
+        ao[y * full.width + x] = 1.0f;
+        continue;
+      }
+      // The 2x2 half-resolution samples around the pixel, bilinear weights, kept only where the
+      // sample's depth is within the tolerance; else the sample nearest in depth.
+      const float u = 0.5f * (x + 0.5f) - 0.5f, v = 0.5f * (y + 0.5f) - 0.5f;
+      const float fu = std::floor(u), fv = std::floor(v), tu = u - fu, tv = v - fv;
+      const int cols[2] = {std::clamp(static_cast<int>(fu), 0, half.width - 1),
+                           std::clamp(static_cast<int>(fu) + 1, 0, half.width - 1)};
+      const int rows[2] = {std::clamp(static_cast<int>(fv), 0, half.height - 1),
+                           std::clamp(static_cast<int>(fv) + 1, 0, half.height - 1)};
+      const float wu[2] = {1.0f - tu, tu}, wv[2] = {1.0f - tv, tv};
+      const float tol2 = kUpsampleDepthTolerance * kUpsampleDepthTolerance * d * d;
+      float sum = 0, weight = 0, nearest = 1.0f, nearest_d2 = INFINITY;
+      for (int j = 0; j < 2; ++j) {
+        for (int i = 0; i < 2; ++i) {
+          const int k = rows[j] * half.width + cols[i];
+          const float h = half_depth[k];
+          const float d2 = isSurface(h, full.sky_depth) ? (h - d) * (h - d) : INFINITY;
+          if (d2 <= tol2) sum += wu[i] * wv[j] * half_ao[k], weight += wu[i] * wv[j];
+          if (d2 < nearest_d2) nearest = half_ao[k], nearest_d2 = d2;
+        }
+      }
+      ao[y * full.width + x] = weight > 0.0f ? sum / weight : nearest;
+    }
+  }
+}
+
+void combineTerrain(const ScreenArgs& s, const float* depth, const float* terrain,
+                    const float* terrain_smooth, float* combined, glm::vec3* normals) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (int i = 0; i < s.width * s.height; ++i) {
+    const bool on_terrain = isSurface(terrain[i], s.sky_depth) &&
+                            !(depth[i] < terrain[i] * (1.0f - kTerrainEpsilon));
+    combined[i] = on_terrain ? terrain_smooth[i] : depth[i];
+    if (normals && on_terrain) normals[i] = glm::vec3(nan);
   }
 }
 

@@ -7,59 +7,115 @@ namespace ssao {
 namespace {
 
 // The effect computed by the scalar C++ reference, with the same chain of passes as the
-// OpenCL effect. Timings are host wall-clock milliseconds.
+// OpenCL effect (opencl_effect.cpp). Timings are host wall-clock milliseconds.
 class ReferenceEffect final : public SSAOEffect {
  public:
   ReferenceEffect(int width, int height)
-      : SSAOEffect(width, height),
-        depth_(static_cast<size_t>(width) * height),
-        normals_(depth_.size()),
-        ao_(depth_.size()),
-        scratch_(depth_.size()) {}
+      : SSAOEffect(width, height), depth_(pixels()), ao_(pixels()) {}
 
   void RenderSSAOEffect(const FrameInput& frame, const SSAOSettings& settings,
                         const ConfigVars& vars) override {
-    checkFrame(frame, settings, vars);
+    plan_ = planFrame(frame, settings, vars);
     timings_.clear();
-    depth_.assign(frame.depth, frame.depth + depth_.size());
-    screen_ = screenArgs(frame.camera, width_, height_, frame.sky_depth);
-    const NormalArgs normal_args{frame.normals != nullptr, normalsToView(frame)};
-    const RayMarch march = rayMarchFor(vars);
+    upsampled_ = true;
+    if (plan_.off) {
+      ao_.assign(pixels(), 1.0f);
+      return;
+    }
+    depth_.assign(frame.depth, frame.depth + pixels());
+    normals_in_.clear();
+    if (frame.normals) normals_in_.assign(frame.normals, frame.normals + pixels());
+    glm::vec3* normals_in = frame.normals ? normals_in_.data() : nullptr;
+    if (plan_.double_depth) combineTerrain(frame.terrain_depth, normals_in);
+
+    const size_t m = static_cast<size_t>(plan_.work.width) * plan_.work.height;
+    work_depth_ = depth_;
+    work_normals_in_ = normals_in_;
+    if (plan_.half) {
+      work_depth_.assign(m, 0.0f);
+      work_normals_in_.assign(normals_in ? m : 0, glm::vec3(0.0f));
+      timed("downsample", [&] {
+        reference::downsample(plan_.full, depth_.data(), normals_in, work_depth_.data(),
+                              work_normals_in_.data());
+      });
+      upsampled_ = false;
+    }
+    work_normals_.assign(m, glm::vec3(0.0f));
+    work_ao_.assign(m, 1.0f);
     timed("normals", [&] {
-      reference::normals(screen_, normal_args, depth_.data(), frame.normals, normals_.data());
+      reference::normals(plan_.work, plan_.normals, work_depth_.data(),
+                         normals_in ? work_normals_in_.data() : nullptr, work_normals_.data());
     });
     timed("raycast", [&] {
-      reference::raycast(screen_, raycastArgs(settings, march, frame.seed), depth_.data(),
-                         normals_.data(), ao_.data());
+      reference::raycast(plan_.work, plan_.raycast, work_depth_.data(), work_normals_.data(),
+                         work_ao_.data());
     });
-    if (usesDetailPath(vars, settings)) detailPass(frame, settings);
-  }
-
-  void detailPass(const FrameInput& frame, const SSAOSettings& settings) {  // see cl/raycast.cl
-    timed("detail", [&] {
-      reference::detail(screen_, detailArgs(settings, detailRayMarch(), frame.seed),
-                        depth_.data(), normals_.data(), ao_.data());
-    });
+    if (plan_.detail) {
+      timed("detail", [&] {
+        reference::detail(plan_.work, plan_.detail_args, work_depth_.data(),
+                          work_normals_.data(), work_ao_.data());
+      });
+    }
+    if (!plan_.half) ao_ = work_ao_;
   }
 
   void BlurSSAO(const SSAOSettings& settings) override {
     validate(settings);
+    if (plan_.off) return;
     const BlurArgs args = blurArgs(settings);
+    std::vector<float> scratch(work_ao_.size());
     for (int pass = 0; pass < settings.BlurPassCount; ++pass) {
       timed("blur_h", [&] {
-        reference::blurPass(screen_, args, 1, 0, ao_.data(), depth_.data(), scratch_.data());
+        reference::blurPass(plan_.work, args, 1, 0, work_ao_.data(), work_depth_.data(),
+                            scratch.data());
       });
       timed("blur_v", [&] {
-        reference::blurPass(screen_, args, 0, 1, scratch_.data(), depth_.data(), ao_.data());
+        reference::blurPass(plan_.work, args, 0, 1, scratch.data(), work_depth_.data(),
+                            work_ao_.data());
       });
     }
+    if (!plan_.half) ao_ = work_ao_;
+    upsample();
   }
 
-  std::vector<float> ao() override { return ao_; }
+  std::vector<float> ao() override {
+    upsample();
+    return ao_;
+  }
   std::vector<KernelTiming> timings() override { return timings_; }
   std::string deviceName() const override { return "reference (scalar C++)"; }
 
  private:
+  size_t pixels() const { return static_cast<size_t>(width_) * height_; }
+
+  void combineTerrain(const float* terrain, glm::vec3* normals_in) {
+    const std::vector<float> raw(terrain, terrain + pixels());
+    std::vector<float> smooth = raw, scratch(pixels());
+    const BlurArgs args = terrainBlurArgs();
+    for (int pass = 0; pass < kTerrainBlurPasses; ++pass) {
+      timed("terrain_blur_h", [&] {
+        reference::blurPass(plan_.full, args, 1, 0, smooth.data(), raw.data(), scratch.data());
+      });
+      timed("terrain_blur_v", [&] {
+        reference::blurPass(plan_.full, args, 0, 1, scratch.data(), raw.data(), smooth.data());
+      });
+    }
+    const std::vector<float> scene = depth_;
+    timed("terrain_combine", [&] {
+      reference::combineTerrain(plan_.full, scene.data(), raw.data(), smooth.data(),
+                                depth_.data(), normals_in);
+    });
+  }
+
+  void upsample() {
+    if (upsampled_) return;
+    timed("upsample", [&] {
+      reference::upsample(plan_.full, work_ao_.data(), work_depth_.data(), depth_.data(),
+                          ao_.data());
+    });
+    upsampled_ = true;
+  }
+
   template <typename F>
   void timed(const char* name, F&& work) {
     const auto start = std::chrono::steady_clock::now();
@@ -68,10 +124,13 @@ class ReferenceEffect final : public SSAOEffect {
     timings_.push_back({name, ms.count()});
   }
 
-  std::vector<float> depth_;
-  std::vector<glm::vec3> normals_;
-  std::vector<float> ao_, scratch_;
-  ScreenArgs screen_;
+  FramePlan plan_;
+  bool upsampled_ = true;
+  std::vector<float> depth_;  // full resolution, after the double-depth combine
+  std::vector<glm::vec3> normals_in_;
+  std::vector<float> work_depth_, work_ao_;  // at the resolution the SSAO passes run at
+  std::vector<glm::vec3> work_normals_in_, work_normals_;
+  std::vector<float> ao_;  // full resolution
   std::vector<KernelTiming> timings_;
 };
 

@@ -15,10 +15,10 @@ struct VarSpec {
 
 const VarSpec kVars[] = {
     {"r_ssao_method", &ConfigVars::r_ssao_method, SSM_DEFAULT, SSM_HQ, SSM_HQ},
-    {"r_half_scale_ssao", &ConfigVars::r_half_scale_ssao, 0, 1, 0},
-    {"r_optimized_ssao", &ConfigVars::r_optimized_ssao, 0, 1, 0},
-    {"r_ssao_quality", &ConfigVars::r_ssao_quality, 0, 4, 0},
-    {"r_double_depth_ssao", &ConfigVars::r_double_depth_ssao, 0, 1, 0},
+    {"r_half_scale_ssao", &ConfigVars::r_half_scale_ssao, 0, 1, 1},
+    {"r_optimized_ssao", &ConfigVars::r_optimized_ssao, 0, 1, 1},
+    {"r_ssao_quality", &ConfigVars::r_ssao_quality, 0, 4, 4},
+    {"r_double_depth_ssao", &ConfigVars::r_double_depth_ssao, 0, 1, 1},
 };
 
 }  // namespace
@@ -34,6 +34,12 @@ bool setConfigVar(ConfigVars& vars, const std::string& name, const std::string& 
                   std::to_string(v.max) + "]");
     if (parsed > v.max_implemented) throw Error(name + " = " + value + ": not implemented yet");
     vars.*v.member = static_cast<int>(parsed);
+    if (v.member == &ConfigVars::r_ssao_quality) {
+      const QualityLevel& level = kQualityLevels[parsed];
+      vars.r_ssao_method = level.r_ssao_method;
+      vars.r_half_scale_ssao = level.r_half_scale_ssao;
+      vars.r_optimized_ssao = level.r_optimized_ssao;
+    }
     return true;
   }
   return false;

@@ -22,6 +22,7 @@ struct FrameInput {
   int height = 0;
   const float* depth = nullptr;
   const glm::vec3* normals = nullptr;
+  const float* terrain_depth = nullptr;  // r_double_depth_ssao: the terrain alone, planar depth
   NormalSpace normal_space = NormalSpace::World;
   Camera camera;
   float sky_depth = kDefaultSkyDepth;
@@ -33,9 +34,22 @@ struct KernelTiming {
   double device_ms;
 };
 
+// What one frame runs, decided from the frame, the settings and the config variables.
+struct FramePlan {
+  bool off = false;           // r_ssao_quality = 0: AO = 1, nothing runs
+  bool double_depth = false;  // r_double_depth_ssao: blurred terrain under the rest
+  bool half = false;          // r_half_scale_ssao: the SSAO passes at ceil(w/2) x ceil(h/2)
+  ScreenArgs full, work;      // work = full, or its half-resolution screen
+  NormalArgs normals;
+  RaycastArgs raycast;
+  bool detail = false;  // SSM_HQ with DetailPathEnable
+  DetailArgs detail_args;
+};
+
 // The SSAO effect for one resolution. It owns its intermediate buffers and reuses them across
-// frames. Per frame: RenderSSAOEffect (normals -> ray casting -> brightness/contrast), then
-// BlurSSAO (depth-aware separable blur), then ao().
+// frames. Per frame, RenderSSAOEffect: [double-depth combine] -> [half-scale downsample] ->
+// normals -> ray casting (+ detail path) -> brightness/contrast; BlurSSAO: depth-aware
+// separable blur -> [depth-aware upsample]; then ao().
 class SSAOEffect {
  public:
   virtual ~SSAOEffect() = default;
@@ -54,9 +68,10 @@ class SSAOEffect {
 
  protected:
   SSAOEffect(int width, int height);
-  // Checks the frame and settings against this effect before any work is done.
-  void checkFrame(const FrameInput& frame, const SSAOSettings& settings,
-                  const ConfigVars& vars) const;
+  // Checks the frame, settings and variables against this effect before any work is done, and
+  // returns what the frame runs. Throws ssao::Error.
+  FramePlan planFrame(const FrameInput& frame, const SSAOSettings& settings,
+                      const ConfigVars& vars) const;
   int width_, height_;
 };
 

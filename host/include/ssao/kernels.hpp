@@ -33,6 +33,19 @@ class Kernels {
   cl::Event detail(const ScreenArgs& screen, const DetailArgs& args, const cl::Buffer& depth,
                    const cl::Buffer& normals, cl::Buffer& ao);
 
+  // r_half_scale_ssao. downsample: full depth (+ planar normals or null) -> half depth and
+  // planar half normals. upsample: half AO + half depth + full depth -> full AO.
+  cl::Event downsample(const ScreenArgs& full, const cl::Buffer& depth, const cl::Buffer* normals,
+                       cl::Buffer& half_depth, cl::Buffer& half_normals);
+  cl::Event upsample(const ScreenArgs& full, const cl::Buffer& half_ao,
+                     const cl::Buffer& half_depth, const cl::Buffer& depth, cl::Buffer& ao);
+
+  // r_double_depth_ssao: combined = terrain_smooth where the pixel shows the terrain, else depth;
+  // normals (planar, may be null) are set to NaN on terrain pixels.
+  cl::Event combineTerrain(const ScreenArgs& screen, const cl::Buffer& depth,
+                           const cl::Buffer& terrain, const cl::Buffer& terrain_smooth,
+                           cl::Buffer& combined, cl::Buffer* normals);
+
   // One 1-D pass along (step_x, step_y); ao_in and ao_out must differ.
   cl::Event blurPass(const ScreenArgs& screen, const BlurArgs& args, int step_x, int step_y,
                      const cl::Buffer& ao_in, const cl::Buffer& depth, cl::Buffer& ao_out);
@@ -41,7 +54,7 @@ class Kernels {
   cl::Event launch(cl::Kernel& kernel, const ScreenArgs& screen);
 
   Device& device_;
-  cl::Kernel normals_;
+  cl::Kernel normals_, downsample_, upsample_, combine_;
   cl::Buffer dummy_normals_;  // bound when there are no input normals
   cl::Buffer directions_, detail_directions_, tone_, spatial_;  // tables of the last launches
 };

@@ -17,14 +17,15 @@ struct RayMarch {
   float normal_bias;      // ray origin offset along the normal, in radii (self-occlusion)
   float depth_epsilon;    // relative depth tolerance of the occlusion tests (behind the
                           // visible surface; visible point above the tangent plane)
+  bool tiled = false;     // r_optimized_ssao: rotation and jitter from a 4x4 tile
 };
 
 constexpr int kMaxRayCount = 64;
 constexpr int kMaxStepCount = 32;
 
 RayMarch rayMarchFor(const ConfigVars& vars);
-// The detail path's sampling (SSM_HQ with DetailPathEnable).
-RayMarch detailRayMarch();
+// The detail path's sampling (SSM_HQ with DetailPathEnable); r_optimized_ssao applies too.
+RayMarch detailRayMarch(const ConfigVars& vars);
 // Whether the frame runs the detail path: SSM_HQ and DetailPathEnable.
 bool usesDetailPath(const ConfigVars& vars, const SSAOSettings& settings);
 

@@ -24,6 +24,18 @@ struct ScreenArgs {
 
 ScreenArgs screenArgs(const Camera& camera, int width, int height, float sky_depth);
 
+// The half-resolution screen of r_half_scale_ssao: ceil(w/2) x ceil(h/2), same camera. Each
+// half-resolution pixel stands for its 2x2 block (see cl/resample.cl).
+ScreenArgs halfScreen(const ScreenArgs& full);
+
+// Upsample: half-resolution samples within this relative depth of the pixel's are blended.
+constexpr float kUpsampleDepthTolerance = 0.05f;
+
+// Double depth: the terrain blur (blur.cl on the terrain depth), and the relative depth by which
+// an object must be in front of the terrain to keep its own depth.
+constexpr int kTerrainBlurPasses = 2;
+constexpr float kTerrainEpsilon = 1e-3f;
+
 struct NormalArgs {
   bool has_input = false;   // use the renderer's normals where they are usable
   glm::mat3 to_view{1.0f};  // rotation of the input normals into view space
@@ -52,5 +64,12 @@ struct BlurArgs {
 };
 
 BlurArgs blurArgs(const SSAOSettings& settings);
+
+inline BlurArgs terrainBlurArgs() {
+  // 8 taps each side, twice: wider than the facets of a coarse terrain mesh seen at a few pixels
+  // per facet; sensitivity 2 (stop at 50 % off the local plane): the terrain is continuous, only
+  // its silhouettes against the sky or itself must stay sharp.
+  return {8, 1.0f, 2.0f};
+}
 
 }  // namespace ssao

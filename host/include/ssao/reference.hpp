@@ -21,6 +21,16 @@ void raycast(const ScreenArgs& screen, const RaycastArgs& args, const float* dep
 void detail(const ScreenArgs& screen, const DetailArgs& args, const float* depth,
             const glm::vec3* normals, float* ao);
 
+// cl/resample.cl. normals may be null (half_normals is then left as it is).
+void downsample(const ScreenArgs& full, const float* depth, const glm::vec3* normals,
+                float* half_depth, glm::vec3* half_normals);
+void upsample(const ScreenArgs& full, const float* half_ao, const float* half_depth,
+              const float* depth, float* ao);
+
+// cl/terrain.cl. normals may be null.
+void combineTerrain(const ScreenArgs& screen, const float* depth, const float* terrain,
+                    const float* terrain_smooth, float* combined, glm::vec3* normals);
+
 // cl/blur.cl: one 1-D pass along (step_x, step_y).
 void blurPass(const ScreenArgs& screen, const BlurArgs& args, int step_x, int step_y,
               const float* ao_in, const float* depth, float* ao_out);

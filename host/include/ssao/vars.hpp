@@ -13,9 +13,24 @@ struct ConfigVars {
   int r_ssao_method = SSM_DEFAULT;  // which method, and which SSAOSettings instance
   int r_half_scale_ssao = 0;        // non-zero: render SSAO into a half-resolution buffer
   int r_optimized_ssao = 0;         // non-zero: cheaper ray randomization
-  int r_ssao_quality = 0;           // quality level chosen in an options menu
+  int r_ssao_quality = 3;           // quality level of an options menu (kQualityLevels)
   int r_double_depth_ssao = 0;      // non-zero: blurred terrain depth under the other geometry
 };
+
+// r_ssao_quality: what each level of an options menu sets among the other variables. Setting
+// r_ssao_quality applies its row; a variable set after it overrides the row's value.
+struct QualityLevel {
+  const char* name;
+  int r_ssao_method, r_half_scale_ssao, r_optimized_ssao;  // level 0 ("off") skips the effect
+};
+constexpr QualityLevel kQualityLevels[] = {
+    {"off", SSM_DEFAULT, 0, 0},   // AO = 1 everywhere, no kernel runs
+    {"low", SSM_DEFAULT, 1, 1},   // half resolution, half the rays in a 4x4 tiled pattern
+    {"medium", SSM_DEFAULT, 1, 0},
+    {"high", SSM_DEFAULT, 0, 0},  // the default
+    {"ultra", SSM_HQ, 0, 0},      // more rays and the detail path
+};
+constexpr int kQualityOff = 0;
 
 // Sets a variable by name from text. Returns false when `name` is not a config variable;
 // throws ssao::Error when the value does not parse, is out of range, or selects behaviour

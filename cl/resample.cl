@@ -1,0 +1,102 @@
+// Half-scale SSAO (r_half_scale_ssao): the frame is downsampled to ceil(w/2) x ceil(h/2) before
+// the ray casting and the AO upsampled back after the blur, both depth-aware.
+#include "screen.h"
+
+// Each half-resolution pixel takes one of its (up to) 2x2 full-resolution pixels whole: its
+// depth and its input normal, never an average (an average of two surfaces is neither). Which
+// one alternates in a checkerboard: the nearest depth on even pixels, the farthest on odd ones,
+// so both sides of a silhouette survive in the half-resolution buffer and the upsample finds a
+// matching sample for every full-resolution pixel. Sky is taken only if all four are sky.
+// The half-resolution grid covers 2 * ceil(w/2) full columns: for odd sizes the last half
+// column sees the last full column only (the screen scale passed to the half-resolution passes
+// is widened to match: see halfScreen() on the host).
+__kernel void ssao_downsample(__global const float* depth, __global const float* normals_in,
+                              __global float* half_depth, __global float* half_normals,
+                              int width, int height, int half_width, int half_height,
+                              float sky_depth, int has_normals) {
+  const int gx = get_global_id(0);
+  const int gy = get_global_id(1);
+  const int hx = min(gx, half_width - 1), hy = min(gy, half_height - 1);
+  const int x0 = 2 * hx, y0 = 2 * hy;
+  const int x1 = min(x0 + 1, width - 1), y1 = min(y0 + 1, height - 1);
+  const int i00 = y0 * width + x0, i10 = y0 * width + x1;
+  const int i01 = y1 * width + x0, i11 = y1 * width + x1;
+  const int want_far = (hx + hy) & 1;
+  // Sky compares as +infinity for "nearest" and -infinity for "farthest", so a surface wins.
+  const float d00 = depth[i00], d10 = depth[i10], d01 = depth[i01], d11 = depth[i11];
+  const int s00 = is_surface(d00, sky_depth), s10 = is_surface(d10, sky_depth);
+  const int s01 = is_surface(d01, sky_depth), s11 = is_surface(d11, sky_depth);
+  const float k00 = want_far ? (s00 ? d00 : -INFINITY) : (s00 ? -d00 : -INFINITY);
+  const float k10 = want_far ? (s10 ? d10 : -INFINITY) : (s10 ? -d10 : -INFINITY);
+  const float k01 = want_far ? (s01 ? d01 : -INFINITY) : (s01 ? -d01 : -INFINITY);
+  const float k11 = want_far ? (s11 ? d11 : -INFINITY) : (s11 ? -d11 : -INFINITY);
+  int best = i00;
+  float best_key = k00;
+  best = k10 > best_key ? i10 : best;
+  best_key = fmax(best_key, k10);
+  best = k01 > best_key ? i01 : best;
+  best_key = fmax(best_key, k01);
+  best = k11 > best_key ? i11 : best;
+
+  const int plane = width * height, half_plane = half_width * half_height;
+  const int n_idx = has_normals ? best : 0, n_plane = has_normals ? plane : 1;  // 3-float dummy
+  const float nx = normals_in[n_idx], ny = normals_in[n_plane + n_idx];
+  const float nz = normals_in[2 * n_plane + n_idx];
+  if (gx < half_width && gy < half_height) {
+    const int out = gy * half_width + gx;
+    half_depth[out] = depth[best];
+    half_normals[out] = nx;
+    half_normals[half_plane + out] = ny;
+    half_normals[2 * half_plane + out] = nz;
+  }
+}
+
+// Full-resolution AO from the half-resolution one. Of the 2x2 half-resolution samples around
+// the pixel, those whose depth is within `tolerance` (relative) of the pixel's own are blended
+// bilinearly; when none is, the sample nearest in depth is taken alone. So a pixel never takes
+// AO from another surface: no white or dark rims along silhouettes. Sky pixels are exactly 1.
+__kernel void ssao_upsample(__global const float* half_ao, __global const float* half_depth,
+                            __global const float* depth, __global float* ao, int width,
+                            int height, int half_width, int half_height, float sky_depth,
+                            float tolerance) {
+  const int gx = get_global_id(0);
+  const int gy = get_global_id(1);
+  const int x = min(gx, width - 1), y = min(gy, height - 1);
+  const float d = depth[y * width + x];
+  const int surface = is_surface(d, sky_depth);
+  const float dd = surface ? d : 1.0f;
+
+  // Position in the half-resolution grid (sample centres at integer + 0.5).
+  const float u = 0.5f * (x + 0.5f) - 0.5f, v = 0.5f * (y + 0.5f) - 0.5f;
+  const float fu = floor(u), fv = floor(v);
+  const float tu = u - fu, tv = v - fv;
+  const int ux0 = clamp((int)fu, 0, half_width - 1), ux1 = clamp((int)fu + 1, 0, half_width - 1);
+  const int vy0 = clamp((int)fv, 0, half_height - 1), vy1 = clamp((int)fv + 1, 0, half_height - 1);
+  const int j00 = vy0 * half_width + ux0, j10 = vy0 * half_width + ux1;
+  const int j01 = vy1 * half_width + ux0, j11 = vy1 * half_width + ux1;
+  const float h00 = half_depth[j00], h10 = half_depth[j10];
+  const float h01 = half_depth[j01], h11 = half_depth[j11];
+  // Relative depth difference; sky samples are infinitely far from any surface.
+  const float r00 = is_surface(h00, sky_depth) ? (h00 - dd) * (h00 - dd) : INFINITY;
+  const float r10 = is_surface(h10, sky_depth) ? (h10 - dd) * (h10 - dd) : INFINITY;
+  const float r01 = is_surface(h01, sky_depth) ? (h01 - dd) * (h01 - dd) : INFINITY;
+  const float r11 = is_surface(h11, sky_depth) ? (h11 - dd) * (h11 - dd) : INFINITY;
+  const float tol2 = tolerance * tolerance * dd * dd;
+  const float w00 = (1.0f - tu) * (1.0f - tv) * (r00 <= tol2);
+  const float w10 = tu * (1.0f - tv) * (r10 <= tol2);
+  const float w01 = (1.0f - tu) * tv * (r01 <= tol2);
+  const float w11 = tu * tv * (r11 <= tol2);
+  const float w = w00 + w10 + w01 + w11;
+  const float a00 = half_ao[j00], a10 = half_ao[j10], a01 = half_ao[j01], a11 = half_ao[j11];
+  const float blended = (w00 * a00 + w10 * a10 + w01 * a01 + w11 * a11) / fmax(w, 1e-20f);
+  // Nearest in depth, for pixels with no matching sample (first minimum wins on ties).
+  float nearest = a00, best = r00;
+  nearest = r10 < best ? a10 : nearest;
+  best = fmin(best, r10);
+  nearest = r01 < best ? a01 : nearest;
+  best = fmin(best, r01);
+  nearest = r11 < best ? a11 : nearest;
+  best = fmin(best, r11);
+  const float out = !surface ? 1.0f : (w > 0.0f ? blended : (best < INFINITY ? nearest : 1.0f));
+  if (gx < width && gy < height) ao[y * width + x] = out;
+}
