@@ -11,9 +11,9 @@
 // column sees the last full column only (the screen scale passed to the half-resolution passes
 // is widened to match: see halfScreen() on the host).
 __kernel void ssao_downsample(__global const float* depth, __global const float* normals_in,
-                              __global float* half_depth, __global float* half_normals,
-                              int width, int height, int half_width, int half_height,
-                              float sky_depth, int has_normals) {
+                              __global float* half_depth, __global float* half_normals, int width,
+                              int height, int half_width, int half_height, float sky_depth,
+                              int has_normals) {
   const int gx = get_global_id(0);
   const int gy = get_global_id(1);
   const int hx = min(gx, half_width - 1), hy = min(gy, half_height - 1);
@@ -56,9 +56,8 @@ __kernel void ssao_downsample(__global const float* depth, __global const float*
 // bilinearly; when none is, the sample nearest in depth is taken alone. So a pixel never takes
 // AO from another surface: no white or dark rims along silhouettes. Sky pixels are exactly 1.
 __kernel void ssao_upsample(__global const float* half_ao, __global const float* half_depth,
-                            __global const float* depth, __global float* ao, int width,
-                            int height, int half_width, int half_height, float sky_depth,
-                            float tolerance) {
+                            __global const float* depth, __global float* ao, int width, int height,
+                            int half_width, int half_height, float sky_depth, float tolerance) {
   const int gx = get_global_id(0);
   const int gy = get_global_id(1);
   const int x = min(gx, width - 1), y = min(gy, height - 1);

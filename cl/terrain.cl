@@ -7,10 +7,9 @@
 #include "screen.h"
 
 __kernel void ssao_combine_terrain(__global const float* depth, __global const float* terrain,
-                                   __global const float* terrain_smooth,
-                                   __global float* combined, __global float* normals,
-                                   int width, int height, float sky_depth, float epsilon,
-                                   int has_normals) {
+                                   __global const float* terrain_smooth, __global float* combined,
+                                   __global float* normals, int width, int height, float sky_depth,
+                                   float epsilon, int has_normals) {
   const int gx = get_global_id(0);
   const int gy = get_global_id(1);
   const int x = min(gx, width - 1), y = min(gy, height - 1);
@@ -29,4 +28,63 @@ __kernel void ssao_combine_terrain(__global const float* depth, __global const f
       normals[2 * plane + idx] = NAN;
     }
   }
+}
+
+#ifndef TAPS
+#define TAPS 8
+#endif
+
+// One 1-D pass of the terrain blur. The facets of a coarse terrain are as wide on screen as the
+// mesh is coarse, so the blur works in world units: its taps are spaced so that they span the
+// AO radius at the pixel's depth (radius_px / TAPS pixels apart, between pixels: linear
+// interpolation), Gaussian weights of sigma = TAPS / 2 taps (half the radius).
+// It averages inverse depth, which is affine in screen coordinates on any plane, in symmetric
+// pairs of taps (+k, -k): the mean of a pair is exactly the centre's value on a plane, so slopes
+// stay flat however wide the blur and only the kinks between facets are rounded off. A pair
+// whose mean is more than 1 / sensitivity (relative) off the centre straddles a discontinuity
+// (a hill before the terrain behind it) and is left out, as is a pair with a tap off the image
+// or on the sky: the blur never tilts a surface.
+__kernel void ssao_terrain_blur(__global const float* terrain, __constant float* spatial,
+                                __global float* out, int width, int height, float scale_x,
+                                int ortho, float sky_depth, int step_x, int step_y, float radius,
+                                float sensitivity) {
+  const int gx = get_global_id(0);
+  const int gy = get_global_id(1);
+  const int x = min(gx, width - 1), y = min(gy, height - 1);
+  const int idx = y * width + x;
+  const float d_raw = terrain[idx];
+  const int surface = is_surface(d_raw, sky_depth);
+  const float d0 = surface ? d_raw : 1.0f;
+  const float w0 = 1.0f / d0;
+  const int extent = step_x ? width : height;
+  const int pos = step_x ? x : y;
+  const int stride = step_x ? 1 : width;
+  // Pixels per world unit at this depth, along x (square pixels: the same along y).
+  const float pixels_per_unit = 0.5f * width / (scale_x * (ortho ? 1.0f : d0));
+  const float spacing = clamp(radius * pixels_per_unit / TAPS, 1.0f, 64.0f);
+
+  float sum = w0 * spatial[0], weight_sum = spatial[0];
+#pragma unroll
+  for (int k = 1; k <= TAPS; ++k) {
+    float pair = 0.0f;
+    int pair_ok = 1;
+#pragma unroll
+    for (int side = -1; side <= 1; side += 2) {
+      const float p = (float)pos + (float)(side * k) * spacing;
+      const int valid = p >= 0.0f && p <= (float)(extent - 1);
+      const int p0 = valid ? (int)p : pos;
+      const int p1 = min(p0 + 1, extent - 1);
+      const float t = valid ? p - (float)p0 : 0.0f;
+      const float da = terrain[idx + (p0 - pos) * stride], db = terrain[idx + (p1 - pos) * stride];
+      pair_ok = pair_ok && valid && is_surface(da, sky_depth) && is_surface(db, sky_depth);
+      pair += 0.5f * ((1.0f - t) / da + t / db);
+    }
+    const float off = pair - w0;
+    const int keep = pair_ok && sensitivity * fmax(off, -off) <= w0;
+    const float w = keep ? 2.0f * spatial[k] : 0.0f;
+    sum += w * (keep ? pair : 0.0f);
+    weight_sum += w;
+  }
+  const float result = surface ? weight_sum / sum : d_raw;
+  if (gx < width && gy < height) out[idx] = result;
 }

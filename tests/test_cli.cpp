@@ -478,11 +478,11 @@ TEST_F(CliOutput, FailedRendersLeaveNoTemporaryFiles) {
   const std::vector<std::string> outputs = {"-o",         p("out.exr"), "--png",
                                             p("out.png"), "--report",   p("r.json")};
   const std::vector<std::vector<std::string>> cases = {
-      {depth_only.string()},                                  // no camera
-      {kBlenderExr.string(), "--depth", "NoSuchChannel"},     // missing channel
-      {kBlenderExr.string(), "--fov-x", "60"},                // normals need a rotation
-      {p("x.exr"), "--fov-x", "60"},                          // not an EXR
-      {kBlenderExr.string(), "--set", "Radius=0"},            // bad setting
+      {depth_only.string()},                                     // no camera
+      {kBlenderExr.string(), "--depth", "NoSuchChannel"},        // missing channel
+      {kBlenderExr.string(), "--fov-x", "60"},                   // normals need a rotation
+      {p("x.exr"), "--fov-x", "60"},                             // not an EXR
+      {kBlenderExr.string(), "--set", "Radius=0"},               // bad setting
       {kBlenderExr.string(), "--set", "r_double_depth_ssao=1"},  // no terrain depth
   };
   for (const auto& input : cases) {
@@ -637,6 +637,36 @@ TEST_F(CliRender, CameraSpaceNormalsMatchWorldSpaceOnes) {
   for (size_t i = 0; i < world.depth.size(); ++i)
     mean_abs += std::fabs(world.depth[i] - camera.depth[i]) / world.depth.size();
   EXPECT_LT(mean_abs, 0.002);  // identical up to the rounding of the rotated normals
+}
+
+// The ground-truth pipeline of the README: scene -> render -> compare, and every combination of
+// method, half scale, optimized randomization and double depth through `ssao render`.
+TEST_F(CliRender, ScenePipelineInEveryMode) {
+  const std::string scene = (fs::path(SSAO_DATA_DIR) / "scenes" / "terrain_rocks.json").string();
+  expectSuccess(
+      ssao({"scene", scene, "-o", p("s.exr"), "--width", "97", "--height", "55", "--spp", "16"}));
+  ASSERT_TRUE(fs::exists(path("s.json")));
+  for (int method : {1, 2})
+    for (int half : {0, 1})
+      for (int optimized : {0, 1})
+        for (int dd : {0, 1}) {
+          const std::string tag = std::to_string(method) + std::to_string(half) +
+                                  std::to_string(optimized) + std::to_string(dd);
+          SCOPED_TRACE(tag);
+          const std::string out = p("ao" + tag + ".exr");
+          expectSuccess(ssao({"render", p("s.exr"), "-o", out, "--terrain-depth", "terrain.Z",
+                              "--set", "r_ssao_method=" + std::to_string(method), "--set",
+                              "r_half_scale_ssao=" + std::to_string(half), "--set",
+                              "r_optimized_ssao=" + std::to_string(optimized), "--set",
+                              "r_double_depth_ssao=" + std::to_string(dd)}));
+          const GBuffer ao = readAo(out);
+          for (float v : ao.depth) ASSERT_TRUE(v >= 0.0f && v <= 1.0f);
+        }
+  const RunResult r = ssao({"compare", p("ao1000.exr"), p("s.exr"), "--json"});
+  expectSuccess(r);
+  const auto report = nlohmann::json::parse(capturedStdout());
+  EXPECT_GT(report["interior"]["pixels"].get<double>(), 1000);
+  EXPECT_LT(report["interior"]["rmse"].get<double>(), 0.2);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "cl_test_env.hpp"
 #include "ssao/kernels.hpp"
@@ -197,6 +198,99 @@ INSTANTIATE_TEST_SUITE_P(Sizes, KernelVsReference,
                          [](const auto& info) {
                            return std::to_string(info.param.width) + "x" +
                                   std::to_string(info.param.height);
+                         });
+
+}  // namespace
+}  // namespace ssao::testing
+
+namespace ssao::testing {
+namespace {
+
+class ResampleVsReference : public ::testing::TestWithParam<std::pair<int, int>> {};
+
+TEST_P(ResampleVsReference, DownsampleAndUpsample) {
+  const auto [w, h] = GetParam();
+  const size_t n = static_cast<size_t>(w) * h;
+  Device& dev = testDevice();
+  Kernels kernels(dev);
+  const ScreenArgs full = testScreen(w, h), half = halfScreen(full);
+  const size_t m = static_cast<size_t>(half.width) * half.height;
+  ASSERT_EQ(half.width, (w + 1) / 2);
+  ASSERT_EQ(half.height, (h + 1) / 2);
+  const auto depth = structuredRandomDepth(w, h, 21);
+  const auto normals = randomNormals(w, h, 22);
+  const auto normals_planar = planarNormals(normals.data(), n);
+
+  GuardedBuffer<float> d_depth(dev, n, depth.data()), d_normals(dev, 3 * n, normals_planar.data());
+  GuardedBuffer<float> d_half_depth(dev, m), d_half_normals(dev, 3 * m);
+  kernels.downsample(full, d_depth.buffer(), &d_normals.buffer(), d_half_depth.buffer(),
+                     d_half_normals.buffer());
+  std::vector<float> want_depth(m);
+  std::vector<glm::vec3> want_normals(m);
+  reference::downsample(full, depth.data(), normals.data(), want_depth.data(), want_normals.data());
+  const auto got_depth = d_half_depth.read();
+  const auto got_normals = interleavedNormals(d_half_normals.read());
+  EXPECT_TRUE(d_half_depth.intact() && d_half_normals.intact());
+  for (size_t i = 0; i < m; ++i) {
+    // A selection, not arithmetic: bit-identical (NaN included).
+    ASSERT_EQ(std::memcmp(&got_depth[i], &want_depth[i], sizeof(float)), 0) << i;
+    ASSERT_EQ(std::memcmp(&got_normals[i], &want_normals[i], sizeof(glm::vec3)), 0) << i;
+  }
+
+  std::vector<float> half_ao(m);
+  for (size_t i = 0; i < m; ++i) half_ao[i] = static_cast<float>((i * 40503u) % 997) / 996.0f;
+  GuardedBuffer<float> d_half_ao(dev, m, half_ao.data()), d_ao(dev, n);
+  kernels.upsample(full, d_half_ao.buffer(), d_half_depth.buffer(), d_depth.buffer(),
+                   d_ao.buffer());
+  std::vector<float> want_ao(n);
+  reference::upsample(full, half_ao.data(), want_depth.data(), depth.data(), want_ao.data());
+  const auto got_ao = d_ao.read();
+  EXPECT_TRUE(d_ao.intact());
+  for (size_t i = 0; i < n; ++i) {
+    ASSERT_TRUE(got_ao[i] >= 0.0f && got_ao[i] <= 1.0f) << i;
+    ASSERT_NEAR(got_ao[i], want_ao[i], 1e-5f) << i;
+  }
+}
+
+TEST_P(ResampleVsReference, CombineTerrain) {
+  const auto [w, h] = GetParam();
+  const size_t n = static_cast<size_t>(w) * h;
+  Device& dev = testDevice();
+  Kernels kernels(dev);
+  const ScreenArgs s = testScreen(w, h);
+  const auto terrain = structuredRandomDepth(w, h, 31);
+  std::vector<float> depth = terrain, smooth(n);
+  for (size_t i = 0; i < n; ++i) {
+    if (i % 5 == 0) depth[i] = terrain[i] * 0.5f;  // an object in front of the terrain
+    smooth[i] = terrain[i] * 1.01f;
+  }
+  const auto normals = randomNormals(w, h, 32);
+  const auto normals_planar = planarNormals(normals.data(), n);
+  GuardedBuffer<float> d_depth(dev, n, depth.data()), d_terrain(dev, n, terrain.data());
+  GuardedBuffer<float> d_smooth(dev, n, smooth.data()), d_out(dev, n);
+  GuardedBuffer<float> d_normals(dev, 3 * n, normals_planar.data());
+  kernels.combineTerrain(s, d_depth.buffer(), d_terrain.buffer(), d_smooth.buffer(), d_out.buffer(),
+                         &d_normals.buffer());
+  std::vector<float> want(n);
+  std::vector<glm::vec3> want_normals = normals;
+  reference::combineTerrain(s, depth.data(), terrain.data(), smooth.data(), want.data(),
+                            want_normals.data());
+  const auto got = d_out.read();
+  const auto got_normals = interleavedNormals(d_normals.read());
+  EXPECT_TRUE(d_out.intact() && d_normals.intact());
+  for (size_t i = 0; i < n; ++i) {
+    ASSERT_EQ(std::memcmp(&got[i], &want[i], sizeof(float)), 0) << i;
+    ASSERT_EQ(std::isnan(got_normals[i].x), std::isnan(want_normals[i].x)) << i;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Sizes, ResampleVsReference,
+                         ::testing::Values(std::pair{1, 1}, std::pair{2, 1}, std::pair{1, 2},
+                                           std::pair{7, 5}, std::pair{64, 32}, std::pair{333, 177},
+                                           std::pair{1921, 1081}),
+                         [](const auto& info) {
+                           return std::to_string(info.param.first) + "x" +
+                                  std::to_string(info.param.second);
                          });
 
 }  // namespace

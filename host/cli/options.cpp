@@ -20,6 +20,7 @@ const char* kUsage =
     "  --fov-x DEG             horizontal field of view for depth-only input\n"
     "  --depth CH              depth channel (default: detected)\n"
     "  --normal PREFIX         normal channels PREFIX.X/Y/Z (default: detected)\n"
+    "  --terrain-depth CH      terrain-only depth, for --set r_double_depth_ssao=1\n"
     "  --normal-space world|camera   space of the input normals (default: world)\n"
     "  --no-normals            ignore input normals; reconstruct them from depth\n"
     "  --preset default|hq     the SSAOSettings instance to start from\n"
@@ -67,6 +68,8 @@ RenderOptions parseRenderOptions(const std::vector<std::string>& args) {
       o.camera.fov_x = fov;
     } else if (a == "--depth") {
       o.channels.depth = value();
+    } else if (a == "--terrain-depth") {
+      o.channels.terrain_depth = value();
     } else if (a == "--normal") {
       o.channels.normal_prefix = value();
     } else if (a == "--normal-space") {

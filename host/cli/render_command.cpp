@@ -43,6 +43,7 @@ int renderCommand(const Args& args) {
   frame.camera = camera.camera;
   frame.sky_depth = o.sky_depth;
   frame.seed = o.seed;
+  if (!g.terrain_depth.empty()) frame.terrain_depth = g.terrain_depth.data();
   frame.normal_space = o.normal_space.value_or(NormalSpace::World);
   const bool use_normals = !o.ignore_normals && !g.normals.empty();
   if (use_normals) {

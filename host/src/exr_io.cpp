@@ -231,7 +231,8 @@ std::string temporaryPath(const std::string& path) {
 void writeFile(const std::string& file_path, const ExrChannels& image, const std::string& note) {
   Imf::Header header(image.width, image.height);
   header.compression() = Imf::ZIP_COMPRESSION;
-  for (const std::string& name : image.names) header.channels().insert(name, Imf::Channel(Imf::FLOAT));
+  for (const std::string& name : image.names)
+    header.channels().insert(name, Imf::Channel(Imf::FLOAT));
   if (!note.empty()) header.insert("Note", Imf::StringAttribute(note));
 
   Imf::FrameBuffer frame;

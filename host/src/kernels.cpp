@@ -39,7 +39,10 @@ Kernels::Kernels(Device& device)
       downsample_(device.program("resample"), "ssao_downsample"),
       upsample_(device.program("resample"), "ssao_upsample"),
       combine_(device.program("terrain"), "ssao_combine_terrain"),
-      dummy_normals_(device.context(), CL_MEM_READ_ONLY, 3 * sizeof(float)) {}
+      terrain_blur_(device.program("terrain", "-D TAPS=" + std::to_string(kTerrainBlurTaps)),
+                    "ssao_terrain_blur"),
+      dummy_normals_(device.context(), CL_MEM_READ_ONLY, 3 * sizeof(float)),
+      terrain_spatial_(constantBuffer(device, blurSpatialWeights(kTerrainBlurTaps))) {}
 
 cl::Event Kernels::launch(cl::Kernel& kernel, const ScreenArgs& s) {
   cl::Event event;
@@ -84,10 +87,9 @@ cl::Event Kernels::raycast(const ScreenArgs& s, const RaycastArgs& a, const cl::
   cl::Kernel k(device_.program("raycast", defines), "ssao_raycast");
   directions_ = constantBuffer(device_, cosineDirections(a.march.ray_count));
   tone_ = constantBuffer(device_, toneTable(a.march.ray_count, a.brightness, a.contrast));
-  setArgs(k, depth, normals, directions_, tone_, ao_out, s.width, s.height, s.scale.x,
-          s.scale.y, cl_int(s.ortho), s.sky_depth, a.radius, a.depth_range, a.expand_start,
-          a.expand_coef, a.march.thickness_scale, a.march.normal_bias, a.march.depth_epsilon,
-          cl_uint(a.seed));
+  setArgs(k, depth, normals, directions_, tone_, ao_out, s.width, s.height, s.scale.x, s.scale.y,
+          cl_int(s.ortho), s.sky_depth, a.radius, a.depth_range, a.expand_start, a.expand_coef,
+          a.march.thickness_scale, a.march.normal_bias, a.march.depth_epsilon, cl_uint(a.seed));
   return launch(k, s);
 }
 
@@ -117,12 +119,18 @@ cl::Event Kernels::downsample(const ScreenArgs& full, const cl::Buffer& depth,
 }
 
 cl::Event Kernels::upsample(const ScreenArgs& full, const cl::Buffer& half_ao,
-                            const cl::Buffer& half_depth, const cl::Buffer& depth,
-                            cl::Buffer& ao) {
+                            const cl::Buffer& half_depth, const cl::Buffer& depth, cl::Buffer& ao) {
   const ScreenArgs half = halfScreen(full);
   setArgs(upsample_, half_ao, half_depth, depth, ao, full.width, full.height, half.width,
           half.height, full.sky_depth, kUpsampleDepthTolerance);
   return launch(upsample_, full);
+}
+
+cl::Event Kernels::terrainBlurPass(const ScreenArgs& s, float radius, int step_x, int step_y,
+                                   const cl::Buffer& in, cl::Buffer& out) {
+  setArgs(terrain_blur_, in, terrain_spatial_, out, s.width, s.height, s.scale.x, cl_int(s.ortho),
+          s.sky_depth, cl_int(step_x), cl_int(step_y), radius, kTerrainBlurSensitivity);
+  return launch(terrain_blur_, s);
 }
 
 cl::Event Kernels::combineTerrain(const ScreenArgs& s, const cl::Buffer& depth,

@@ -53,8 +53,8 @@ class OpenCLEffect final : public SSAOEffect {
     record("raycast",
            kernels_.raycast(plan_.work, plan_.raycast, work_->depth, work_->normals, work_->ao));
     if (plan_.detail)
-      record("detail", kernels_.detail(plan_.work, plan_.detail_args, work_->depth,
-                                       work_->normals, work_->ao));
+      record("detail", kernels_.detail(plan_.work, plan_.detail_args, work_->depth, work_->normals,
+                                       work_->ao));
     q.finish();  // the host copies (normals, terrain) must outlive the non-blocking uploads
   }
 
@@ -63,10 +63,10 @@ class OpenCLEffect final : public SSAOEffect {
     if (plan_.off) return;
     const BlurArgs args = blurArgs(settings);
     for (int pass = 0; pass < settings.BlurPassCount; ++pass) {
-      record("blur_h", kernels_.blurPass(plan_.work, args, 1, 0, work_->ao, work_->depth,
-                                         work_->scratch));
-      record("blur_v", kernels_.blurPass(plan_.work, args, 0, 1, work_->scratch, work_->depth,
-                                         work_->ao));
+      record("blur_h",
+             kernels_.blurPass(plan_.work, args, 1, 0, work_->ao, work_->depth, work_->scratch));
+      record("blur_v",
+             kernels_.blurPass(plan_.work, args, 0, 1, work_->scratch, work_->depth, work_->ao));
     }
     upsample();
   }
@@ -106,8 +106,8 @@ class OpenCLEffect final : public SSAOEffect {
     half_ = {buffer(m), buffer(3 * m), buffer(3 * m), buffer(m), buffer(m)};
   }
 
-  // Terrain depth -> blurred (blur.cl on itself, guided by the raw terrain) -> laid under the
-  // scene's depth; terrain pixels lose their input normals.
+  // Terrain depth -> blurred over the AO radius (cl/terrain.cl) -> laid under the scene's
+  // depth; terrain pixels lose their input normals.
   void combineTerrain(const float* terrain, cl::Buffer* normals_in) {
     if (!terrain_()) {
       terrain_ = buffer(pixels());
@@ -116,13 +116,13 @@ class OpenCLEffect final : public SSAOEffect {
       combined_ = buffer(pixels());
     }
     device_.queue().enqueueWriteBuffer(terrain_, CL_FALSE, 0, pixels() * sizeof(float), terrain);
-    const BlurArgs args = terrainBlurArgs();
+    const float radius = plan_.raycast.radius;
     const cl::Buffer* source = &terrain_;
     for (int pass = 0; pass < kTerrainBlurPasses; ++pass) {
-      record("terrain_blur_h", kernels_.blurPass(plan_.full, args, 1, 0, *source, terrain_,
-                                                 terrain_scratch_));
-      record("terrain_blur_v", kernels_.blurPass(plan_.full, args, 0, 1, terrain_scratch_,
-                                                 terrain_, terrain_smooth_));
+      record("terrain_blur_h",
+             kernels_.terrainBlurPass(plan_.full, radius, 1, 0, *source, terrain_scratch_));
+      record("terrain_blur_v",
+             kernels_.terrainBlurPass(plan_.full, radius, 0, 1, terrain_scratch_, terrain_smooth_));
       source = &terrain_smooth_;
     }
     record("terrain_combine", kernels_.combineTerrain(plan_.full, depth_in_, terrain_,

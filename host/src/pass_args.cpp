@@ -32,8 +32,14 @@ RaycastArgs raycastArgs(const SSAOSettings& st, const RayMarch& march, unsigned 
 
 DetailArgs detailArgs(const SSAOSettings& st, const RayMarch& march, unsigned int seed) {
   // A seed of its own, so the detail rays are not rotated like the base pass's.
-  const RaycastArgs rays = {st.DetailRadius, st.DetailDepthRange, st.DetailRadiusExpandStart,
-                            st.DetailRadiusExpandCoef, 1.0f, 1.0f, march, seed ^ 0x9e3779b9u};
+  const RaycastArgs rays = {st.DetailRadius,
+                            st.DetailDepthRange,
+                            st.DetailRadiusExpandStart,
+                            st.DetailRadiusExpandCoef,
+                            1.0f,
+                            1.0f,
+                            march,
+                            seed ^ 0x9e3779b9u};
   return {rays, st.DetailStrength, st.DetailFadeOut};
 }
 

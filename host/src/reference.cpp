@@ -99,9 +99,8 @@ void normals(const ScreenArgs& s, const NormalArgs& args, const float* depth,
 namespace {
 
 // The rays of pixel (x, y) blocked within the radius (cl/raycast.cl's march).
-int blockedRays(const ScreenArgs& s, const RaycastArgs& a,
-                const std::vector<glm::vec4>& directions, const float* depth,
-                const glm::vec3* normals, int x, int y) {
+int blockedRays(const ScreenArgs& s, const RaycastArgs& a, const std::vector<glm::vec4>& directions,
+                const float* depth, const glm::vec3* normals, int x, int y) {
   const int steps = a.march.step_count;
   const float d = depth[y * s.width + x];
   const glm::vec3 p = viewPosition(s, x + 0.5f, y + 0.5f, d);
@@ -144,8 +143,8 @@ int blockedRays(const ScreenArgs& s, const RaycastArgs& a,
       // Only a visible point above the tangent plane at p can block a hemisphere ray.
       const glm::vec3 visible = viewPosition(s, ix + 0.5f, iy + 0.5f, db);
       const float above = glm::dot(visible - p, n);
-      hit = isSurface(db, s.sky_depth) && gap > a.march.depth_epsilon * -q.z &&
-            gap < thickness && above > a.march.depth_epsilon * d;
+      hit = isSurface(db, s.sky_depth) && gap > a.march.depth_epsilon * -q.z && gap < thickness &&
+            above > a.march.depth_epsilon * d;
     }
     blocked += hit;
   }
@@ -168,17 +167,17 @@ void raycast(const ScreenArgs& s, const RaycastArgs& a, const float* depth,
   }
 }
 
-void detail(const ScreenArgs& s, const DetailArgs& a, const float* depth,
-            const glm::vec3* normals, float* ao) {
+void detail(const ScreenArgs& s, const DetailArgs& a, const float* depth, const glm::vec3* normals,
+            float* ao) {
   const std::vector<glm::vec4> directions = cosineDirections(a.rays.march.ray_count);
   for (int y = 0; y < s.height; ++y) {
     for (int x = 0; x < s.width; ++x) {
       const int idx = y * s.width + x;
       const float d = depth[idx];
       if (!isSurface(d, s.sky_depth)) continue;  // sky keeps its 1
-      const float occlusion = static_cast<float>(blockedRays(s, a.rays, directions, depth,
-                                                             normals, x, y)) /
-                              a.rays.march.ray_count;
+      const float occlusion =
+          static_cast<float>(blockedRays(s, a.rays, directions, depth, normals, x, y)) /
+          a.rays.march.ray_count;
       const float fade = std::max(0.0f, 1.0f - a.fade_out * d);
       ao[idx] *= 1.0f - a.strength * fade * occlusion;
     }
@@ -201,8 +200,8 @@ void downsample(const ScreenArgs& full, const float* depth, const glm::vec3* nor
       for (const auto& o : order) {
         const int i = ys[o[1]] * full.width + xs[o[0]];
         if (!isSurface(depth[i], full.sky_depth)) continue;
-        const bool better = !best_surface || (want_far ? depth[i] > depth[best]
-                                                       : depth[i] < depth[best]);
+        const bool better =
+            !best_surface || (want_far ? depth[i] > depth[best] : depth[i] < depth[best]);
         if (better) best = i, best_surface = true;
       }
       const int out = hy * half.width + hx;
@@ -247,12 +246,55 @@ void upsample(const ScreenArgs& full, const float* half_ao, const float* half_de
   }
 }
 
+void terrainBlurPass(const ScreenArgs& s, float radius, int step_x, int /*step_y*/, const float* in,
+                     float* out) {
+  const std::vector<float> spatial = blurSpatialWeights(kTerrainBlurTaps);
+  const int extent = step_x ? s.width : s.height;
+  for (int y = 0; y < s.height; ++y) {
+    for (int x = 0; x < s.width; ++x) {
+      const int idx = y * s.width + x;
+      const float d0 = in[idx];
+      if (!isSurface(d0, s.sky_depth)) {
+        out[idx] = d0;
+        continue;
+      }
+      // Taps spaced to span the radius at this depth (between pixels: linear interpolation),
+      // inverse depth averaged in symmetric pairs.
+      const float w0 = 1.0f / d0;
+      const float pixels_per_unit = 0.5f * s.width / (s.scale.x * (s.ortho ? 1.0f : d0));
+      const float spacing = std::clamp(radius * pixels_per_unit / kTerrainBlurTaps, 1.0f, 64.0f);
+      const int pos = step_x ? x : y;
+      // Inverse depth at position p along the pass; false off the image or on the sky.
+      auto inverseAt = [&](float p, float* w) {
+        if (!(p >= 0.0f && p <= static_cast<float>(extent - 1))) return false;
+        const int p0 = static_cast<int>(p), p1 = std::min(p0 + 1, extent - 1);
+        const float t = p - static_cast<float>(p0);
+        const float da = in[step_x ? y * s.width + p0 : p0 * s.width + x];
+        const float db = in[step_x ? y * s.width + p1 : p1 * s.width + x];
+        if (!isSurface(da, s.sky_depth) || !isSurface(db, s.sky_depth)) return false;
+        *w = (1.0f - t) / da + t / db;
+        return true;
+      };
+      float sum = w0 * spatial[0], weight_sum = spatial[0];
+      for (int k = 1; k <= kTerrainBlurTaps; ++k) {
+        float lo = 0, hi = 0;
+        if (!inverseAt(pos - k * spacing, &lo) || !inverseAt(pos + k * spacing, &hi)) continue;
+        const float pair = 0.5f * lo + 0.5f * hi;
+        if (kTerrainBlurSensitivity * std::fabs(pair - w0) > w0) continue;  // a discontinuity
+        sum += 2.0f * spatial[k] * pair;
+        weight_sum += 2.0f * spatial[k];
+      }
+      out[idx] = weight_sum / sum;
+    }
+  }
+}
+
 void combineTerrain(const ScreenArgs& s, const float* depth, const float* terrain,
                     const float* terrain_smooth, float* combined, glm::vec3* normals) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   for (int i = 0; i < s.width * s.height; ++i) {
-    const bool on_terrain = isSurface(terrain[i], s.sky_depth) &&
-                            !(depth[i] < terrain[i] * (1.0f - kTerrainEpsilon));
+    const bool on_terrain =
+        isSurface(terrain[i], s.sky_depth) && !(depth[i] < terrain[i] * (1.0f - kTerrainEpsilon));
     combined[i] = on_terrain ? terrain_smooth[i] : depth[i];
     if (normals && on_terrain) normals[i] = glm::vec3(nan);
   }

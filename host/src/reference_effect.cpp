@@ -52,8 +52,8 @@ class ReferenceEffect final : public SSAOEffect {
     });
     if (plan_.detail) {
       timed("detail", [&] {
-        reference::detail(plan_.work, plan_.detail_args, work_depth_.data(),
-                          work_normals_.data(), work_ao_.data());
+        reference::detail(plan_.work, plan_.detail_args, work_depth_.data(), work_normals_.data(),
+                          work_ao_.data());
       });
     }
     if (!plan_.half) ao_ = work_ao_;
@@ -91,19 +91,19 @@ class ReferenceEffect final : public SSAOEffect {
   void combineTerrain(const float* terrain, glm::vec3* normals_in) {
     const std::vector<float> raw(terrain, terrain + pixels());
     std::vector<float> smooth = raw, scratch(pixels());
-    const BlurArgs args = terrainBlurArgs();
+    const float radius = plan_.raycast.radius;
     for (int pass = 0; pass < kTerrainBlurPasses; ++pass) {
       timed("terrain_blur_h", [&] {
-        reference::blurPass(plan_.full, args, 1, 0, smooth.data(), raw.data(), scratch.data());
+        reference::terrainBlurPass(plan_.full, radius, 1, 0, smooth.data(), scratch.data());
       });
       timed("terrain_blur_v", [&] {
-        reference::blurPass(plan_.full, args, 0, 1, scratch.data(), raw.data(), smooth.data());
+        reference::terrainBlurPass(plan_.full, radius, 0, 1, scratch.data(), smooth.data());
       });
     }
     const std::vector<float> scene = depth_;
     timed("terrain_combine", [&] {
-      reference::combineTerrain(plan_.full, scene.data(), raw.data(), smooth.data(),
-                                depth_.data(), normals_in);
+      reference::combineTerrain(plan_.full, scene.data(), raw.data(), smooth.data(), depth_.data(),
+                                normals_in);
     });
   }
 

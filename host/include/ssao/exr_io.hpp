@@ -17,8 +17,8 @@ GBuffer readGBuffer(const std::string& path, const ChannelRequest& request);
 struct ExrChannels {
   int width = 0;
   int height = 0;
-  std::vector<std::string> names;            // as requested, in order
-  std::vector<std::vector<float>> values;    // one per name
+  std::vector<std::string> names;          // as requested, in order
+  std::vector<std::vector<float>> values;  // one per name
   const std::vector<float>& operator[](const std::string& name) const;
 };
 

@@ -40,6 +40,11 @@ class Kernels {
   cl::Event upsample(const ScreenArgs& full, const cl::Buffer& half_ao,
                      const cl::Buffer& half_depth, const cl::Buffer& depth, cl::Buffer& ao);
 
+  // r_double_depth_ssao: one 1-D pass of the terrain blur (in != out), spanning `radius` world
+  // units at each pixel's depth.
+  cl::Event terrainBlurPass(const ScreenArgs& screen, float radius, int step_x, int step_y,
+                            const cl::Buffer& in, cl::Buffer& out);
+
   // r_double_depth_ssao: combined = terrain_smooth where the pixel shows the terrain, else depth;
   // normals (planar, may be null) are set to NaN on terrain pixels.
   cl::Event combineTerrain(const ScreenArgs& screen, const cl::Buffer& depth,
@@ -54,9 +59,10 @@ class Kernels {
   cl::Event launch(cl::Kernel& kernel, const ScreenArgs& screen);
 
   Device& device_;
-  cl::Kernel normals_, downsample_, upsample_, combine_;
+  cl::Kernel normals_, downsample_, upsample_, combine_, terrain_blur_;
   cl::Buffer dummy_normals_;  // bound when there are no input normals
   cl::Buffer directions_, detail_directions_, tone_, spatial_;  // tables of the last launches
+  cl::Buffer terrain_spatial_;
 };
 
 }  // namespace ssao

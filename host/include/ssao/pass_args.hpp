@@ -31,9 +31,13 @@ ScreenArgs halfScreen(const ScreenArgs& full);
 // Upsample: half-resolution samples within this relative depth of the pixel's are blended.
 constexpr float kUpsampleDepthTolerance = 0.05f;
 
-// Double depth: the terrain blur (blur.cl on the terrain depth), and the relative depth by which
-// an object must be in front of the terrain to keep its own depth.
+// Double depth: the terrain blur (cl/terrain.cl) spans the AO radius in world units with
+// kTerrainBlurTaps taps each side, kTerrainBlurPasses times (h then v); a pair of taps whose
+// mean inverse depth is more than 1 / kTerrainBlurSensitivity off the centre's is left out. An
+// object must be in front of the terrain by kTerrainEpsilon (relative) to keep its own depth.
+constexpr int kTerrainBlurTaps = 8;
 constexpr int kTerrainBlurPasses = 2;
+constexpr float kTerrainBlurSensitivity = 2.0f;
 constexpr float kTerrainEpsilon = 1e-3f;
 
 struct NormalArgs {
@@ -64,12 +68,5 @@ struct BlurArgs {
 };
 
 BlurArgs blurArgs(const SSAOSettings& settings);
-
-inline BlurArgs terrainBlurArgs() {
-  // 8 taps each side, twice: wider than the facets of a coarse terrain mesh seen at a few pixels
-  // per facet; sensitivity 2 (stop at 50 % off the local plane): the terrain is continuous, only
-  // its silhouettes against the sky or itself must stay sharp.
-  return {8, 1.0f, 2.0f};
-}
 
 }  // namespace ssao

@@ -27,6 +27,10 @@ void downsample(const ScreenArgs& full, const float* depth, const glm::vec3* nor
 void upsample(const ScreenArgs& full, const float* half_ao, const float* half_depth,
               const float* depth, float* ao);
 
+// cl/terrain.cl: one 1-D pass of the terrain blur.
+void terrainBlurPass(const ScreenArgs& screen, float radius, int step_x, int step_y,
+                     const float* in, float* out);
+
 // cl/terrain.cl. normals may be null.
 void combineTerrain(const ScreenArgs& screen, const float* depth, const float* terrain,
                     const float* terrain_smooth, float* combined, glm::vec3* normals);

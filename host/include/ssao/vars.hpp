@@ -24,11 +24,10 @@ struct QualityLevel {
   int r_ssao_method, r_half_scale_ssao, r_optimized_ssao;  // level 0 ("off") skips the effect
 };
 constexpr QualityLevel kQualityLevels[] = {
-    {"off", SSM_DEFAULT, 0, 0},   // AO = 1 everywhere, no kernel runs
-    {"low", SSM_DEFAULT, 1, 1},   // half resolution, half the rays in a 4x4 tiled pattern
-    {"medium", SSM_DEFAULT, 1, 0},
-    {"high", SSM_DEFAULT, 0, 0},  // the default
-    {"ultra", SSM_HQ, 0, 0},      // more rays and the detail path
+    {"off", SSM_DEFAULT, 0, 0},  // AO = 1 everywhere, no kernel runs
+    {"low", SSM_DEFAULT, 1, 1},  // half resolution, half the rays in a 4x4 tiled pattern
+    {"medium", SSM_DEFAULT, 1, 0}, {"high", SSM_DEFAULT, 0, 0},  // the default
+    {"ultra", SSM_HQ, 0, 0},                                     // more rays and the detail path
 };
 constexpr int kQualityOff = 0;
 

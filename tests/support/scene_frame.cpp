@@ -1,0 +1,50 @@
+#include "scene_frame.hpp"
+
+#include <map>
+#include <memory>
+#include <tuple>
+
+#include "cl_test_env.hpp"
+
+namespace ssao::testing {
+
+FrameInput SceneFrame::input(bool with_terrain) const {
+  FrameInput f;
+  f.width = render.width;
+  f.height = render.height;
+  f.depth = render.depth.data();
+  f.normals = normals.data();
+  f.normal_space = NormalSpace::World;
+  f.camera = render.camera;
+  if (with_terrain) f.terrain_depth = render.terrain_depth.data();
+  return f;
+}
+
+const SceneFrame& sceneFrame(const std::string& name, int width, int height, int spp) {
+  static std::map<std::tuple<std::string, int, int, int>, std::unique_ptr<SceneFrame>> cache;
+  auto& slot = cache[{name, width, height, spp}];
+  if (!slot) {
+    const Scene scene = loadScene(std::string(SSAO_DATA_DIR) + "/scenes/" + name + ".json");
+    SceneRenderOptions options;
+    options.width = width;
+    options.height = height;
+    options.spp = spp;
+    slot = std::make_unique<SceneFrame>();
+    slot->render = renderScene(scene, options);
+    const SceneRender& r = slot->render;
+    for (size_t i = 0; i < r.depth.size(); ++i)
+      slot->normals.emplace_back(r.nx[i], r.ny[i], r.nz[i]);
+  }
+  return *slot;
+}
+
+std::vector<float> runEffectOn(const FrameInput& frame, const SSAOSettings& settings,
+                               const ConfigVars& vars, bool reference) {
+  auto effect = reference ? makeReferenceEffect(frame.width, frame.height)
+                          : makeOpenCLEffect(testDevice(), frame.width, frame.height);
+  effect->RenderSSAOEffect(frame, settings, vars);
+  effect->BlurSSAO(settings);
+  return effect->ao();
+}
+
+}  // namespace ssao::testing

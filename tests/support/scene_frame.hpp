@@ -1,0 +1,25 @@
+#pragma once
+#include <glm/glm.hpp>
+#include <string>
+#include <vector>
+
+#include "ssao/effect.hpp"
+#include "ssao/scene.hpp"
+
+namespace ssao::testing {
+
+// A committed scene (data/scenes/NAME.json) ray traced at a test size, with its ground truth,
+// ready to feed the effect. Rendered once per process and size.
+struct SceneFrame {
+  SceneRender render;
+  std::vector<glm::vec3> normals;  // world space, interleaved
+  FrameInput input(bool with_terrain = false) const;
+};
+
+const SceneFrame& sceneFrame(const std::string& name, int width, int height, int spp);
+
+// Runs an effect (OpenCL on testDevice(), or the reference) through RenderSSAOEffect and BlurSSAO.
+std::vector<float> runEffectOn(const FrameInput& frame, const SSAOSettings& settings,
+                               const ConfigVars& vars, bool reference = false);
+
+}  // namespace ssao::testing

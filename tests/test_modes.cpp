@@ -1,0 +1,247 @@
+// The spec's modes through the whole effect: every combination of method, half scale,
+// optimized randomization and double depth against the C++ reference, and each mode on the
+// ground-truth scene it is for (data/scenes, ray traced by the scene renderer).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "analytic_scene.hpp"
+#include "scene_frame.hpp"
+#include "ssao/compare.hpp"
+
+namespace ssao::testing {
+namespace {
+
+bool isSky(float d) {
+  return !(d > 0.0f && d < 1e9f);
+}
+
+struct Mode {
+  int method, half, optimized, double_depth;
+};
+
+ConfigVars varsFor(const Mode& m) {
+  ConfigVars v;
+  v.r_ssao_method = m.method;
+  v.r_half_scale_ssao = m.half;
+  v.r_optimized_ssao = m.optimized;
+  v.r_double_depth_ssao = m.double_depth;
+  return v;
+}
+
+std::string modeName(const Mode& m) {
+  return std::string(m.method == SSM_HQ ? "HQ" : "Default") + (m.half ? "_Half" : "") +
+         (m.optimized ? "_Optimized" : "") + (m.double_depth ? "_DoubleDepth" : "");
+}
+
+std::vector<Mode> allModes() {
+  std::vector<Mode> modes;
+  for (int method : {SSM_DEFAULT, SSM_HQ})
+    for (int half : {0, 1})
+      for (int optimized : {0, 1})
+        for (int dd : {0, 1}) modes.push_back({method, half, optimized, dd});
+  return modes;
+}
+
+class EveryMode : public ::testing::TestWithParam<Mode> {};
+
+// Odd size on purpose (161 x 91: odd half-resolution buffers too).
+TEST_P(EveryMode, OpenCLAgreesWithTheReference) {
+  const SceneFrame& s = sceneFrame("terrain_rocks", 161, 91, 4);
+  const FrameInput frame = s.input(/*with_terrain=*/true);
+  const ConfigVars vars = varsFor(GetParam());
+  const SSAOSettings& settings = settingsFor(vars);
+  const auto got = runEffectOn(frame, settings, vars);
+  const auto want = runEffectOn(frame, settings, vars, /*reference=*/true);
+  double mean_abs = 0;
+  for (size_t i = 0; i < got.size(); ++i) {
+    ASSERT_TRUE(got[i] >= 0.0f && got[i] <= 1.0f) << i;
+    if (isSky(s.render.depth[i])) {
+      ASSERT_EQ(got[i], 1.0f) << i;
+    }
+    mean_abs += std::fabs(got[i] - want[i]) / got.size();
+  }
+  // Both run the same passes; a few rays flip on float rounding (up to 0.2 % of the pixels by one
+  // ray, see test_kernels.cpp), a half-resolution flip covers four pixels, and the blur spreads
+  // each over its taps: 5e-3 bounds the mean of that.
+  EXPECT_LT(mean_abs, 5e-3);
+}
+
+INSTANTIATE_TEST_SUITE_P(Modes, EveryMode, ::testing::ValuesIn(allModes()),
+                         [](const auto& info) { return modeName(info.param); });
+
+TEST(HalfScale, TinyAndOddSizes) {
+  for (const auto& [w, h] :
+       {std::pair{1, 1}, std::pair{2, 1}, std::pair{1, 2}, std::pair{3, 3}, std::pair{5, 2}}) {
+    std::vector<float> depth(w * h);
+    for (int i = 0; i < w * h; ++i) depth[i] = 2.0f + 0.1f * i;
+    FrameInput f;
+    f.width = w;
+    f.height = h;
+    f.depth = depth.data();
+    ConfigVars vars;
+    vars.r_half_scale_ssao = 1;
+    for (bool reference : {false, true}) {
+      const auto ao = runEffectOn(f, kDefaultSSAOSettings, vars, reference);
+      ASSERT_EQ(ao.size(), depth.size());
+      for (float v : ao) EXPECT_TRUE(v >= 0.0f && v <= 1.0f) << w << "x" << h;
+    }
+  }
+}
+
+// Pixels within `radius` pixels of a silhouette (depth jump > 5 %).
+std::vector<uint8_t> edgeBand(const SceneRender& r, int radius) {
+  const auto sil = silhouetteMask(r.width, r.height, r.depth);
+  std::vector<uint8_t> band(sil.size(), 0);
+  for (int y = 0; y < r.height; ++y)
+    for (int x = 0; x < r.width; ++x) {
+      if (!sil[y * r.width + x]) continue;
+      for (int dy = -radius; dy <= radius; ++dy)
+        for (int dx = -radius; dx <= radius; ++dx) {
+          const int xx = x + dx, yy = y + dy;
+          if (xx >= 0 && xx < r.width && yy >= 0 && yy < r.height) band[yy * r.width + xx] = 1;
+        }
+    }
+  return band;
+}
+
+// Half scale against full resolution, both with the Default settings (blurred), around depth
+// edges (where half-resolution SSAO grows white or dark rims) and column by column (where it
+// draws lines at the image centre or edges).
+TEST(HalfScale, NoRimsAtSilhouettesAndNoLines) {
+  for (const char* name : {"foreground_wall", "contact", "pillars_wall"}) {
+    const SceneFrame& s = sceneFrame(name, 321, 181, 4);
+    const SceneRender& r = s.render;
+    ConfigVars half;
+    half.r_half_scale_ssao = 1;
+    const auto full_ao = runEffectOn(s.input(), kDefaultSSAOSettings, ConfigVars{});
+    const auto half_ao = runEffectOn(s.input(), kDefaultSSAOSettings, half);
+    const auto band = edgeBand(r, 2);
+    double bias = 0, mae = 0, n = 0;
+    std::vector<double> column_bias(r.width, 0.0), column_n(r.width, 0.0);
+    for (int i = 0; i < r.width * r.height; ++i) {
+      if (isSky(r.depth[i])) continue;
+      const double e = half_ao[i] - full_ao[i];
+      column_bias[i % r.width] += e;
+      column_n[i % r.width] += 1;
+      if (!band[i]) continue;
+      bias += e, mae += std::fabs(e), ++n;
+    }
+    ASSERT_GT(n, 200) << name;
+    double worst_column = 0;
+    for (int x = 0; x < r.width; ++x)
+      if (column_n[x] > 20)
+        worst_column = std::max(worst_column, std::fabs(column_bias[x] / column_n[x]));
+    std::printf("%s half vs full: edge band bias %+.4f MAE %.4f (n=%.0f), worst column bias %.4f\n",
+                name, bias / n, mae / n, n, worst_column);
+    EXPECT_LT(std::fabs(bias / n), 0.02) << name;  // no systematic rim, white or dark
+    EXPECT_LT(mae / n, 0.08) << name;
+    EXPECT_LT(worst_column, 0.05) << name;
+  }
+}
+
+// Error of a candidate against the scene's ground truth over the pixels `mask` selects.
+struct MaskedError {
+  double rmse = 0, roughness = 0;
+  size_t n = 0;
+};
+
+MaskedError maskedError(const SceneRender& r, const std::vector<float>& ao,
+                        const std::vector<uint8_t>& mask) {
+  MaskedError m;
+  double se = 0, rough = 0;
+  size_t rough_n = 0;
+  for (int y = 0; y < r.height; ++y)
+    for (int x = 0; x < r.width; ++x) {
+      const int i = y * r.width + x;
+      if (!mask[i]) continue;
+      const double e = ao[i] - r.ao[i];
+      se += e * e, ++m.n;
+      if (x + 1 < r.width && mask[i + 1]) {  // high-frequency error: facets, noise
+        rough += std::fabs((ao[i + 1] - r.ao[i + 1]) - e), ++rough_n;
+      }
+    }
+  m.rmse = std::sqrt(se / std::max<size_t>(m.n, 1));
+  m.roughness = rough / std::max<size_t>(rough_n, 1);
+  return m;
+}
+
+// Double depth on coarse terrain, against the ground truth of the smooth terrain it stands for.
+// Terrain pixels are split into those near an edge of the coarse mesh (within 0.25 of a grid
+// line or a triangle diagonal: where faceting shows) and the rest, all away from the rocks (their
+// contact shadows are another matter); the non-terrain pixels are checked not to get worse.
+struct DoubleDepthErrors {
+  MaskedError edges_off, edges_on, faces_off, faces_on, other_off, other_on;
+};
+
+DoubleDepthErrors doubleDepthErrors(const std::string& name) {
+  const SceneFrame& s = sceneFrame(name, 320, 180, 64);
+  const SceneRender& r = s.render;
+  const Scene scene = loadScene(std::string(SSAO_DATA_DIR) + "/scenes/" + name + ".json");
+  const SceneTerrain& t = scene.terrains.at(0);
+  const float cell = t.size.x / t.tessellation;
+  std::vector<uint8_t> edges(r.depth.size()), faces(r.depth.size()), other(r.depth.size());
+  const auto sil = silhouetteMask(r.width, r.height, r.depth);
+  for (size_t i = 0; i < r.depth.size(); ++i) {
+    if (isSky(r.depth[i]) || sil[i]) continue;
+    const bool on_terrain = r.terrain_depth[i] < 1e9f && r.depth[i] >= r.terrain_depth[i] * 0.999f;
+    if (!on_terrain) {
+      other[i] = 1;
+      continue;
+    }
+    const glm::vec3 p =
+        worldPosition(r.camera, r.width, r.height, i % r.width, i / r.width, r.depth[i]);
+    bool near_rock = false;
+    for (const auto& sp : scene.spheres)
+      near_rock |= glm::distance(p, sp.center) < sp.radius + 1.0f;
+    for (const auto& b : scene.boxes)
+      near_rock |= glm::distance(p, b.center) < glm::length(b.size) / 2 + 1.0f;
+    if (near_rock) continue;
+    const float u = (p.x - t.origin.x) / cell + 0.5f * t.tessellation;
+    const float v = (p.z - t.origin.z) / cell + 0.5f * t.tessellation;
+    const float du = std::fabs(u - std::round(u)), dv = std::fabs(v - std::round(v));
+    const float fu = u - std::floor(u), fv = v - std::floor(v);
+    const float diagonal =
+        std::min(std::fabs(fu - fv), std::fabs(fu + fv - 1.0f)) / std::sqrt(2.0f);
+    const bool edge = std::min({du, dv, diagonal}) * cell < 0.25f;
+    (edge ? edges : faces)[i] = 1;
+  }
+  SSAOSettings settings = neutralSSAOSettings(r.ao_distance);
+  settings.BlurPassCount = 1;  // ray noise down, so what remains is the facets' error
+  ConfigVars dd;
+  dd.r_double_depth_ssao = 1;
+  const auto off = runEffectOn(s.input(true), settings, ConfigVars{});
+  const auto on = runEffectOn(s.input(true), settings, dd);
+  const DoubleDepthErrors e = {maskedError(r, off, edges), maskedError(r, on, edges),
+                               maskedError(r, off, faces), maskedError(r, on, faces),
+                               maskedError(r, off, other), maskedError(r, on, other)};
+  std::printf(
+      "%s double depth off -> on: terrain at mesh edges RMSE %.4f -> %.4f (n=%zu); "
+      "terrain faces %.4f -> %.4f (n=%zu); non-terrain %.4f -> %.4f (n=%zu)\n",
+      name.c_str(), e.edges_off.rmse, e.edges_on.rmse, e.edges_on.n, e.faces_off.rmse,
+      e.faces_on.rmse, e.faces_on.n, e.other_off.rmse, e.other_on.rmse, e.other_on.n);
+  return e;
+}
+
+// coarse_terrain: a 10 x 10 mesh whose facets show plainly in the AO.
+TEST(DoubleDepth, RemovesTheFacetsOfCoarseTerrain) {
+  const DoubleDepthErrors e = doubleDepthErrors("coarse_terrain");
+  ASSERT_GT(e.edges_on.n, 2000u);
+  ASSERT_GT(e.faces_on.n, 2000u);
+  EXPECT_LT(e.edges_on.rmse, 0.5 * e.edges_off.rmse);  // measured 0.0362 -> 0.0087
+  EXPECT_LT(e.faces_on.rmse, e.faces_off.rmse + 0.005);
+}
+
+// terrain_rocks: the rocks (non-terrain pixels) must not get worse.
+TEST(DoubleDepth, KeepsTheRocks) {
+  const DoubleDepthErrors e = doubleDepthErrors("terrain_rocks");
+  ASSERT_GT(e.other_on.n, 1000u);
+  EXPECT_LT(e.other_on.rmse, e.other_off.rmse + 0.005);  // measured 0.1994 -> 0.1870
+  EXPECT_LT(e.edges_on.rmse, e.edges_off.rmse + 0.005);
+  EXPECT_LT(e.faces_on.rmse, e.faces_off.rmse + 0.005);
+}
+
+}  // namespace
+}  // namespace ssao::testing
