@@ -3,7 +3,10 @@
 // --reference it also times the scalar C++ reference on the same frame and prints the ratio.
 //
 //   ssao_bench [--width 1920] [--height 1080] [--repeat 15] [--warmup 3] [--device SUBSTRING]
-//              [--preset default|hq] [--reference]
+//              [--preset default|hq] [--set NAME=VALUE ...] [--reference]
+// --set takes the config variables (r_ssao_method, r_half_scale_ssao, r_optimized_ssao,
+// r_ssao_quality, r_double_depth_ssao) and SSAOSettings fields, as `ssao render` does; the
+// frame's floor doubles as its terrain for r_double_depth_ssao.
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
@@ -27,16 +30,17 @@ double median(std::vector<double> v) {
   return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
 }
 
-ssao::testing::RenderedGBuffer benchFrame(int width, int height, ssao::Camera* camera) {
+// A floor with two walls and two spheres; with floor_only, the floor alone (as "terrain").
+ssao::testing::AnalyticScene benchScene(bool floor_only) {
   using namespace ssao::testing;
   AnalyticScene scene;
-  scene.planes.push_back({{0, 0, 0}, {0, 1, 0}});                 // floor
+  scene.planes.push_back({{0, 0, 0}, {0, 1, 0}});  // floor
+  if (floor_only) return scene;
   scene.planes.push_back({{0, 0, -4}, {0, 0, 1}, {0, 0, 0, 0}});  // back wall
   scene.planes.push_back({{-3, 0, 0}, {1, 0, 0}, {0, 0, 0, 0}});  // side wall
   scene.spheres.push_back({{0, 1, 0}, 1.0f});
   scene.spheres.push_back({{2, 0.5f, 1}, 0.5f});
-  *camera = lookAt({2.5f, 2.5f, 6.0f}, {0, 0.8f, 0}, 70.0f);
-  return renderGBuffer(scene, *camera, width, height);
+  return scene;
 }
 
 // Per-kernel medians (kernels with the same name in one frame are summed first).
@@ -69,6 +73,8 @@ int main(int argc, char** argv) {
   int width = 1920, height = 1080, repeat = 15, warmup = 3;
   std::string device_selector, preset = "default";
   bool with_reference = false;
+  ssao::ConfigVars vars;
+  std::vector<std::pair<std::string, std::string>> field_sets;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -92,23 +98,41 @@ int main(int argc, char** argv) {
       preset = next();
     else if (a == "--reference")
       with_reference = true;
-    else {
+    else if (a == "--set") {
+      const std::string v = next();
+      const size_t eq = v.find('=');
+      if (eq == std::string::npos) {
+        std::cerr << "ssao_bench: --set expects NAME=VALUE\n";
+        return 2;
+      }
+      try {
+        if (!ssao::setConfigVar(vars, v.substr(0, eq), v.substr(eq + 1)))
+          field_sets.emplace_back(v.substr(0, eq), v.substr(eq + 1));
+      } catch (const std::exception& e) {
+        std::cerr << "ssao_bench: " << e.what() << "\n";
+        return 2;
+      }
+    } else {
       std::cerr << "ssao_bench: unknown option " << a << "\n";
       return 2;
     }
   }
   try {
-    ssao::Camera camera;
-    const auto g = benchFrame(width, height, &camera);
+    const ssao::Camera camera = ssao::testing::lookAt({2.5f, 2.5f, 6.0f}, {0, 0.8f, 0}, 70.0f);
+    const auto g = ssao::testing::renderGBuffer(benchScene(false), camera, width, height);
+    const auto terrain = ssao::testing::renderGBuffer(benchScene(true), camera, width, height);
     ssao::FrameInput frame;
     frame.width = width;
     frame.height = height;
     frame.depth = g.depth.data();
     frame.normals = g.normals.data();
     frame.camera = camera;
-    const ssao::ConfigVars vars;
-    const ssao::SSAOSettings& settings =
+    frame.terrain_depth = terrain.depth.data();
+    ssao::SSAOSettings settings =
         preset == "hq" ? ssao::kHQSSAOSettings : ssao::kDefaultSSAOSettings;
+    for (const auto& [name, value] : field_sets)
+      if (!ssao::setSettingsField(settings, name, value))
+        throw ssao::Error("unknown --set name '" + name + "'");
 
     ssao::Device device(device_selector);
     auto effect = ssao::makeOpenCLEffect(device, width, height);
@@ -118,6 +142,9 @@ int main(int argc, char** argv) {
     std::cout << "device: " << effect->deviceName() << "\n"
               << "frame: " << width << "x" << height << ", preset " << preset << ", median of "
               << repeat << " after " << warmup << " warm-up (OpenCL profiling events)\n";
+    std::cout << "config:";
+    for (const auto& v : ssao::configVarValues(vars)) std::cout << " " << v.name << "=" << v.value;
+    std::cout << "\n";
     std::cout << std::fixed << std::setprecision(2);
     for (const auto& [name, ms] : per_kernel)
       std::cout << "  " << std::setw(8) << name << "  " << ms << " ms\n";

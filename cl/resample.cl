@@ -21,15 +21,14 @@ __kernel void ssao_downsample(__global const float* depth, __global const float*
   const int x1 = min(x0 + 1, width - 1), y1 = min(y0 + 1, height - 1);
   const int i00 = y0 * width + x0, i10 = y0 * width + x1;
   const int i01 = y1 * width + x0, i11 = y1 * width + x1;
-  const int want_far = (hx + hy) & 1;
-  // Sky compares as +infinity for "nearest" and -infinity for "farthest", so a surface wins.
+  // Key to maximise: depth for "farthest", -depth for "nearest"; sky is -infinity, so a
+  // surface wins. (Arithmetic sign rather than nested selects, which stop PoCL vectorising.)
+  const float sign = ((hx + hy) & 1) ? 1.0f : -1.0f;
   const float d00 = depth[i00], d10 = depth[i10], d01 = depth[i01], d11 = depth[i11];
-  const int s00 = is_surface(d00, sky_depth), s10 = is_surface(d10, sky_depth);
-  const int s01 = is_surface(d01, sky_depth), s11 = is_surface(d11, sky_depth);
-  const float k00 = want_far ? (s00 ? d00 : -INFINITY) : (s00 ? -d00 : -INFINITY);
-  const float k10 = want_far ? (s10 ? d10 : -INFINITY) : (s10 ? -d10 : -INFINITY);
-  const float k01 = want_far ? (s01 ? d01 : -INFINITY) : (s01 ? -d01 : -INFINITY);
-  const float k11 = want_far ? (s11 ? d11 : -INFINITY) : (s11 ? -d11 : -INFINITY);
+  const float k00 = is_surface(d00, sky_depth) ? sign * d00 : -INFINITY;
+  const float k10 = is_surface(d10, sky_depth) ? sign * d10 : -INFINITY;
+  const float k01 = is_surface(d01, sky_depth) ? sign * d01 : -INFINITY;
+  const float k11 = is_surface(d11, sky_depth) ? sign * d11 : -INFINITY;
   int best = i00;
   float best_key = k00;
   best = k10 > best_key ? i10 : best;
@@ -67,10 +66,11 @@ __kernel void ssao_upsample(__global const float* half_ao, __global const float*
 
   // Position in the half-resolution grid (sample centres at integer + 0.5).
   const float u = 0.5f * (x + 0.5f) - 0.5f, v = 0.5f * (y + 0.5f) - 0.5f;
-  const float fu = floor(u), fv = floor(v);
-  const float tu = u - fu, tv = v - fv;
-  const int ux0 = clamp((int)fu, 0, half_width - 1), ux1 = clamp((int)fu + 1, 0, half_width - 1);
-  const int vy0 = clamp((int)fv, 0, half_height - 1), vy1 = clamp((int)fv + 1, 0, half_height - 1);
+  // floor() for u, v >= -0.5 without a builtin call (calls stop PoCL vectorising).
+  const int iu = (int)(u + 1.0f) - 1, iv = (int)(v + 1.0f) - 1;
+  const float tu = u - (float)iu, tv = v - (float)iv;
+  const int ux0 = max(iu, 0), ux1 = min(iu + 1, half_width - 1);
+  const int vy0 = max(iv, 0), vy1 = min(iv + 1, half_height - 1);
   const int j00 = vy0 * half_width + ux0, j10 = vy0 * half_width + ux1;
   const int j01 = vy1 * half_width + ux0, j11 = vy1 * half_width + ux1;
   const float h00 = half_depth[j00], h10 = half_depth[j10];

@@ -61,28 +61,27 @@ __kernel void ssao_terrain_blur(__global const float* terrain, __constant float*
   const int stride = step_x ? 1 : width;
   // Pixels per world unit at this depth, along x (square pixels: the same along y).
   const float pixels_per_unit = 0.5f * width / (scale_x * (ortho ? 1.0f : d0));
-  const float spacing = clamp(radius * pixels_per_unit / TAPS, 1.0f, 64.0f);
+  const float spacing = fmin(fmax(radius * pixels_per_unit / TAPS, 1.0f), 64.0f);
 
   float sum = w0 * spatial[0], weight_sum = spatial[0];
 #pragma unroll
   for (int k = 1; k <= TAPS; ++k) {
-    float pair = 0.0f;
-    int pair_ok = 1;
-#pragma unroll
-    for (int side = -1; side <= 1; side += 2) {
-      const float p = (float)pos + (float)(side * k) * spacing;
-      const int valid = p >= 0.0f && p <= (float)(extent - 1);
-      const int p0 = valid ? (int)p : pos;
-      const int p1 = min(p0 + 1, extent - 1);
-      const float t = valid ? p - (float)p0 : 0.0f;
-      const float da = terrain[idx + (p0 - pos) * stride], db = terrain[idx + (p1 - pos) * stride];
-      pair_ok = pair_ok && valid && is_surface(da, sky_depth) && is_surface(db, sky_depth);
-      pair += 0.5f * ((1.0f - t) / da + t / db);
-    }
+    // The pair at -k and +k tap spacings, each linearly interpolated between two pixels.
+    const float p_lo = (float)pos - (float)k * spacing, p_hi = (float)pos + (float)k * spacing;
+    const int valid = p_lo >= 0.0f && p_hi <= (float)(extent - 1);
+    const int a0 = valid ? (int)p_lo : pos, b0 = valid ? (int)p_hi : pos;
+    const int a1 = min(a0 + 1, extent - 1), b1 = min(b0 + 1, extent - 1);
+    const float ta = p_lo - (float)a0, tb = p_hi - (float)b0;
+    const float da0 = terrain[idx + (a0 - pos) * stride], da1 = terrain[idx + (a1 - pos) * stride];
+    const float db0 = terrain[idx + (b0 - pos) * stride], db1 = terrain[idx + (b1 - pos) * stride];
+    const int ok = valid && is_surface(da0, sky_depth) && is_surface(da1, sky_depth) &&
+                   is_surface(db0, sky_depth) && is_surface(db1, sky_depth);
+    const float pair =
+        0.5f * ((1.0f - ta) / da0 + ta / da1) + 0.5f * ((1.0f - tb) / db0 + tb / db1);
     const float off = pair - w0;
-    const int keep = pair_ok && sensitivity * fmax(off, -off) <= w0;
+    const int keep = ok && sensitivity * fmax(off, -off) <= w0;
     const float w = keep ? 2.0f * spatial[k] : 0.0f;
-    sum += w * (keep ? pair : 0.0f);
+    sum += keep ? w * pair : 0.0f;
     weight_sum += w;
   }
   const float result = surface ? weight_sum / sum : d_raw;

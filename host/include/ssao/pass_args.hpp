@@ -36,7 +36,7 @@ constexpr float kUpsampleDepthTolerance = 0.05f;
 // mean inverse depth is more than 1 / kTerrainBlurSensitivity off the centre's is left out. An
 // object must be in front of the terrain by kTerrainEpsilon (relative) to keep its own depth.
 constexpr int kTerrainBlurTaps = 8;
-constexpr int kTerrainBlurPasses = 2;
+constexpr int kTerrainBlurPasses = 1;
 constexpr float kTerrainBlurSensitivity = 2.0f;
 constexpr float kTerrainEpsilon = 1e-3f;
 
