@@ -243,5 +243,49 @@ TEST(DoubleDepth, KeepsTheRocks) {
   EXPECT_LT(e.faces_on.rmse, e.faces_off.rmse + 0.005);
 }
 
+// r_optimized_ssao trades noise uniformity for speed: before the blur, on the floor next to a
+// wall (a band where the truth varies slowly), its noise is stronger (half the rays) and
+// periodic (the 4x4 tile): the horizontal autocorrelation of the noise at lag 4 stands out.
+TEST(Optimized, NoiseIsStrongerAndPeriodicBeforeTheBlur) {
+  const SceneFrame& s = sceneFrame("crease", 320, 180, 16);
+  const SceneRender& r = s.render;
+  const SSAOSettings raw = neutralSSAOSettings(r.ao_distance);  // no blur
+  ConfigVars optimized;
+  optimized.r_optimized_ssao = 1;
+  struct Noise {
+    double std, autocorrelation_lag4, autocorrelation_lag1;
+  };
+  auto noise = [&](const std::vector<float>& ao) {
+    // Noise = AO minus its 9-pixel horizontal running mean, over occluded geometry.
+    std::vector<double> e(ao.size(), 0.0);
+    std::vector<uint8_t> use(ao.size(), 0);
+    for (int y = 0; y < r.height; ++y)
+      for (int x = 4; x + 4 < r.width; ++x) {
+        const int i = y * r.width + x;
+        bool ok = r.ao[i] < 0.95f;
+        double mean = 0;
+        for (int k = -4; k <= 4; ++k) ok &= !isSky(r.depth[i + k]), mean += ao[i + k] / 9.0;
+        if (ok) e[i] = ao[i] - mean, use[i] = 1;
+      }
+    double sq = 0, c1 = 0, c4 = 0, n = 0, n1 = 0, n4 = 0;
+    for (size_t i = 0; i + 4 < e.size(); ++i) {
+      if (!use[i]) continue;
+      sq += e[i] * e[i], ++n;
+      if (use[i + 1]) c1 += e[i] * e[i + 1], ++n1;
+      if (use[i + 4]) c4 += e[i] * e[i + 4], ++n4;
+    }
+    const double var = sq / n;
+    return Noise{std::sqrt(var), c4 / n4 / var, c1 / n1 / var};
+  };
+  const Noise full = noise(runEffectOn(s.input(), raw, ConfigVars{}));
+  const Noise opt = noise(runEffectOn(s.input(), raw, optimized));
+  std::printf("noise before blur: Default std %.4f, autocorrelation lag1 %+.3f lag4 %+.3f; "
+              "Optimized std %.4f, lag1 %+.3f lag4 %+.3f\n",
+              full.std, full.autocorrelation_lag1, full.autocorrelation_lag4, opt.std,
+              opt.autocorrelation_lag1, opt.autocorrelation_lag4);
+  EXPECT_GT(opt.std, full.std);
+  EXPECT_GT(opt.autocorrelation_lag4, full.autocorrelation_lag4 + 0.1);
+}
+
 }  // namespace
 }  // namespace ssao::testing
