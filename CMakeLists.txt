@@ -44,7 +44,8 @@ target_link_libraries(ssao PUBLIC OpenCL::OpenCL glm::glm
 # Analytic scenes and their ray-traced ground truth (Embree): ssao scene, the accuracy tests.
 file(GLOB SSAO_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/host/src/scene/*.cpp)
 add_library(ssao_scene STATIC ${SSAO_SCENE_SOURCES})
-target_include_directories(ssao_scene PUBLIC ${CMAKE_SOURCE_DIR}/host/include)
+target_include_directories(ssao_scene PUBLIC ${CMAKE_SOURCE_DIR}/host/include
+                                      PRIVATE ${CMAKE_SOURCE_DIR}/host/src)
 target_link_libraries(ssao_scene PUBLIC ssao glm::glm PRIVATE embree nlohmann_json::nlohmann_json
                                         Threads::Threads)
 

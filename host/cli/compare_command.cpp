@@ -15,7 +15,7 @@
 #include "ssao/compare.hpp"
 #include "ssao/error.hpp"
 #include "ssao/exr_io.hpp"
-#include "ssao/png_rgb.hpp"
+#include "ssao/png_io.hpp"
 
 namespace ssao::cli {
 namespace {

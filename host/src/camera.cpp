@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 
+#include "json_number.hpp"
 #include "ssao/error.hpp"
 
 namespace ssao {
@@ -86,17 +87,6 @@ void checkRigid(const glm::mat4& m) {
   if (glm::determinant(r) < 0.0f) {
     fail("\"cam_to_world\" is a reflection: the camera must look down -Z with +Y up");
   }
-}
-
-// Shortest decimal that reads back as the same float, so files show 0.05 and not
-// 0.05000000074505806, and a round trip is exact.
-double shortestDouble(float value) {
-  char text[32];
-  for (int digits = 6; digits < 9; ++digits) {
-    std::snprintf(text, sizeof(text), "%.*g", digits, static_cast<double>(value));
-    if (std::strtof(text, nullptr) == value) return std::strtod(text, nullptr);
-  }
-  return static_cast<double>(value);
 }
 
 std::string numberText(float value) {

@@ -3,6 +3,7 @@
 #include <png.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cmath>
@@ -37,7 +38,8 @@ void onPngWarning(png_structp, png_const_charp) {}
 
 // Because libpng reports errors with longjmp, this function holds only trivially
 // destructible locals, and none that change between setjmp and a jump are read afterwards.
-bool encode(std::FILE* file, int width, int height, const unsigned char* pixels, char* message) {
+bool encode(std::FILE* file, int width, int height, int channels, const unsigned char* pixels,
+            char* message) {
   png_structp png =
       png_create_write_struct(PNG_LIBPNG_VER_STRING, message, onPngError, onPngWarning);
   if (png == nullptr) {
@@ -55,10 +57,12 @@ bool encode(std::FILE* file, int width, int height, const unsigned char* pixels,
     return false;
   }
   png_init_io(png, file);
-  png_set_IHDR(png, info, png_uint_32(width), png_uint_32(height), 8, PNG_COLOR_TYPE_GRAY,
-               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, png_uint_32(width), png_uint_32(height), 8,
+               channels == 3 ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_GRAY, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
-  for (int y = 0; y < height; ++y) png_write_row(png, pixels + size_t(y) * size_t(width));
+  for (int y = 0; y < height; ++y)
+    png_write_row(png, pixels + size_t(y) * size_t(width) * size_t(channels));
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
   return true;
@@ -70,12 +74,12 @@ std::string temporaryPath(const std::string& path) {
 }
 
 // Writes the whole file; returns an empty string or the reason it failed.
-std::string writeFile(const std::string& file_path, int width, int height,
+std::string writeFile(const std::string& file_path, int width, int height, int channels,
                       const std::vector<unsigned char>& pixels) {
   std::FILE* file = std::fopen(file_path.c_str(), "wb");
   if (file == nullptr) return std::strerror(errno);
   char message[kMessageSize] = "";
-  const bool encoded = encode(file, width, height, pixels.data(), message);
+  const bool encoded = encode(file, width, height, channels, pixels.data(), message);
   // Buffered write errors (a full disk) only show when the file is closed.
   const bool closed = std::fclose(file) == 0;
   if (!encoded) return message;
@@ -83,21 +87,17 @@ std::string writeFile(const std::string& file_path, int width, int height,
   return "";
 }
 
-}  // namespace
-
-void writeGrayPng(const std::string& path, int width, int height,
-                  const std::vector<float>& values) {
+// 8 bits per channel, `channels` (1: gray, 3: RGB) bytes per pixel, via a temporary file.
+void writePng(const std::string& path, int width, int height, int channels,
+              const std::vector<unsigned char>& pixels) {
   const std::string prefix = "cannot write PNG '" + path + "': ";
   if (width <= 0 || height <= 0) throw Error(prefix + "image size must be positive");
-  if (values.size() != size_t(width) * size_t(height)) {
-    throw Error(prefix + std::to_string(values.size()) + " values for a " + std::to_string(width) +
+  if (pixels.size() != size_t(width) * size_t(height) * size_t(channels)) {
+    throw Error(prefix + std::to_string(pixels.size()) + " values for a " + std::to_string(width) +
                 "x" + std::to_string(height) + " image");
   }
-  std::vector<unsigned char> pixels(values.size());
-  for (size_t i = 0; i < values.size(); ++i) pixels[i] = toByte(values[i]);
-
   const std::string temporary = temporaryPath(path);
-  std::string failure = writeFile(temporary, width, height, pixels);
+  std::string failure = writeFile(temporary, width, height, channels, pixels);
   if (failure.empty() && std::rename(temporary.c_str(), path.c_str()) != 0) {
     failure = std::strerror(errno);
   }
@@ -105,6 +105,21 @@ void writeGrayPng(const std::string& path, int width, int height,
     std::remove(temporary.c_str());
     throw Error(prefix + failure);
   }
+}
+
+}  // namespace
+
+void writeGrayPng(const std::string& path, int width, int height,
+                  const std::vector<float>& values) {
+  std::vector<unsigned char> pixels(values.size());
+  for (size_t i = 0; i < values.size(); ++i) pixels[i] = toByte(values[i]);
+  if (values.size() != size_t(std::max(width, 0)) * size_t(std::max(height, 0)))
+    pixels.push_back(0);  // a size mismatch: let writePng report it
+  writePng(path, width, height, 1, pixels);
+}
+
+void writeRgbPng(const std::string& path, int width, int height, const std::vector<uint8_t>& rgb) {
+  writePng(path, width, height, 3, rgb);
 }
 
 }  // namespace ssao

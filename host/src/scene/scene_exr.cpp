@@ -3,23 +3,11 @@
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 
+#include "json_number.hpp"
 #include "ssao/exr_io.hpp"
 #include "ssao/scene.hpp"
 
 namespace ssao {
-namespace {
-
-// Shortest decimal that reads back as the same float: 0.3 rather than 0.30000001192092896.
-double shortestDouble(float value) {
-  char text[32];
-  for (int digits = 6; digits < 9; ++digits) {
-    std::snprintf(text, sizeof(text), "%.*g", digits, static_cast<double>(value));
-    if (std::strtof(text, nullptr) == value) return std::strtod(text, nullptr);
-  }
-  return static_cast<double>(value);
-}
-
-}  // namespace
 
 std::string sceneCameraJson(const SceneRender& render) {
   // Ordered, so the file reads like cameraToJson's with the scene's fields after it.
