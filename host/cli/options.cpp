@@ -11,6 +11,8 @@ namespace ssao::cli {
 
 const char* kUsage =
     "usage: ssao render IN.exr -o OUT.exr [options]\n"
+    "       ssao scene SCENE.json -o OUT.exr [--width W --height H --spp N]  (--help)\n"
+    "       ssao compare CAND.exr REF.exr [--json] [--diff D.exr] [--diff-png D.png]\n"
     "       ssao devices\n"
     "render options:\n"
     "  --png FILE              8-bit grayscale preview of the AO\n"
