@@ -14,8 +14,8 @@ namespace {
 
 struct SceneCase {
   const char* name;
-  double max_mae_open;        // < 0: not checked
-  double max_rmse_fraction;   // RMSE below this fraction of the no-AO baseline's; < 0: not checked
+  double max_mae_open;       // < 0: not checked
+  double max_rmse_fraction;  // RMSE below this fraction of the no-AO baseline's; < 0: not checked
 };
 
 struct Result {
@@ -25,7 +25,7 @@ struct Result {
 Result measure(const char* name) {
   const SceneFrame& s = sceneFrame(name, 320, 180, 64);
   const SceneRender& r = s.render;
-  const auto ao = runEffectOn(s.input(), neutralSSAOSettings(r.ao_distance), ConfigVars{});
+  const auto ao = runEffect(s.input(), neutralSSAOSettings(r.ao_distance), ConfigVars{});
   const std::vector<float> open(ao.size(), 1.0f);
   return {compareAO(r.width, r.height, ao, r.ao, r.depth),
           compareAO(r.width, r.height, open, r.ao, r.depth)};
@@ -42,7 +42,7 @@ class GroundTruth : public ::testing::TestWithParam<SceneCase> {};
 TEST_P(GroundTruth, Accuracy) {
   const SceneCase c = GetParam();
   const SceneFrame& s = sceneFrame(c.name, 320, 180, 64);
-  const auto ao = runEffectOn(s.input(), neutralSSAOSettings(s.render.ao_distance), ConfigVars{});
+  const auto ao = runEffect(s.input(), neutralSSAOSettings(s.render.ao_distance), ConfigVars{});
   for (size_t i = 0; i < ao.size(); ++i) {
     ASSERT_TRUE(ao[i] >= 0.0f && ao[i] <= 1.0f) << i;  // also false for NaN
     if (!(s.render.depth[i] > 0.0f && s.render.depth[i] < 1e9f)) {

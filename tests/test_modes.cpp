@@ -53,8 +53,8 @@ TEST_P(EveryMode, OpenCLAgreesWithTheReference) {
   const FrameInput frame = s.input(/*with_terrain=*/true);
   const ConfigVars vars = varsFor(GetParam());
   const SSAOSettings& settings = settingsFor(vars);
-  const auto got = runEffectOn(frame, settings, vars);
-  const auto want = runEffectOn(frame, settings, vars, /*reference=*/true);
+  const auto got = runEffect(frame, settings, vars);
+  const auto want = runEffect(frame, settings, vars, /*reference=*/true);
   double mean_abs = 0;
   for (size_t i = 0; i < got.size(); ++i) {
     ASSERT_TRUE(got[i] >= 0.0f && got[i] <= 1.0f) << i;
@@ -84,7 +84,7 @@ TEST(HalfScale, TinyAndOddSizes) {
     ConfigVars vars;
     vars.r_half_scale_ssao = 1;
     for (bool reference : {false, true}) {
-      const auto ao = runEffectOn(f, kDefaultSSAOSettings, vars, reference);
+      const auto ao = runEffect(f, kDefaultSSAOSettings, vars, reference);
       ASSERT_EQ(ao.size(), depth.size());
       for (float v : ao) EXPECT_TRUE(v >= 0.0f && v <= 1.0f) << w << "x" << h;
     }
@@ -116,8 +116,8 @@ TEST(HalfScale, NoRimsAtSilhouettesAndNoLines) {
     const SceneRender& r = s.render;
     ConfigVars half;
     half.r_half_scale_ssao = 1;
-    const auto full_ao = runEffectOn(s.input(), kDefaultSSAOSettings, ConfigVars{});
-    const auto half_ao = runEffectOn(s.input(), kDefaultSSAOSettings, half);
+    const auto full_ao = runEffect(s.input(), kDefaultSSAOSettings, ConfigVars{});
+    const auto half_ao = runEffect(s.input(), kDefaultSSAOSettings, half);
     const auto band = edgeBand(r, 2);
     double bias = 0, mae = 0, n = 0;
     std::vector<double> column_bias(r.width, 0.0), column_n(r.width, 0.0);
@@ -212,8 +212,8 @@ DoubleDepthErrors doubleDepthErrors(const std::string& name) {
   settings.BlurPassCount = 1;  // ray noise down, so what remains is the facets' error
   ConfigVars dd;
   dd.r_double_depth_ssao = 1;
-  const auto off = runEffectOn(s.input(true), settings, ConfigVars{});
-  const auto on = runEffectOn(s.input(true), settings, dd);
+  const auto off = runEffect(s.input(true), settings, ConfigVars{});
+  const auto on = runEffect(s.input(true), settings, dd);
   const DoubleDepthErrors e = {maskedError(r, off, edges), maskedError(r, on, edges),
                                maskedError(r, off, faces), maskedError(r, on, faces),
                                maskedError(r, off, other), maskedError(r, on, other)};
@@ -277,12 +277,13 @@ TEST(Optimized, NoiseIsStrongerAndPeriodicBeforeTheBlur) {
     const double var = sq / n;
     return Noise{std::sqrt(var), c4 / n4 / var, c1 / n1 / var};
   };
-  const Noise full = noise(runEffectOn(s.input(), raw, ConfigVars{}));
-  const Noise opt = noise(runEffectOn(s.input(), raw, optimized));
-  std::printf("noise before blur: Default std %.4f, autocorrelation lag1 %+.3f lag4 %+.3f; "
-              "Optimized std %.4f, lag1 %+.3f lag4 %+.3f\n",
-              full.std, full.autocorrelation_lag1, full.autocorrelation_lag4, opt.std,
-              opt.autocorrelation_lag1, opt.autocorrelation_lag4);
+  const Noise full = noise(runEffect(s.input(), raw, ConfigVars{}));
+  const Noise opt = noise(runEffect(s.input(), raw, optimized));
+  std::printf(
+      "noise before blur: Default std %.4f, autocorrelation lag1 %+.3f lag4 %+.3f; "
+      "Optimized std %.4f, lag1 %+.3f lag4 %+.3f\n",
+      full.std, full.autocorrelation_lag1, full.autocorrelation_lag4, opt.std,
+      opt.autocorrelation_lag1, opt.autocorrelation_lag4);
   EXPECT_GT(opt.std, full.std);
   EXPECT_GT(opt.autocorrelation_lag4, full.autocorrelation_lag4 + 0.1);
 }

@@ -4,6 +4,15 @@
 
 namespace ssao::testing {
 
+std::vector<float> runEffect(const FrameInput& frame, const SSAOSettings& settings,
+                             const ConfigVars& vars, bool reference) {
+  auto effect = reference ? makeReferenceEffect(frame.width, frame.height)
+                          : makeOpenCLEffect(testDevice(), frame.width, frame.height);
+  effect->RenderSSAOEffect(frame, settings, vars);
+  effect->BlurSSAO(settings);
+  return effect->ao();
+}
+
 std::vector<float> runEffect(const RenderedGBuffer& g, const Camera& camera,
                              const SSAOSettings& settings, const ConfigVars& vars) {
   FrameInput frame;
@@ -13,10 +22,7 @@ std::vector<float> runEffect(const RenderedGBuffer& g, const Camera& camera,
   frame.normals = g.normals.empty() ? nullptr : g.normals.data();
   frame.normal_space = NormalSpace::World;
   frame.camera = camera;
-  auto effect = makeOpenCLEffect(testDevice(), g.width, g.height);
-  effect->RenderSSAOEffect(frame, settings, vars);
-  effect->BlurSSAO(settings);
-  return effect->ao();
+  return runEffect(frame, settings, vars);
 }
 
 }  // namespace ssao::testing

@@ -6,8 +6,13 @@
 
 namespace ssao::testing {
 
-// Runs the OpenCL effect (on testDevice()) on an analytic G-buffer, with its world normals
-// (reconstructed from depth when g.normals is empty).
+// Runs an effect through RenderSSAOEffect and BlurSSAO: OpenCL on testDevice(), or the C++
+// reference.
+std::vector<float> runEffect(const FrameInput& frame, const SSAOSettings& settings,
+                             const ConfigVars& vars = {}, bool reference = false);
+
+// The same on an analytic G-buffer with its world normals (reconstructed from depth when
+// g.normals is empty), on OpenCL.
 std::vector<float> runEffect(const RenderedGBuffer& g, const Camera& camera,
                              const SSAOSettings& settings, const ConfigVars& vars = {});
 

@@ -4,8 +4,6 @@
 #include <memory>
 #include <tuple>
 
-#include "cl_test_env.hpp"
-
 namespace ssao::testing {
 
 FrameInput SceneFrame::input(bool with_terrain) const {
@@ -36,15 +34,6 @@ const SceneFrame& sceneFrame(const std::string& name, int width, int height, int
       slot->normals.emplace_back(r.nx[i], r.ny[i], r.nz[i]);
   }
   return *slot;
-}
-
-std::vector<float> runEffectOn(const FrameInput& frame, const SSAOSettings& settings,
-                               const ConfigVars& vars, bool reference) {
-  auto effect = reference ? makeReferenceEffect(frame.width, frame.height)
-                          : makeOpenCLEffect(testDevice(), frame.width, frame.height);
-  effect->RenderSSAOEffect(frame, settings, vars);
-  effect->BlurSSAO(settings);
-  return effect->ao();
 }
 
 }  // namespace ssao::testing

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "effect_runner.hpp"
 #include "ssao/effect.hpp"
 #include "ssao/scene.hpp"
 
@@ -17,9 +18,5 @@ struct SceneFrame {
 };
 
 const SceneFrame& sceneFrame(const std::string& name, int width, int height, int spp);
-
-// Runs an effect (OpenCL on testDevice(), or the reference) through RenderSSAOEffect and BlurSSAO.
-std::vector<float> runEffectOn(const FrameInput& frame, const SSAOSettings& settings,
-                               const ConfigVars& vars, bool reference = false);
 
 }  // namespace ssao::testing
