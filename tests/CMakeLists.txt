@@ -7,10 +7,12 @@ target_include_directories(ssao_analytic_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(ssao_analytic_scene PUBLIC ssao)
 
 add_library(ssao_test_support STATIC support/cl_test_env.cpp support/test_inputs.cpp
-                                     support/effect_runner.cpp support/scene_frame.cpp)
+                                     support/effect_runner.cpp support/scene_frame.cpp
+                                     support/cli_runner.cpp)
 target_include_directories(ssao_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(ssao_test_support PUBLIC ssao_analytic_scene ssao_scene GTest::gtest)
-target_compile_definitions(ssao_test_support PRIVATE SSAO_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
+target_compile_definitions(ssao_test_support PRIVATE SSAO_DATA_DIR="${CMAKE_SOURCE_DIR}/data"
+                                                      SSAO_CLI="$<TARGET_FILE:ssao_cli>")
 
 file(GLOB SSAO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(ssao_tests ${SSAO_TEST_SOURCES})

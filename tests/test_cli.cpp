@@ -4,10 +4,7 @@
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputFile.h>
-#include <fcntl.h>
 #include <gtest/gtest.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -24,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_runner.hpp"
 #include "ssao/camera.hpp"
 #include "ssao/camera_source.hpp"
 #include "ssao/exr_io.hpp"
@@ -49,17 +47,7 @@ constexpr float kSkyDepth = 1e9f;  // the CLI's default --sky-depth
 
 // --- running the CLI ----------------------------------------------------------------------
 
-struct RunResult {
-  bool exited = false;  // false: killed by a signal (or never started)
-  int exit_code = -1;   // valid when exited
-  int signal = 0;       // valid when !exited
-  std::string err;      // everything written to stderr
-};
-
-std::ostream& operator<<(std::ostream& os, const RunResult& r) {
-  if (r.exited) return os << "exit " << r.exit_code << ", stderr \"" << r.err << "\"";
-  return os << "signal " << r.signal << ", stderr \"" << r.err << "\"";
-}
+using RunResult = ssao::testing::CliRun;
 
 std::string readBytes(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -70,52 +58,6 @@ void writeBytes(const fs::path& path, const std::string& bytes) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   ASSERT_TRUE(out.good()) << "cannot write " << path;
-}
-
-// Runs `ssao ARGS...` with stdin from /dev/null, stdout to `stdout_path`, stderr to
-// `stderr_path`, and waits for it.
-RunResult runCli(const std::vector<std::string>& args, const fs::path& stdout_path,
-                 const fs::path& stderr_path, const std::vector<std::string>& extra_env = {}) {
-  std::vector<std::string> env_strings(extra_env);
-  for (char** e = environ; *e; ++e) env_strings.emplace_back(*e);  // extra_env wins: first
-  std::vector<char*> envp;
-  for (std::string& e : env_strings) envp.push_back(e.data());
-  envp.push_back(nullptr);
-
-  std::vector<std::string> strings = {kCli.string()};
-  strings.insert(strings.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& s : strings) argv.push_back(s.data());
-  argv.push_back(nullptr);
-
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 1, stdout_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
-                                   0644);
-  posix_spawn_file_actions_addopen(&actions, 2, stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
-                                   0644);
-  pid_t pid = 0;
-  const int spawn_error = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), envp.data());
-  posix_spawn_file_actions_destroy(&actions);
-
-  RunResult result;
-  if (spawn_error != 0) {
-    ADD_FAILURE() << "cannot start " << kCli << ": " << std::strerror(spawn_error);
-    return result;
-  }
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) {
-      ADD_FAILURE() << "waitpid: " << std::strerror(errno);
-      return result;
-    }
-  }
-  result.exited = WIFEXITED(status);
-  if (result.exited) result.exit_code = WEXITSTATUS(status);
-  if (WIFSIGNALED(status)) result.signal = WTERMSIG(status);
-  result.err = readBytes(stderr_path);
-  return result;
 }
 
 // Non-empty, ends with its only '\n'.
@@ -206,7 +148,7 @@ class CliTest : public ::testing::Test {
 
   RunResult ssao(const std::vector<std::string>& args,
                  const std::vector<std::string>& extra_env = {}) const {
-    return runCli(args, root_ / "stdout", root_ / "stderr", extra_env);
+    return ssao::testing::runSsao(args, root_, extra_env);
   }
   std::string capturedStdout() const { return readBytes(root_ / "stdout"); }
 

@@ -3,10 +3,7 @@
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputFile.h>
-#include <fcntl.h>
 #include <gtest/gtest.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -23,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_runner.hpp"
 #include "ssao/compare.hpp"
 #include "ssao/error.hpp"
 #include "ssao/exr_io.hpp"
@@ -264,10 +262,7 @@ TEST(CompareDiff, ColourMap) {
 const fs::path kCli = SSAO_CLI;
 const fs::path kBlenderExr = fs::path(SSAO_DATA_DIR) / "blender" / "sphere_on_floor.exr";
 
-struct RunResult {
-  int exit_code = -1;  // -1: did not exit normally
-  std::string out, err;
-};
+using RunResult = ssao::testing::CliRun;
 
 std::string readBytes(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -302,38 +297,11 @@ class CompareCli : public ::testing::Test {
     return names;
   }
 
-  // Runs `ssao compare ARGS...` without a shell, stdout and stderr captured.
+  // Runs `ssao compare ARGS...`, output captured in the test's directory.
   RunResult compare(const std::vector<std::string>& args) const {
-    std::vector<std::string> strings = {kCli.string(), "compare"};
-    strings.insert(strings.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (std::string& s : strings) argv.push_back(s.data());
-    argv.push_back(nullptr);
-    const fs::path out = root_ / "stdout", err = root_ / "stderr";
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    pid_t pid = 0;
-    const int spawn_error = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    RunResult r;
-    if (spawn_error != 0) {
-      ADD_FAILURE() << "cannot start " << kCli << ": " << std::strerror(spawn_error);
-      return r;
-    }
-    int status = 0;
-    while (waitpid(pid, &status, 0) < 0) {
-      if (errno != EINTR) {
-        ADD_FAILURE() << "waitpid: " << std::strerror(errno);
-        return r;
-      }
-    }
-    if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
-    r.out = readBytes(out);
-    r.err = readBytes(err);
-    return r;
+    std::vector<std::string> all = {"compare"};
+    all.insert(all.end(), args.begin(), args.end());
+    return ssao::testing::runSsao(all, root_);
   }
 
   json compareJson(const std::vector<std::string>& args) const {

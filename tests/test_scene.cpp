@@ -1,10 +1,7 @@
 // The ground-truth scene renderer: scene JSON parsing, the G-buffer against the exact caster of
 // the test support, the reference AO against closed forms, determinism, the terrain layers, the
 // EXR it writes, every committed scene, and `ssao scene` end to end.
-#include <fcntl.h>
 #include <gtest/gtest.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -19,6 +16,7 @@
 #include <vector>
 
 #include "analytic_scene.hpp"
+#include "cli_runner.hpp"
 #include "ssao/error.hpp"
 #include "ssao/exr_io.hpp"
 #include "ssao/scene.hpp"
@@ -589,41 +587,13 @@ TEST(SceneFiles, EveryCommittedSceneRenders) {
 
 // --- the command line ---------------------------------------------------------------------
 
-struct CliResult {
-  int exit_code = -1;
-  std::string out, err;
-};
+using CliResult = testing::CliRun;
 
-// Runs `ssao scene ARGS...` without a shell, stdout and stderr to files in `dir`.
+// Runs `ssao scene ARGS...`, output captured in `dir`.
 CliResult runCli(const TempDir& dir, const std::vector<std::string>& args) {
-  std::vector<std::string> strings = {SSAO_CLI, "scene"};
-  strings.insert(strings.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& s : strings) argv.push_back(s.data());
-  argv.push_back(nullptr);
-  const std::string out_path = (dir / "stdout").string(), err_path = (dir / "stderr").string();
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 1, out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
-                                   0644);
-  posix_spawn_file_actions_addopen(&actions, 2, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
-                                   0644);
-  pid_t pid = 0;
-  const int error = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  CliResult result;
-  if (error != 0) {
-    ADD_FAILURE() << "cannot start " << SSAO_CLI << ": " << std::strerror(error);
-    return result;
-  }
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  if (WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
-  result.out = readText(out_path);
-  result.err = readText(err_path);
-  return result;
+  std::vector<std::string> all = {"scene"};
+  all.insert(all.end(), args.begin(), args.end());
+  return testing::runSsao(all, dir / ".");
 }
 
 TEST(SceneCli, WritesTheExrAndTheCameraBesideIt) {
