@@ -19,7 +19,7 @@ __kernel void ssao_blur(__global const float* ao_in, __global const float* depth
                         float depth_sensitivity) {
   const int gx = get_global_id(0);
   const int gy = get_global_id(1);
-  const int x = min(gx, width - 1), y = min(gy, height - 1);
+  const int x = SSAO_COLUMN(gx, width), y = min(gy, height - 1);
   const int idx = y * width + x;
   const float a0 = ao_in[idx];
   const float d_raw = depth[idx];

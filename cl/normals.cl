@@ -16,7 +16,7 @@ __kernel void ssao_normals(__global const float* depth, __global const float* no
                            float4 rot_row0, float4 rot_row1, float4 rot_row2) {
   const int gx = get_global_id(0);
   const int gy = get_global_id(1);
-  const int x = min(gx, width - 1), y = min(gy, height - 1);
+  const int x = SSAO_COLUMN(gx, width), y = min(gy, height - 1);
   const int idx = y * width + x;
   const float d_raw = depth[idx];
   const int surface = is_surface(d_raw, sky_depth);

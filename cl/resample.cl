@@ -16,7 +16,7 @@ __kernel void ssao_downsample(__global const float* depth, __global const float*
                               int has_normals) {
   const int gx = get_global_id(0);
   const int gy = get_global_id(1);
-  const int hx = min(gx, half_width - 1), hy = min(gy, half_height - 1);
+  const int hx = SSAO_COLUMN(gx, half_width), hy = min(gy, half_height - 1);
   const int x0 = 2 * hx, y0 = 2 * hy;
   const int x1 = min(x0 + 1, width - 1), y1 = min(y0 + 1, height - 1);
   const int i00 = y0 * width + x0, i10 = y0 * width + x1;
@@ -59,7 +59,7 @@ __kernel void ssao_upsample(__global const float* half_ao, __global const float*
                             int half_width, int half_height, float sky_depth, float tolerance) {
   const int gx = get_global_id(0);
   const int gy = get_global_id(1);
-  const int x = min(gx, width - 1), y = min(gy, height - 1);
+  const int x = SSAO_COLUMN(gx, width), y = min(gy, height - 1);
   const float d = depth[y * width + x];
   const int surface = is_surface(d, sky_depth);
   const float dd = surface ? d : 1.0f;

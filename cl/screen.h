@@ -20,4 +20,13 @@ inline int is_surface(float d, float sky_depth) {
   return d > 0.0f && d < sky_depth;
 }
 
+// The column of the work-item. When the host launches exactly `width` work-items per row
+// (EXACT_WIDTH: the width is a multiple of the work-group width), no clamp is needed, and loads
+// at y * width + x stay affine in the work-item id: PoCL loads whole vectors instead of gathering.
+#ifdef EXACT_WIDTH
+#define SSAO_COLUMN(gx, width) (gx)
+#else
+#define SSAO_COLUMN(gx, width) min((gx), (width)-1)
+#endif
+
 #endif

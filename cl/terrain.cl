@@ -12,7 +12,7 @@ __kernel void ssao_combine_terrain(__global const float* depth, __global const f
                                    float epsilon, int has_normals) {
   const int gx = get_global_id(0);
   const int gy = get_global_id(1);
-  const int x = min(gx, width - 1), y = min(gy, height - 1);
+  const int x = SSAO_COLUMN(gx, width), y = min(gy, height - 1);
   const int idx = y * width + x;
   const float d = depth[idx], t = terrain[idx], ts = terrain_smooth[idx];
   // The pixel shows the terrain when the scene's depth is the terrain's (within epsilon); an
@@ -50,7 +50,7 @@ __kernel void ssao_terrain_blur(__global const float* terrain, __constant float*
                                 float sensitivity) {
   const int gx = get_global_id(0);
   const int gy = get_global_id(1);
-  const int x = min(gx, width - 1), y = min(gy, height - 1);
+  const int x = SSAO_COLUMN(gx, width), y = min(gy, height - 1);
   const int idx = y * width + x;
   const float d_raw = terrain[idx];
   const int surface = is_surface(d_raw, sky_depth);

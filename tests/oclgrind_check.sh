@@ -9,7 +9,7 @@ log=$2
 rm -f "$log"
 SSAO_DEVICE=oclgrind oclgrind --check-api --data-races --uninitialized --log "$log" \
   "$binary" --gtest_brief=1 \
-  --gtest_filter='Sizes/*.*/1x1:Sizes/*.*/2x1:Sizes/*.*/1x9:Sizes/*.*/7x5'
+  --gtest_filter='Sizes/*.*/1x1:Sizes/*.*/2x1:Sizes/*.*/1x9:Sizes/*.*/7x5:Sizes/*.*/64x32'
 if [ -s "$log" ]; then
   echo "oclgrind reported problems (first lines of $log):" >&2
   head -n 20 "$log" >&2

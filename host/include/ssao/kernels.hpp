@@ -1,5 +1,7 @@
 #pragma once
 #include <CL/opencl.hpp>
+#include <map>
+#include <string>
 #include <vector>
 
 #include "ssao/device.hpp"
@@ -59,7 +61,12 @@ class Kernels {
   cl::Event launch(cl::Kernel& kernel, const ScreenArgs& screen);
 
   Device& device_;
-  cl::Kernel normals_, downsample_, upsample_, combine_, terrain_blur_;
+  // The kernel `name` of cl/<file>.cl built with `defines` (plus EXACT_WIDTH when the launch
+  // screen's rows are whole work-groups), created once and reused.
+  cl::Kernel& kernel(const std::string& file, const char* name, std::string defines,
+                     const ScreenArgs& launch_screen);
+
+  std::map<std::string, cl::Kernel> kernels_;
   cl::Buffer dummy_normals_;  // bound when there are no input normals
   cl::Buffer directions_, detail_directions_, tone_, spatial_;  // tables of the last launches
   cl::Buffer terrain_spatial_;
