@@ -14,9 +14,8 @@ class OpenCLEffect final : public SSAOEffect {
   OpenCLEffect(Device& device, int width, int height)
       : SSAOEffect(width, height), device_(device), kernels_(device) {
     depth_in_ = buffer(pixels());
-    normals_in_ = buffer(3 * pixels());
-    ao_ = buffer(pixels());
-    full_ = {depth_in_, normals_in_, buffer(3 * pixels()), ao_, buffer(pixels())};
+    full_ = {depth_in_, buffer(3 * pixels()), buffer(3 * pixels()), buffer(pixels()),
+             buffer(pixels())};
   }
 
   void RenderSSAOEffect(const FrameInput& frame, const SSAOSettings& settings,
@@ -26,16 +25,16 @@ class OpenCLEffect final : public SSAOEffect {
     upsampled_ = true;
     cl::CommandQueue& q = device_.queue();
     if (plan_.off) {
-      q.enqueueFillBuffer(ao_, 1.0f, 0, pixels() * sizeof(float));
+      q.enqueueFillBuffer(full_.ao, 1.0f, 0, pixels() * sizeof(float));
       return;
     }
     q.enqueueWriteBuffer(depth_in_, CL_FALSE, 0, pixels() * sizeof(float), frame.depth);
     if (frame.normals) {
       staging_ = planarNormals(frame.normals, pixels());
-      q.enqueueWriteBuffer(normals_in_, CL_FALSE, 0, staging_.size() * sizeof(float),
+      q.enqueueWriteBuffer(full_.normals_in, CL_FALSE, 0, staging_.size() * sizeof(float),
                            staging_.data());
     }
-    cl::Buffer* normals_in = frame.normals ? &normals_in_ : nullptr;
+    cl::Buffer* normals_in = frame.normals ? &full_.normals_in : nullptr;
 
     full_.depth = depth_in_;
     if (plan_.double_depth) combineTerrain(frame.terrain_depth, normals_in);
@@ -74,7 +73,7 @@ class OpenCLEffect final : public SSAOEffect {
   std::vector<float> ao() override {
     upsample();  // a frame that skipped BlurSSAO still comes back at full resolution
     std::vector<float> out(pixels());
-    device_.queue().enqueueReadBuffer(ao_, CL_TRUE, 0, out.size() * sizeof(float), out.data());
+    device_.queue().enqueueReadBuffer(full_.ao, CL_TRUE, 0, out.size() * sizeof(float), out.data());
     return out;
   }
 
@@ -132,7 +131,7 @@ class OpenCLEffect final : public SSAOEffect {
 
   void upsample() {
     if (upsampled_) return;
-    record("upsample", kernels_.upsample(plan_.full, half_.ao, half_.depth, full_.depth, ao_));
+    record("upsample", kernels_.upsample(plan_.full, half_.ao, half_.depth, full_.depth, full_.ao));
     upsampled_ = true;
   }
 
@@ -140,7 +139,7 @@ class OpenCLEffect final : public SSAOEffect {
 
   Device& device_;
   Kernels kernels_;
-  cl::Buffer depth_in_, normals_in_, ao_;
+  cl::Buffer depth_in_;  // the frame's depth; full_.depth is it or the double-depth combine
   cl::Buffer terrain_, terrain_smooth_, terrain_scratch_, combined_;
   Level full_, half_;
   Level* work_ = &full_;

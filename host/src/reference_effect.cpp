@@ -28,53 +28,53 @@ class ReferenceEffect final : public SSAOEffect {
     glm::vec3* normals_in = frame.normals ? normals_in_.data() : nullptr;
     if (plan_.double_depth) combineTerrain(frame.terrain_depth, normals_in);
 
-    const size_t m = static_cast<size_t>(plan_.work.width) * plan_.work.height;
-    work_depth_ = depth_;
-    work_normals_in_ = normals_in_;
+    // The SSAO passes work on the full-resolution buffers, or on half-resolution copies.
+    work_size_ = static_cast<size_t>(plan_.work.width) * plan_.work.height;
+    work_depth_ = depth_.data();
+    const glm::vec3* work_normals_in = normals_in;
+    work_ao_ = ao_.data();
     if (plan_.half) {
-      work_depth_.assign(m, 0.0f);
-      work_normals_in_.assign(normals_in ? m : 0, glm::vec3(0.0f));
+      half_depth_.assign(work_size_, 0.0f);
+      half_normals_in_.assign(normals_in ? work_size_ : 0, glm::vec3(0.0f));
+      half_ao_.assign(work_size_, 1.0f);
       timed("downsample", [&] {
-        reference::downsample(plan_.full, depth_.data(), normals_in, work_depth_.data(),
-                              work_normals_in_.data());
+        reference::downsample(plan_.full, depth_.data(), normals_in, half_depth_.data(),
+                              half_normals_in_.data());
       });
+      work_depth_ = half_depth_.data();
+      if (normals_in) work_normals_in = half_normals_in_.data();
+      work_ao_ = half_ao_.data();
       upsampled_ = false;
     }
-    work_normals_.assign(m, glm::vec3(0.0f));
-    work_ao_.assign(m, 1.0f);
+    work_normals_.assign(work_size_, glm::vec3(0.0f));
     timed("normals", [&] {
-      reference::normals(plan_.work, plan_.normals, work_depth_.data(),
-                         normals_in ? work_normals_in_.data() : nullptr, work_normals_.data());
+      reference::normals(plan_.work, plan_.normals, work_depth_, work_normals_in,
+                         work_normals_.data());
     });
     timed("raycast", [&] {
-      reference::raycast(plan_.work, plan_.raycast, work_depth_.data(), work_normals_.data(),
-                         work_ao_.data());
+      reference::raycast(plan_.work, plan_.raycast, work_depth_, work_normals_.data(), work_ao_);
     });
     if (plan_.detail) {
       timed("detail", [&] {
-        reference::detail(plan_.work, plan_.detail_args, work_depth_.data(), work_normals_.data(),
-                          work_ao_.data());
+        reference::detail(plan_.work, plan_.detail_args, work_depth_, work_normals_.data(),
+                          work_ao_);
       });
     }
-    if (!plan_.half) ao_ = work_ao_;
   }
 
   void BlurSSAO(const SSAOSettings& settings) override {
     validate(settings);
     if (plan_.off) return;
     const BlurArgs args = blurArgs(settings);
-    std::vector<float> scratch(work_ao_.size());
+    std::vector<float> scratch(work_size_);
     for (int pass = 0; pass < settings.BlurPassCount; ++pass) {
       timed("blur_h", [&] {
-        reference::blurPass(plan_.work, args, 1, 0, work_ao_.data(), work_depth_.data(),
-                            scratch.data());
+        reference::blurPass(plan_.work, args, 1, 0, work_ao_, work_depth_, scratch.data());
       });
       timed("blur_v", [&] {
-        reference::blurPass(plan_.work, args, 0, 1, scratch.data(), work_depth_.data(),
-                            work_ao_.data());
+        reference::blurPass(plan_.work, args, 0, 1, scratch.data(), work_depth_, work_ao_);
       });
     }
-    if (!plan_.half) ao_ = work_ao_;
     upsample();
   }
 
@@ -110,8 +110,7 @@ class ReferenceEffect final : public SSAOEffect {
   void upsample() {
     if (upsampled_) return;
     timed("upsample", [&] {
-      reference::upsample(plan_.full, work_ao_.data(), work_depth_.data(), depth_.data(),
-                          ao_.data());
+      reference::upsample(plan_.full, work_ao_, work_depth_, depth_.data(), ao_.data());
     });
     upsampled_ = true;
   }
@@ -128,8 +127,13 @@ class ReferenceEffect final : public SSAOEffect {
   bool upsampled_ = true;
   std::vector<float> depth_;  // full resolution, after the double-depth combine
   std::vector<glm::vec3> normals_in_;
-  std::vector<float> work_depth_, work_ao_;  // at the resolution the SSAO passes run at
-  std::vector<glm::vec3> work_normals_in_, work_normals_;
+  std::vector<float> half_depth_, half_ao_;  // r_half_scale_ssao
+  std::vector<glm::vec3> half_normals_in_;
+  // At the resolution the SSAO passes run at: the full-resolution buffers or the half ones.
+  size_t work_size_ = 0;
+  const float* work_depth_ = nullptr;
+  float* work_ao_ = nullptr;
+  std::vector<glm::vec3> work_normals_;
   std::vector<float> ao_;  // full resolution
   std::vector<KernelTiming> timings_;
 };
