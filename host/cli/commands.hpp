@@ -14,6 +14,24 @@ struct UsageError : std::runtime_error {
 
 using Args = std::vector<std::string>;
 
+// Walks a subcommand's arguments:
+//   for (ArgCursor arg(args); arg.next();) if (arg.current() == "-o") out = arg.value(); ...
+class ArgCursor {
+ public:
+  explicit ArgCursor(const Args& args) : args_(args) {}
+  bool next() { return ++index_ < args_.size(); }
+  const std::string& current() const { return args_[index_]; }
+  // The argument after the current option, consumed; a UsageError when there is none.
+  const std::string& value() {
+    if (index_ + 1 >= args_.size()) throw UsageError(current() + " needs a value");
+    return args_[++index_];
+  }
+
+ private:
+  const Args& args_;
+  size_t index_ = static_cast<size_t>(-1);  // next() moves to 0 first
+};
+
 int renderCommand(const Args& args);   // render_command.cpp
 int devicesCommand(const Args& args);  // devices_command.cpp
 int sceneCommand(const Args& args);    // scene_command.cpp

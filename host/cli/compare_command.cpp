@@ -41,15 +41,11 @@ struct CompareArgs {
 CompareArgs parseCompareArgs(const Args& args) {
   CompareArgs o;
   std::vector<std::string> positional;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
-      return args[++i];
-    };
+  for (ArgCursor arg(args); arg.next();) {
+    const std::string& a = arg.current();
     // An empty name would silently mean "detect" for the reference and depth.
     auto channel = [&]() -> const std::string& {
-      const std::string& v = value();
+      const std::string& v = arg.value();
       if (v.empty()) throw UsageError(a + " needs a non-empty channel name");
       return v;
     };
@@ -60,13 +56,13 @@ CompareArgs parseCompareArgs(const Args& args) {
     } else if (a == "--depth-channel") {
       o.depth_channel = channel();
     } else if (a == "--diff") {
-      o.diff = value();
+      o.diff = arg.value();
     } else if (a == "--diff-png") {
-      o.diff_png = value();
+      o.diff_png = arg.value();
     } else if (a == "--json") {
       o.json = true;
     } else if (a == "--sky-depth") {
-      const std::string& v = value();
+      const std::string& v = arg.value();
       char* end = nullptr;
       const float d = std::strtof(v.c_str(), &end);
       if (v.empty() || *end != '\0' || !std::isfinite(d) || !(d > 0.0f))

@@ -50,32 +50,28 @@ RenderOptions parseRenderOptions(const std::vector<std::string>& args) {
   if (const char* d = std::getenv("SSAO_DEVICE")) o.device = d;
   std::vector<std::pair<std::string, std::string>> sets;
 
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
-      return args[++i];
-    };
+  for (ArgCursor arg(args); arg.next();) {
+    const std::string& a = arg.current();
     if (a == "-o" || a == "--output") {
-      o.output = value();
+      o.output = arg.value();
     } else if (a == "--png") {
-      o.png = value();
+      o.png = arg.value();
     } else if (a == "--report") {
-      o.report = value();
+      o.report = arg.value();
     } else if (a == "--camera") {
-      o.camera.camera_file = value();
+      o.camera.camera_file = arg.value();
     } else if (a == "--fov-x") {
-      const float fov = parseFloatOption(a, value());
+      const float fov = parseFloatOption(a, arg.value());
       if (!(fov > 0.0f && fov < 180.0f)) throw UsageError("--fov-x must be in (0, 180) degrees");
       o.camera.fov_x = fov;
     } else if (a == "--depth") {
-      o.channels.depth = value();
+      o.channels.depth = arg.value();
     } else if (a == "--terrain-depth") {
-      o.channels.terrain_depth = value();
+      o.channels.terrain_depth = arg.value();
     } else if (a == "--normal") {
-      o.channels.normal_prefix = value();
+      o.channels.normal_prefix = arg.value();
     } else if (a == "--normal-space") {
-      const std::string& v = value();
+      const std::string& v = arg.value();
       if (v == "world")
         o.normal_space = NormalSpace::World;
       else if (v == "camera")
@@ -85,22 +81,22 @@ RenderOptions parseRenderOptions(const std::vector<std::string>& args) {
     } else if (a == "--no-normals") {
       o.ignore_normals = true;
     } else if (a == "--preset") {
-      o.preset = value();
+      o.preset = arg.value();
       if (o.preset != "default" && o.preset != "hq")
         throw UsageError("--preset must be 'default' or 'hq', not '" + o.preset + "'");
     } else if (a == "--set") {
-      const std::string& v = value();
+      const std::string& v = arg.value();
       const size_t eq = v.find('=');
       if (eq == std::string::npos || eq == 0)
         throw UsageError("--set expects NAME=VALUE, got '" + v + "'");
       sets.emplace_back(v.substr(0, eq), v.substr(eq + 1));
     } else if (a == "--device") {
-      o.device = value();
+      o.device = arg.value();
     } else if (a == "--sky-depth") {
-      o.sky_depth = parseFloatOption(a, value());
+      o.sky_depth = parseFloatOption(a, arg.value());
       if (!(o.sky_depth > 0.0f)) throw UsageError("--sky-depth must be > 0");
     } else if (a == "--seed") {
-      const std::string& v = value();
+      const std::string& v = arg.value();
       char* end = nullptr;
       const unsigned long s = std::strtoul(v.c_str(), &end, 10);
       if (v.empty() || *end != '\0' || s > 0xffffffffUL || v[0] == '-')

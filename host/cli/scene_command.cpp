@@ -48,26 +48,22 @@ long parseLong(const std::string& option, const std::string& text, long lo, long
 SceneOptions parseSceneOptions(const Args& args) {
   SceneOptions o;
   o.render.progress = ::isatty(STDERR_FILENO) != 0;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
-      return args[++i];
-    };
+  for (ArgCursor arg(args); arg.next();) {
+    const std::string& a = arg.current();
     if (a == "-h" || a == "--help") {
       o.help = true;
     } else if (a == "-o" || a == "--output") {
-      o.output = value();
+      o.output = arg.value();
     } else if (a == "--width") {
-      o.render.width = static_cast<int>(parseLong(a, value(), 1, 16384));
+      o.render.width = static_cast<int>(parseLong(a, arg.value(), 1, 16384));
     } else if (a == "--height") {
-      o.render.height = static_cast<int>(parseLong(a, value(), 1, 16384));
+      o.render.height = static_cast<int>(parseLong(a, arg.value(), 1, 16384));
     } else if (a == "--spp") {
-      o.render.spp = static_cast<int>(parseLong(a, value(), 1, 1 << 20));
+      o.render.spp = static_cast<int>(parseLong(a, arg.value(), 1, 1 << 20));
     } else if (a == "--seed") {
-      o.render.seed = static_cast<unsigned>(parseLong(a, value(), 0, 0xffffffffL));
+      o.render.seed = static_cast<unsigned>(parseLong(a, arg.value(), 0, 0xffffffffL));
     } else if (a == "--threads") {
-      o.render.threads = static_cast<int>(parseLong(a, value(), 1, 1024));
+      o.render.threads = static_cast<int>(parseLong(a, arg.value(), 1, 1024));
     } else if (a == "--progress") {
       o.render.progress = true;
     } else if (!a.empty() && a[0] == '-') {
