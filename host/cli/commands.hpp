@@ -26,6 +26,14 @@ class ArgCursor {
     if (index_ + 1 >= args_.size()) throw UsageError(current() + " needs a value");
     return args_[++index_];
   }
+  // For a command with one positional argument: the current one, when it is not an option,
+  // into *slot; an unknown option or a second positional argument is a UsageError.
+  void positional(std::string* slot) const {
+    const std::string& a = current();
+    if (!a.empty() && a[0] == '-') throw UsageError("unknown option '" + a + "'");
+    if (!slot->empty()) throw UsageError("unexpected argument '" + a + "'");
+    *slot = a;
+  }
 
  private:
   const Args& args_;

@@ -102,12 +102,8 @@ RenderOptions parseRenderOptions(const std::vector<std::string>& args) {
       if (v.empty() || *end != '\0' || s > 0xffffffffUL || v[0] == '-')
         throw UsageError("--seed: '" + v + "' is not a 32-bit unsigned integer");
       o.seed = static_cast<unsigned int>(s);
-    } else if (!a.empty() && a[0] == '-') {
-      throw UsageError("unknown option '" + a + "'");
-    } else if (o.input.empty()) {
-      o.input = a;
     } else {
-      throw UsageError("unexpected argument '" + a + "'");
+      arg.positional(&o.input);
     }
   }
   if (o.input.empty()) throw UsageError("render needs an input EXR");

@@ -66,12 +66,8 @@ SceneOptions parseSceneOptions(const Args& args) {
       o.render.threads = static_cast<int>(parseLong(a, arg.value(), 1, 1024));
     } else if (a == "--progress") {
       o.render.progress = true;
-    } else if (!a.empty() && a[0] == '-') {
-      throw UsageError("unknown option '" + a + "'");
-    } else if (o.input.empty()) {
-      o.input = a;
     } else {
-      throw UsageError("unexpected argument '" + a + "'");
+      arg.positional(&o.input);
     }
   }
   if (o.help) return o;
