@@ -31,10 +31,21 @@ add_custom_command(
   DEPENDS ${SSAO_CL_FILES} ${CMAKE_SOURCE_DIR}/cmake/EmbedKernels.cmake
   COMMENT "Embedding OpenCL kernels")
 
-file(GLOB SSAO_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/host/src/*.cpp)
+# The library: host/include/ssao is its public API; host/src/<part>/ the parts behind it.
+file(GLOB SSAO_LIB_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_SOURCE_DIR}/host/src/config/*.cpp ${CMAKE_SOURCE_DIR}/host/src/frame/*.cpp
+     ${CMAKE_SOURCE_DIR}/host/src/opencl/*.cpp ${CMAKE_SOURCE_DIR}/host/src/reference/*.cpp
+     ${CMAKE_SOURCE_DIR}/host/src/io/*.cpp ${CMAKE_SOURCE_DIR}/host/src/metrics/*.cpp)
 add_library(ssao STATIC ${SSAO_LIB_SOURCES} ${SSAO_EMBEDDED})
 target_include_directories(ssao PUBLIC ${CMAKE_SOURCE_DIR}/host/include
                                 PRIVATE ${CMAKE_SOURCE_DIR}/host/src ${CMAKE_SOURCE_DIR}/cl)
+
+# The private headers, for the project's own tools and tests (kernel launchers, the reference,
+# the planner); not part of what a library user includes.
+add_library(ssao_internal INTERFACE)
+target_include_directories(ssao_internal INTERFACE ${CMAKE_SOURCE_DIR}/host/src
+                                                   ${CMAKE_SOURCE_DIR}/cl)
+target_link_libraries(ssao_internal INTERFACE ssao)
 target_compile_definitions(ssao PUBLIC CL_HPP_TARGET_OPENCL_VERSION=120
                                        CL_HPP_MINIMUM_OPENCL_VERSION=120 CL_HPP_ENABLE_EXCEPTIONS)
 target_link_libraries(ssao PUBLIC OpenCL::OpenCL glm::glm
@@ -46,14 +57,19 @@ file(GLOB SSAO_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/host/src/scen
 add_library(ssao_scene STATIC ${SSAO_SCENE_SOURCES})
 target_include_directories(ssao_scene PUBLIC ${CMAKE_SOURCE_DIR}/host/include
                                       PRIVATE ${CMAKE_SOURCE_DIR}/host/src)
-target_link_libraries(ssao_scene PUBLIC ssao glm::glm PRIVATE embree nlohmann_json::nlohmann_json
-                                        Threads::Threads)
+target_link_libraries(ssao_scene PUBLIC ssao glm::glm PRIVATE ssao_internal embree
+                                        nlohmann_json::nlohmann_json Threads::Threads)
+
+# Analytic G-buffers (planes, spheres) rasterised exactly: the bench's frame and the tests'.
+add_library(ssao_analytic_scene STATIC ${CMAKE_SOURCE_DIR}/host/src/scene/analytic/analytic_scene.cpp)
+target_include_directories(ssao_analytic_scene PUBLIC ${CMAKE_SOURCE_DIR}/host/src/scene/analytic)
+target_link_libraries(ssao_analytic_scene PUBLIC ssao)
 
 file(GLOB SSAO_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/host/cli/*.cpp)
 add_executable(ssao_cli ${SSAO_CLI_SOURCES})
 set_target_properties(ssao_cli PROPERTIES OUTPUT_NAME ssao)
 target_include_directories(ssao_cli PRIVATE ${CMAKE_SOURCE_DIR}/host/cli)
-target_link_libraries(ssao_cli PRIVATE ssao ssao_scene nlohmann_json::nlohmann_json)
+target_link_libraries(ssao_cli PRIVATE ssao ssao_internal ssao_scene nlohmann_json::nlohmann_json)
 
 if(SSAO_BUILD_TESTS)
   enable_testing()

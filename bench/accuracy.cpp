@@ -31,9 +31,10 @@ struct Mode {
 std::vector<Mode> modes() {
   std::vector<Mode> m;
   ssao::ConfigVars v;
-  m.push_back({"Default", v, false});
-  v.r_ssao_method = ssao::SSM_HQ;
-  m.push_back({"HQ", v, false});
+  for (const ssao::Method& method : ssao::methods()) {
+    v.r_ssao_method = method.id;
+    m.push_back({method.spec_name, v, false});
+  }
   v = {};
   v.r_half_scale_ssao = 1;
   m.push_back({"Half", v, false});
@@ -82,13 +83,8 @@ void report(ssao::Device& device, const Frame& f, bool blur) {
   auto effect = ssao::makeOpenCLEffect(device, f.width, f.height);
   for (const Mode& m : modes()) {
     if (m.needs_terrain && f.terrain.empty()) continue;
-    ssao::SSAOSettings s = settings;
-    if (m.vars.r_ssao_method == ssao::SSM_HQ) {  // HQ's detail path on top of neutral
-      s.DetailPathEnable = ssao::kHQSSAOSettings.DetailPathEnable;
-      s.DetailStrength = ssao::kHQSSAOSettings.DetailStrength;
-      s.DetailRadius = ssao::kHQSSAOSettings.DetailRadius;
-      s.DetailFadeOut = ssao::kHQSSAOSettings.DetailFadeOut;
-    }
+    ssao::SSAOSettings s = ssao::neutralSSAOSettings(f.radius, ssao::settingsFor(m.vars));
+    s.BlurPassCount = settings.BlurPassCount;
     effect->RenderSSAOEffect(input(f, m.needs_terrain), s, m.vars);
     effect->BlurSSAO(s);
     const auto c = ssao::compareAO(f.width, f.height, effect->ao(), f.truth, f.depth).interior;

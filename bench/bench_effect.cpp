@@ -3,10 +3,10 @@
 // --reference it also times the scalar C++ reference on the same frame and prints the ratio.
 //
 //   ssao_bench [--width 1920] [--height 1080] [--repeat 15] [--warmup 3] [--device SUBSTRING]
-//              [--preset default|hq] [--set NAME=VALUE ...] [--reference]
-// --set takes the config variables (r_ssao_method, r_half_scale_ssao, r_optimized_ssao,
-// r_ssao_quality, r_double_depth_ssao) and SSAOSettings fields, as `ssao render` does; the
-// frame's floor doubles as its terrain for r_double_depth_ssao.
+//              [--preset NAME] [--set NAME=VALUE ...] [--reference]
+// --preset and --set choose the settings and config variables exactly as `ssao render` does
+// (ssao::configure): the preset defaults to the method of r_ssao_method. The frame's floor
+// doubles as its terrain for r_double_depth_ssao.
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
@@ -71,10 +71,9 @@ std::map<std::string, double> timeEffect(ssao::SSAOEffect& effect, const ssao::F
 
 int main(int argc, char** argv) {
   int width = 1920, height = 1080, repeat = 15, warmup = 3;
-  std::string device_selector, preset = "default";
+  std::string device_selector, preset;
   bool with_reference = false;
-  ssao::ConfigVars vars;
-  std::vector<std::pair<std::string, std::string>> field_sets;
+  std::vector<std::pair<std::string, std::string>> sets;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -105,18 +104,21 @@ int main(int argc, char** argv) {
         std::cerr << "ssao_bench: --set expects NAME=VALUE\n";
         return 2;
       }
-      try {
-        if (!ssao::setConfigVar(vars, v.substr(0, eq), v.substr(eq + 1)))
-          field_sets.emplace_back(v.substr(0, eq), v.substr(eq + 1));
-      } catch (const std::exception& e) {
-        std::cerr << "ssao_bench: " << e.what() << "\n";
-        return 2;
-      }
+      sets.emplace_back(v.substr(0, eq), v.substr(eq + 1));
     } else {
       std::cerr << "ssao_bench: unknown option " << a << "\n";
       return 2;
     }
   }
+  ssao::EffectConfig config;
+  try {
+    config = ssao::configure(preset, sets);
+  } catch (const std::exception& e) {
+    std::cerr << "ssao_bench: " << e.what() << "\n";
+    return 2;
+  }
+  const ssao::SSAOSettings& settings = config.settings;
+  const ssao::ConfigVars& vars = config.vars;
   try {
     const ssao::Camera camera = ssao::testing::lookAt({2.5f, 2.5f, 6.0f}, {0, 0.8f, 0}, 70.0f);
     const auto g = ssao::testing::renderGBuffer(benchScene(false), camera, width, height);
@@ -128,11 +130,6 @@ int main(int argc, char** argv) {
     frame.normals = g.normals.data();
     frame.camera = camera;
     frame.terrain_depth = terrain.depth.data();
-    ssao::SSAOSettings settings =
-        preset == "hq" ? ssao::kHQSSAOSettings : ssao::kDefaultSSAOSettings;
-    for (const auto& [name, value] : field_sets)
-      if (!ssao::setSettingsField(settings, name, value))
-        throw ssao::Error("unknown --set name '" + name + "'");
 
     ssao::Device device(device_selector);
     auto effect = ssao::makeOpenCLEffect(device, width, height);
@@ -140,8 +137,9 @@ int main(int argc, char** argv) {
     const auto per_kernel = timeEffect(*effect, frame, settings, vars, warmup, repeat, &totals);
     const double total = median(totals);
     std::cout << "device: " << effect->deviceName() << "\n"
-              << "frame: " << width << "x" << height << ", preset " << preset << ", median of "
-              << repeat << " after " << warmup << " warm-up (OpenCL profiling events)\n";
+              << "frame: " << width << "x" << height << ", preset " << config.preset
+              << ", median of " << repeat << " after " << warmup
+              << " warm-up (OpenCL profiling events)\n";
     std::cout << "config:";
     for (const auto& v : ssao::configVarValues(vars)) std::cout << " " << v.name << "=" << v.value;
     std::cout << "\n";

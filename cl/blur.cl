@@ -14,30 +14,30 @@
 #endif
 
 __kernel void ssao_blur(__global const float* ao_in, __global const float* depth,
-                        __constant float* spatial, __global float* ao_out, int width, int height,
-                        float sky_depth, int step_x, int step_y, float strength,
-                        float depth_sensitivity) {
+                        __constant float* spatial, __global float* ao_out, BlurParams p) {
+  const int width = p.screen.width, height = p.screen.height;
+  const float sky_depth = p.screen.sky_depth;
   const int gx = get_global_id(0);
   const int gy = get_global_id(1);
   const int x = SSAO_COLUMN(gx, width), y = min(gy, height - 1);
   const int idx = y * width + x;
   const float a0 = ao_in[idx];
   const float d_raw = depth[idx];
-  const int surface = is_surface(d_raw, sky_depth);
+  const int surface = ssao_is_surface(d_raw, sky_depth);
   const float d0 = surface ? d_raw : 1.0f;
-  const int extent = step_x ? width : height;  // along the pass
-  const int pos = step_x ? x : y;
-  const int stride = step_x ? 1 : width;
+  const int extent = p.horizontal ? width : height;  // along the pass
+  const int pos = p.horizontal ? x : y;
+  const int stride = p.horizontal ? 1 : width;
 
   const float d_lo = depth[idx - (pos > 0 ? stride : 0)];
   const float d_hi = depth[idx + (pos + 1 < extent ? stride : 0)];
-  const int ok_lo = pos > 0 && is_surface(d_lo, sky_depth);
-  const int ok_hi = pos + 1 < extent && is_surface(d_hi, sky_depth);
+  const int ok_lo = pos > 0 && ssao_is_surface(d_lo, sky_depth);
+  const int ok_hi = pos + 1 < extent && ssao_is_surface(d_hi, sky_depth);
   const float g_lo = d0 - d_lo, g_hi = d_hi - d0;
   const int use_hi = ok_hi && (!ok_lo || g_hi * g_hi < g_lo * g_lo);
   const float slope = use_hi ? g_hi : (ok_lo ? g_lo : 0.0f);
 
-  const float sensitivity = depth_sensitivity / d0;
+  const float sensitivity = p.depth_sensitivity / d0;
   float sum = a0 * spatial[0], weight_sum = spatial[0];
 #pragma unroll
   for (int i = -TAPS; i <= TAPS; ++i) {
@@ -49,10 +49,11 @@ __kernel void ssao_blur(__global const float* ao_in, __global const float* depth
     const float off = di - (d0 + slope * (float)i);
     const float off_plane = fmax(off, -off);
     const float w_depth = fmax(0.0f, 1.0f - sensitivity * off_plane);
-    const float w = (valid && is_surface(di, sky_depth)) ? spatial[i < 0 ? -i : i] * w_depth : 0.0f;
+    const float w =
+        (valid && ssao_is_surface(di, sky_depth)) ? spatial[i < 0 ? -i : i] * w_depth : 0.0f;
     sum += w * ao_in[j];
     weight_sum += w;
   }
-  const float out = surface ? a0 + (sum / weight_sum - a0) * strength : a0;
+  const float out = surface ? a0 + (sum / weight_sum - a0) * p.strength : a0;
   if (gx < width && gy < height) ao_out[idx] = out;
 }

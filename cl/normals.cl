@@ -11,15 +11,18 @@
 #define VIEW_Y(y, d) ((1.0f - 2.0f * ((y) + 0.5f) / height) * scale_y * (ortho ? 1.0f : (d)))
 
 __kernel void ssao_normals(__global const float* depth, __global const float* normals_in,
-                           __global float* normals_out, int width, int height, float scale_x,
-                           float scale_y, int ortho, float sky_depth, int has_input,
-                           float4 rot_row0, float4 rot_row1, float4 rot_row2) {
+                           __global float* normals_out, NormalsParams p) {
+  const int width = p.screen.width, height = p.screen.height, ortho = p.screen.ortho;
+  const float scale_x = p.screen.scale_x, scale_y = p.screen.scale_y;
+  const float sky_depth = p.screen.sky_depth;
+  const int has_input = p.has_input;
+  const float* rot = p.to_view;
   const int gx = get_global_id(0);
   const int gy = get_global_id(1);
   const int x = SSAO_COLUMN(gx, width), y = min(gy, height - 1);
   const int idx = y * width + x;
   const float d_raw = depth[idx];
-  const int surface = is_surface(d_raw, sky_depth);
+  const int surface = ssao_is_surface(d_raw, sky_depth);
   const float d0 = surface ? d_raw : 1.0f;
   const float px = VIEW_X(x, d0), py = VIEW_Y(y, d0), pz = -d0;
 
@@ -35,9 +38,9 @@ __kernel void ssao_normals(__global const float* depth, __global const float* no
   const int in_idx = has_input ? idx : 0, in_plane = has_input ? plane : 1;
   const float mx = normals_in[in_idx], my = normals_in[in_plane + in_idx];
   const float mz = normals_in[2 * in_plane + in_idx];
-  const float vx = rot_row0.x * mx + rot_row0.y * my + rot_row0.z * mz;
-  const float vy = rot_row1.x * mx + rot_row1.y * my + rot_row1.z * mz;
-  const float vz = rot_row2.x * mx + rot_row2.y * my + rot_row2.z * mz;
+  const float vx = rot[0] * mx + rot[1] * my + rot[2] * mz;
+  const float vy = rot[3] * mx + rot[4] * my + rot[5] * mz;
+  const float vz = rot[6] * mx + rot[7] * my + rot[8] * mz;
   const float v_len2 = vx * vx + vy * vy + vz * vz;
   const int have_input = has_input && v_len2 > 1e-12f && v_len2 < 1e30f;
 
@@ -49,10 +52,10 @@ __kernel void ssao_normals(__global const float* depth, __global const float* no
   const float dr = depth[y * width + min(x + 1, width - 1)];
   const float dd = depth[min(y + 1, height - 1) * width + x];
   const float du = depth[max(y - 1, 0) * width + x];
-  const int ok_l = x > 0 && is_surface(dl, sky_depth);
-  const int ok_r = x + 1 < width && is_surface(dr, sky_depth);
-  const int ok_d = y + 1 < height && is_surface(dd, sky_depth);
-  const int ok_u = y > 0 && is_surface(du, sky_depth);
+  const int ok_l = x > 0 && ssao_is_surface(dl, sky_depth);
+  const int ok_r = x + 1 < width && ssao_is_surface(dr, sky_depth);
+  const int ok_d = y + 1 < height && ssao_is_surface(dd, sky_depth);
+  const int ok_u = y > 0 && ssao_is_surface(du, sky_depth);
   // (Squares rather than fabs(): PoCL's fabs blocks the work-item loop vectoriser.)
   const int use_r = ok_r && (!ok_l || (dr - d0) * (dr - d0) < (dl - d0) * (dl - d0));
   const int use_u = ok_u && (!ok_d || (du - d0) * (du - d0) < (dd - d0) * (dd - d0));

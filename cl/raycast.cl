@@ -46,26 +46,22 @@
 
 #ifdef DETAIL_PATH
 __kernel void ssao_detail(__global const float* depth, __global const float* normals,
-                          __constant float* directions, __global float* ao_out, int width,
-                          int height, float scale_x, float scale_y, int ortho, float sky_depth,
-                          float radius, float depth_range, float expand_start, float expand_coef,
-                          float thickness_scale, float normal_bias, float depth_epsilon, uint seed,
-                          float strength, float fade_out) {
+                          __constant float* directions, __global float* ao_out, DetailParams dp) {
+  const RaycastParams p = dp.rays;
 #else
 __kernel void ssao_raycast(__global const float* depth, __global const float* normals,
                            __constant float* directions, __constant float* tone_table,
-                           __global float* ao_out, int width, int height, float scale_x,
-                           float scale_y, int ortho, float sky_depth, float radius,
-                           float depth_range, float expand_start, float expand_coef,
-                           float thickness_scale, float normal_bias, float depth_epsilon,
-                           uint seed) {
+                           __global float* ao_out, RaycastParams p) {
 #endif
+  const int width = p.screen.width, height = p.screen.height, ortho = p.screen.ortho;
+  const float scale_x = p.screen.scale_x, scale_y = p.screen.scale_y;
+  const float sky_depth = p.screen.sky_depth;
   const int gx = get_global_id(0);
   const int gy = get_global_id(1);
   const int x = SSAO_COLUMN(gx, width), y = min(gy, height - 1);
   const int idx = y * width + x;
   const float d_raw = depth[idx];
-  const int surface = is_surface(d_raw, sky_depth);
+  const int surface = ssao_is_surface(d_raw, sky_depth);
   const float d = surface ? d_raw : 1.0f;
 
   // View-space position (see screen.h for the convention), written out per component.
@@ -83,19 +79,19 @@ __kernel void ssao_raycast(__global const float* depth, __global const float* no
   const float tx = 1.0f + sign * nx * nx * ba, ty = sign * bc, tz = -sign * nx;
   const float bx = bc, by = sign + ny * ny * ba, bz = -ny;
 
-  const float r = radius * (1.0f + expand_coef * fmax(0.0f, d - expand_start));
-  const float thickness = thickness_scale * r;
-  const float ox = px + nx * normal_bias * r;
-  const float oy = py + ny * normal_bias * r;
-  const float oz = pz + nz * normal_bias * r;
+  const float r = p.radius * (1.0f + p.expand_coef * fmax(0.0f, d - p.expand_start));
+  const float thickness = p.thickness_scale * r;
+  const float ox = px + nx * p.normal_bias * r;
+  const float oy = py + ny * p.normal_bias * r;
+  const float oz = pz + nz * p.normal_bias * r;
 
   // Per-pixel rotation of the direction set and jitter of the step positions.
 #ifdef TILED_RANDOMIZATION
-  const uint k = ssao_tile_rank((uint)x, (uint)y, seed);
+  const uint k = ssao_tile_rank((uint)x, (uint)y, p.seed);
   const uint h = ssao_tile_rotation_hash(k);
   const float jitter = ssao_tile_jitter(k);
 #else
-  const uint h = ssao_pixel_hash((uint)x, (uint)y, seed);
+  const uint h = ssao_pixel_hash((uint)x, (uint)y, p.seed);
   const float jitter = ((float)(ssao_hash(h) >> 8) + 0.5f) * (1.0f / 16777216.0f);
 #endif
   const float ca = ssao_rotation_cos(h), sa = ssao_rotation_sin(h);
@@ -103,7 +99,7 @@ __kernel void ssao_raycast(__global const float* depth, __global const float* no
   // Projection to pixels: pixel = offset + ndc * half_size, ndc = v.xy / (scale * w).
   const float half_w = 0.5f * width, half_h = 0.5f * height;
   const float kx = half_w / scale_x, ky = half_h / scale_y;
-  const float plane_epsilon = depth_epsilon * d;
+  const float plane_epsilon = p.depth_epsilon * d;
   // view.x of pixel column ix at depth 1 is ix * cx1 + cx0 (rows likewise): no division per step.
   const float cx1 = 2.0f * scale_x / width, cx0 = (1.0f / width - 1.0f) * scale_x;
   const float cy1 = -2.0f * scale_y / height, cy0 = (1.0f - 1.0f / height) * scale_y;
@@ -115,7 +111,7 @@ __kernel void ssao_raycast(__global const float* depth, __global const float* no
     const float ru = ca * u - sa * v, rv = sa * u + ca * v;
     const float dx = (tx * ru + bx * rv + nx * w) * r;
     const float dy = (ty * ru + by * rv + ny * w) * r;
-    const float dz = (tz * ru + bz * rv + nz * w) * r * depth_range;
+    const float dz = (tz * ru + bz * rv + nz * w) * r * p.depth_range;
     int hit = 0;
 #pragma unroll
     for (int k = 0; k < STEP_COUNT; ++k) {
@@ -135,15 +131,15 @@ __kernel void ssao_raycast(__global const float* depth, __global const float* no
       const float vx = ((float)ix * cx1 + cx0) * persp_b;
       const float vy = ((float)iy * cy1 + cy0) * persp_b;
       const float above = (vx - px) * nx + (vy - py) * ny + (-db - pz) * nz;
-      hit |= inside & is_surface(db, sky_depth) & (gap > depth_epsilon * -qz) & (gap < thickness) &
-             (above > plane_epsilon);
+      hit |= inside & ssao_is_surface(db, sky_depth) & (gap > p.depth_epsilon * -qz) &
+             (gap < thickness) & (above > plane_epsilon);
     }
     blocked += hit;
   }
 #ifdef DETAIL_PATH
   const float occlusion = (float)blocked * (1.0f / RAY_COUNT);
-  const float fade = fmax(0.0f, 1.0f - fade_out * d);
-  const float factor = surface ? 1.0f - strength * fade * occlusion : 1.0f;
+  const float fade = fmax(0.0f, 1.0f - dp.fade_out * d);
+  const float factor = surface ? 1.0f - dp.strength * fade * occlusion : 1.0f;
   const float ao = ao_out[idx] * factor;
 #else
   const float ao = surface ? tone_table[blocked] : 1.0f;  // sky: open, exactly

@@ -11,9 +11,11 @@
 // column sees the last full column only (the screen scale passed to the half-resolution passes
 // is widened to match: see halfScreen() on the host).
 __kernel void ssao_downsample(__global const float* depth, __global const float* normals_in,
-                              __global float* half_depth, __global float* half_normals, int width,
-                              int height, int half_width, int half_height, float sky_depth,
-                              int has_normals) {
+                              __global float* half_depth, __global float* half_normals,
+                              ResampleParams p) {
+  const int width = p.full.width, height = p.full.height, has_normals = p.has_normals;
+  const int half_width = p.half_width, half_height = p.half_height;
+  const float sky_depth = p.full.sky_depth;
   const int gx = get_global_id(0);
   const int gy = get_global_id(1);
   const int hx = SSAO_COLUMN(gx, half_width), hy = min(gy, half_height - 1);
@@ -25,10 +27,10 @@ __kernel void ssao_downsample(__global const float* depth, __global const float*
   // surface wins. (Arithmetic sign rather than nested selects, which stop PoCL vectorising.)
   const float sign = ((hx + hy) & 1) ? 1.0f : -1.0f;
   const float d00 = depth[i00], d10 = depth[i10], d01 = depth[i01], d11 = depth[i11];
-  const float k00 = is_surface(d00, sky_depth) ? sign * d00 : -INFINITY;
-  const float k10 = is_surface(d10, sky_depth) ? sign * d10 : -INFINITY;
-  const float k01 = is_surface(d01, sky_depth) ? sign * d01 : -INFINITY;
-  const float k11 = is_surface(d11, sky_depth) ? sign * d11 : -INFINITY;
+  const float k00 = ssao_is_surface(d00, sky_depth) ? sign * d00 : -INFINITY;
+  const float k10 = ssao_is_surface(d10, sky_depth) ? sign * d10 : -INFINITY;
+  const float k01 = ssao_is_surface(d01, sky_depth) ? sign * d01 : -INFINITY;
+  const float k11 = ssao_is_surface(d11, sky_depth) ? sign * d11 : -INFINITY;
   int best = i00;
   float best_key = k00;
   best = k10 > best_key ? i10 : best;
@@ -55,13 +57,15 @@ __kernel void ssao_downsample(__global const float* depth, __global const float*
 // bilinearly; when none is, the sample nearest in depth is taken alone. So a pixel never takes
 // AO from another surface: no white or dark rims along silhouettes. Sky pixels are exactly 1.
 __kernel void ssao_upsample(__global const float* half_ao, __global const float* half_depth,
-                            __global const float* depth, __global float* ao, int width, int height,
-                            int half_width, int half_height, float sky_depth, float tolerance) {
+                            __global const float* depth, __global float* ao, ResampleParams p) {
+  const int width = p.full.width, height = p.full.height;
+  const int half_width = p.half_width, half_height = p.half_height;
+  const float sky_depth = p.full.sky_depth, tolerance = p.tolerance;
   const int gx = get_global_id(0);
   const int gy = get_global_id(1);
   const int x = SSAO_COLUMN(gx, width), y = min(gy, height - 1);
   const float d = depth[y * width + x];
-  const int surface = is_surface(d, sky_depth);
+  const int surface = ssao_is_surface(d, sky_depth);
   const float dd = surface ? d : 1.0f;
 
   // Position in the half-resolution grid (sample centres at integer + 0.5).
@@ -76,10 +80,10 @@ __kernel void ssao_upsample(__global const float* half_ao, __global const float*
   const float h00 = half_depth[j00], h10 = half_depth[j10];
   const float h01 = half_depth[j01], h11 = half_depth[j11];
   // Relative depth difference; sky samples are infinitely far from any surface.
-  const float r00 = is_surface(h00, sky_depth) ? (h00 - dd) * (h00 - dd) : INFINITY;
-  const float r10 = is_surface(h10, sky_depth) ? (h10 - dd) * (h10 - dd) : INFINITY;
-  const float r01 = is_surface(h01, sky_depth) ? (h01 - dd) * (h01 - dd) : INFINITY;
-  const float r11 = is_surface(h11, sky_depth) ? (h11 - dd) * (h11 - dd) : INFINITY;
+  const float r00 = ssao_is_surface(h00, sky_depth) ? (h00 - dd) * (h00 - dd) : INFINITY;
+  const float r10 = ssao_is_surface(h10, sky_depth) ? (h10 - dd) * (h10 - dd) : INFINITY;
+  const float r01 = ssao_is_surface(h01, sky_depth) ? (h01 - dd) * (h01 - dd) : INFINITY;
+  const float r11 = ssao_is_surface(h11, sky_depth) ? (h11 - dd) * (h11 - dd) : INFINITY;
   const float tol2 = tolerance * tolerance * dd * dd;
   const float w00 = (1.0f - tu) * (1.0f - tv) * (r00 <= tol2);
   const float w10 = tu * (1.0f - tv) * (r10 <= tol2);

@@ -14,11 +14,8 @@
 #ifndef SSAO_CL_SCREEN_H
 #define SSAO_CL_SCREEN_H
 
-// A depth that shows geometry: finite, positive, nearer than the sky threshold.
-// Comparisons only (no isfinite), so it survives any math flags: NaN fails both.
-inline int is_surface(float d, float sky_depth) {
-  return d > 0.0f && d < sky_depth;
-}
+#include "params.h"
+#include "sky.h"
 
 // The column of the work-item. When the host launches exactly `width` work-items per row
 // (EXACT_WIDTH: the width is a multiple of the work-group width), no clamp is needed, and loads

@@ -8,8 +8,9 @@
 
 __kernel void ssao_combine_terrain(__global const float* depth, __global const float* terrain,
                                    __global const float* terrain_smooth, __global float* combined,
-                                   __global float* normals, int width, int height, float sky_depth,
-                                   float epsilon, int has_normals) {
+                                   __global float* normals, CombineTerrainParams p) {
+  const int width = p.screen.width, height = p.screen.height;
+  const float sky_depth = p.screen.sky_depth;
   const int gx = get_global_id(0);
   const int gy = get_global_id(1);
   const int x = SSAO_COLUMN(gx, width), y = min(gy, height - 1);
@@ -17,12 +18,12 @@ __kernel void ssao_combine_terrain(__global const float* depth, __global const f
   const float d = depth[idx], t = terrain[idx], ts = terrain_smooth[idx];
   // The pixel shows the terrain when the scene's depth is the terrain's (within epsilon); an
   // object in front of the terrain, or a pixel without terrain, keeps the scene's depth.
-  const int on_terrain = is_surface(t, sky_depth) && !(d < t * (1.0f - epsilon));
+  const int on_terrain = ssao_is_surface(t, sky_depth) && !(d < t * (1.0f - p.epsilon));
   const float out = on_terrain ? ts : d;
   const int plane = width * height;
   if (gx < width && gy < height) {
     combined[idx] = out;
-    if (has_normals && on_terrain) {
+    if (p.has_normals && on_terrain) {
       normals[idx] = NAN;
       normals[plane + idx] = NAN;
       normals[2 * plane + idx] = NAN;
@@ -45,23 +46,24 @@ __kernel void ssao_combine_terrain(__global const float* depth, __global const f
 // (a hill before the terrain behind it) and is left out, as is a pair with a tap off the image
 // or on the sky: the blur never tilts a surface.
 __kernel void ssao_terrain_blur(__global const float* terrain, __constant float* spatial,
-                                __global float* out, int width, int height, float scale_x,
-                                int ortho, float sky_depth, int step_x, int step_y, float radius,
-                                float sensitivity) {
+                                __global float* out, TerrainBlurParams p) {
+  const int width = p.screen.width, height = p.screen.height;
+  const float scale_x = p.screen.scale_x, sky_depth = p.screen.sky_depth;
+  const int ortho = p.screen.ortho;
   const int gx = get_global_id(0);
   const int gy = get_global_id(1);
   const int x = SSAO_COLUMN(gx, width), y = min(gy, height - 1);
   const int idx = y * width + x;
   const float d_raw = terrain[idx];
-  const int surface = is_surface(d_raw, sky_depth);
+  const int surface = ssao_is_surface(d_raw, sky_depth);
   const float d0 = surface ? d_raw : 1.0f;
   const float w0 = 1.0f / d0;
-  const int extent = step_x ? width : height;
-  const int pos = step_x ? x : y;
-  const int stride = step_x ? 1 : width;
+  const int extent = p.horizontal ? width : height;
+  const int pos = p.horizontal ? x : y;
+  const int stride = p.horizontal ? 1 : width;
   // Pixels per world unit at this depth, along x (square pixels: the same along y).
   const float pixels_per_unit = 0.5f * width / (scale_x * (ortho ? 1.0f : d0));
-  const float spacing = fmin(fmax(radius * pixels_per_unit / TAPS, 1.0f), 64.0f);
+  const float spacing = fmin(fmax(p.radius * pixels_per_unit / TAPS, 1.0f), 64.0f);
 
   float sum = w0 * spatial[0], weight_sum = spatial[0];
 #pragma unroll
@@ -74,12 +76,12 @@ __kernel void ssao_terrain_blur(__global const float* terrain, __constant float*
     const float ta = p_lo - (float)a0, tb = p_hi - (float)b0;
     const float da0 = terrain[idx + (a0 - pos) * stride], da1 = terrain[idx + (a1 - pos) * stride];
     const float db0 = terrain[idx + (b0 - pos) * stride], db1 = terrain[idx + (b1 - pos) * stride];
-    const int ok = valid && is_surface(da0, sky_depth) && is_surface(da1, sky_depth) &&
-                   is_surface(db0, sky_depth) && is_surface(db1, sky_depth);
+    const int ok = valid && ssao_is_surface(da0, sky_depth) && ssao_is_surface(da1, sky_depth) &&
+                   ssao_is_surface(db0, sky_depth) && ssao_is_surface(db1, sky_depth);
     const float pair =
         0.5f * ((1.0f - ta) / da0 + ta / da1) + 0.5f * ((1.0f - tb) / db0 + tb / db1);
     const float off = pair - w0;
-    const int keep = ok && sensitivity * fmax(off, -off) <= w0;
+    const int keep = ok && p.sensitivity * fmax(off, -off) <= w0;
     const float w = keep ? 2.0f * spatial[k] : 0.0f;
     sum += keep ? w * pair : 0.0f;
     weight_sum += w;

@@ -1,16 +1,11 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Analytic G-buffers, shared with the bench.
-add_library(ssao_analytic_scene STATIC support/analytic_scene.cpp)
-target_include_directories(ssao_analytic_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(ssao_analytic_scene PUBLIC ssao)
-
 add_library(ssao_test_support STATIC support/cl_test_env.cpp support/test_inputs.cpp
                                      support/effect_runner.cpp support/scene_frame.cpp
                                      support/cli_runner.cpp)
 target_include_directories(ssao_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(ssao_test_support PUBLIC ssao_analytic_scene ssao_scene GTest::gtest)
+target_link_libraries(ssao_test_support PUBLIC ssao_internal ssao_analytic_scene ssao_scene GTest::gtest)
 target_compile_definitions(ssao_test_support PRIVATE SSAO_DATA_DIR="${CMAKE_SOURCE_DIR}/data"
                                                       SSAO_CLI="$<TARGET_FILE:ssao_cli>")
 

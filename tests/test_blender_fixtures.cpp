@@ -36,14 +36,7 @@ Errors compareWithCycles(const std::string& name, const ConfigVars& vars = {}) {
   const std::vector<float> cycles = readGBuffer(base + ".exr", ao_channel).depth;
 
   RenderedGBuffer input{g.width, g.height, g.depth, g.normals};
-  SSAOSettings settings = neutralSSAOSettings(radius);
-  if (vars.r_ssao_method == SSM_HQ) {
-    const SSAOSettings& hq = kHQSSAOSettings;
-    settings.DetailPathEnable = hq.DetailPathEnable;
-    settings.DetailStrength = hq.DetailStrength;
-    settings.DetailRadius = hq.DetailRadius;
-    settings.DetailFadeOut = hq.DetailFadeOut;
-  }
+  const SSAOSettings settings = neutralSSAOSettings(radius, settingsFor(vars));
   const auto ao = runEffect(input, cam, settings, vars);
   double se = 0, se_base = 0;
   size_t n = 0;

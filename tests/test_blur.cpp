@@ -7,8 +7,7 @@
 #include "analytic_scene.hpp"
 #include "cl_test_env.hpp"
 #include "effect_runner.hpp"
-#include "ssao/kernels.hpp"
-#include "ssao/reference.hpp"
+#include "opencl/kernels.hpp"
 #include "test_inputs.hpp"
 
 namespace ssao::testing {
@@ -17,7 +16,7 @@ namespace {
 // A dark foreground square (depth 3, AO 0.2) before a fully lit wall (depth 10, AO 1).
 TEST(Blur, DoesNotLeakAcrossADepthDiscontinuity) {
   const int w = 96, h = 64;
-  const ScreenArgs s = testScreen(w, h);
+  const ScreenParams s = testScreen(w, h);
   std::vector<float> depth(w * h), ao(w * h);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
@@ -27,14 +26,13 @@ TEST(Blur, DoesNotLeakAcrossADepthDiscontinuity) {
     }
   Device& dev = testDevice();
   Kernels kernels(dev);
-  const BlurArgs args = blurArgs(kDefaultSSAOSettings);
   const size_t bytes = depth.size() * sizeof(float);
   cl::Buffer d_depth(dev.context(), CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, bytes, depth.data());
   cl::Buffer a(dev.context(), CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR, bytes, ao.data());
   cl::Buffer b(dev.context(), CL_MEM_READ_WRITE, bytes);
   for (int pass = 0; pass < 4; ++pass) {
-    kernels.blurPass(s, args, 1, 0, a, d_depth, b);
-    kernels.blurPass(s, args, 0, 1, b, d_depth, a);
+    kernels.blur(blurParams(s, kDefaultSSAOSettings, true), a, d_depth, b);
+    kernels.blur(blurParams(s, kDefaultSSAOSettings, false), b, d_depth, a);
   }
   std::vector<float> out(w * h);
   dev.queue().enqueueReadBuffer(a, CL_TRUE, 0, bytes, out.data());

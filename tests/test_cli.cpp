@@ -25,7 +25,6 @@
 #include "ssao/camera.hpp"
 #include "ssao/camera_source.hpp"
 #include "ssao/exr_io.hpp"
-#include "ssao/gbuffer.hpp"
 #include "ssao/settings.hpp"
 
 extern char** environ;

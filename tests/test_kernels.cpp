@@ -1,15 +1,16 @@
-// Each OpenCL kernel against its C++ reference (host/src/reference.cpp), on structured random
-// inputs at sizes that are and are not multiples of the work-group size, with guard bands
+// Each OpenCL kernel against its C++ reference (host/src/reference/kernels.cpp), on structured
+// random inputs at sizes that are and are not multiples of the work-group size, with guard bands
 // around every output to catch out-of-bounds writes.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <tuple>
 
 #include "cl_test_env.hpp"
-#include "ssao/kernels.hpp"
-#include "ssao/reference.hpp"
+#include "opencl/kernels.hpp"
+#include "reference/kernels.hpp"
 #include "test_inputs.hpp"
 
 namespace ssao::testing {
@@ -31,22 +32,22 @@ constexpr float kNormalTolerance = 1e-4f;
 // Blur: a weighted mean of the same floats; exp() differs by a few ulp.
 constexpr float kBlurTolerance = 1e-4f;
 
-void runNormalsCase(const ScreenArgs& s, bool with_input, const glm::mat3& to_view) {
+void runNormalsCase(const ScreenParams& s, bool with_input, const glm::mat3& to_view) {
   Device& dev = testDevice();
   Kernels kernels(dev);
   const size_t n = static_cast<size_t>(s.width) * s.height;
   const auto depth = structuredRandomDepth(s.width, s.height, 7);
   const auto normals_in = randomNormals(s.width, s.height, 11);
   const auto normals_in_planar = planarNormals(normals_in.data(), n);
-  const NormalArgs args{with_input, to_view};
+  const NormalsParams args = normalsParams(s, with_input, to_view);
 
   GuardedBuffer<float> d_depth(dev, n, depth.data());
   GuardedBuffer<float> d_in(dev, 3 * n, normals_in_planar.data());
   GuardedBuffer<float> d_out(dev, 3 * n);
-  kernels.normals(s, args, d_depth.buffer(), with_input ? &d_in.buffer() : nullptr, d_out.buffer());
+  kernels.normals(args, d_depth.buffer(), with_input ? &d_in.buffer() : nullptr, d_out.buffer());
   const auto got = interleavedNormals(d_out.read());
   std::vector<glm::vec3> want(n);
-  reference::normals(s, args, depth.data(), with_input ? normals_in.data() : nullptr, want.data());
+  reference::normals(args, depth.data(), with_input ? normals_in.data() : nullptr, want.data());
 
   EXPECT_TRUE(d_out.intact()) << "write outside the output";
   size_t bad = 0;
@@ -69,34 +70,37 @@ TEST_P(KernelVsReference, NormalsFromWorldSpaceInput) {
 }
 
 TEST_P(KernelVsReference, NormalsOrthographic) {
-  ScreenArgs s = testScreen(w(), h());
-  s.ortho = true;
-  s.scale = glm::vec2(4.0f, 4.0f * h() / w());
+  ScreenParams s = testScreen(w(), h());
+  s.ortho = 1;
+  s.scale_x = 4.0f;
+  s.scale_y = 4.0f * h() / w();
   runNormalsCase(s, false, glm::mat3(1.0f));
 }
 
-void runRaycastCase(const ScreenArgs& s, const RaycastArgs& args) {
+void runRaycastCase(const RaycastParams& args) {
+  const ScreenParams& s = args.screen;
   Device& dev = testDevice();
   Kernels kernels(dev);
   const size_t n = static_cast<size_t>(s.width) * s.height;
   const auto depth = structuredRandomDepth(s.width, s.height, 3);
   std::vector<glm::vec3> normals(n);
-  reference::normals(s, NormalArgs{}, depth.data(), nullptr, normals.data());
+  reference::normals(normalsParams(s, false, glm::mat3(1.0f)), depth.data(), nullptr,
+                     normals.data());
   const auto normals_planar = planarNormals(normals.data(), n);
 
   GuardedBuffer<float> d_depth(dev, n, depth.data());
   GuardedBuffer<float> d_normals(dev, 3 * n, normals_planar.data());
   GuardedBuffer<float> d_ao(dev, n);
-  kernels.raycast(s, args, d_depth.buffer(), d_normals.buffer(), d_ao.buffer());
+  kernels.raycast(args, d_depth.buffer(), d_normals.buffer(), d_ao.buffer());
   const auto got = d_ao.read();
   std::vector<float> want(n);
-  reference::raycast(s, args, depth.data(), normals.data(), want.data());
+  reference::raycast(args, depth.data(), normals.data(), want.data());
 
   EXPECT_TRUE(d_ao.intact()) << "write outside the output";
   // Ray decisions are thresholds on floats: a fused multiply-add or a division rounded
   // differently may flip one step of one ray. Allow that on a few pixels, by at most one ray's
   // weight, never more.
-  const float one_ray = 1.0f / args.march.ray_count;
+  const float one_ray = 1.0f / args.ray_count;
   size_t differing = 0;
   float worst = 0.0f;
   for (size_t i = 0; i < n; ++i) {
@@ -113,49 +117,59 @@ void runRaycastCase(const ScreenArgs& s, const RaycastArgs& args) {
   EXPECT_LE(worst, one_ray * args.brightness * std::max(1.0f, args.contrast) + 1e-5f);
 }
 
-RaycastArgs neutralArgs(const RayMarch& march) {
-  return raycastArgs(neutralSSAOSettings(1.0f), march, 1234u);
+RaycastParams neutralArgs(const ScreenParams& s, const RayMarch& march) {
+  return raycastParams(s, neutralSSAOSettings(1.0f), march, 1234u);
 }
 
 TEST_P(KernelVsReference, RaycastNeutral) {
-  runRaycastCase(testScreen(w(), h()), neutralArgs(rayMarchFor(ConfigVars{})));
+  runRaycastCase(neutralArgs(testScreen(w(), h()), rayMarchFor(ConfigVars{})));
+}
+
+TEST_P(KernelVsReference, RaycastTiled) {
+  ConfigVars optimized;
+  optimized.r_optimized_ssao = 1;
+  runRaycastCase(neutralArgs(testScreen(w(), h()), rayMarchFor(optimized)));
 }
 
 TEST_P(KernelVsReference, RaycastToneAndExpansion) {
-  RaycastArgs a = neutralArgs({12, 5, 0.5f, 0.02f, 1e-3f});
+  RaycastParams a = neutralArgs(testScreen(w(), h()), {12, 5, 0.5f, 0.02f, 1e-3f});
   a.brightness = 1.3f;
   a.contrast = 2.0f;
   a.depth_range = 0.6f;
   a.expand_start = 5.0f;
   a.expand_coef = 0.2f;
-  runRaycastCase(testScreen(w(), h()), a);
+  runRaycastCase(a);
 }
 
 TEST_P(KernelVsReference, DetailPath) {
   Device& dev = testDevice();
   Kernels kernels(dev);
-  const ScreenArgs s = testScreen(w(), h());
+  const ScreenParams s = testScreen(w(), h());
   const auto depth = structuredRandomDepth(w(), h(), 13);
   std::vector<glm::vec3> normals(n());
-  reference::normals(s, NormalArgs{}, depth.data(), nullptr, normals.data());
+  reference::normals(normalsParams(s, false, glm::mat3(1.0f)), depth.data(), nullptr,
+                     normals.data());
   const auto normals_planar = planarNormals(normals.data(), n());
   std::vector<float> base(n());
   for (size_t i = 0; i < n(); ++i) base[i] = 0.5f + 0.5f * static_cast<float>(i % 7) / 6.0f;
   SSAOSettings st = kHQSSAOSettings;
   st.DetailStrength = 0.8f;
   st.DetailFadeOut = 0.1f;  // fades out between depth 0 and 10: spans the test depths
-  const DetailArgs args = detailArgs(st, detailRayMarch(ConfigVars{}), 99u);
+  ConfigVars hq;
+  hq.r_ssao_method = SSM_HQ;
+  hq.r_optimized_ssao = GetParam().width % 2;  // the tiled variant on odd widths
+  const DetailParams args = detailParams(s, st, detailRayMarchFor(hq), 99u);
 
   GuardedBuffer<float> d_depth(dev, n(), depth.data());
   GuardedBuffer<float> d_normals(dev, 3 * n(), normals_planar.data());
   GuardedBuffer<float> d_ao(dev, n(), base.data());
-  kernels.detail(s, args, d_depth.buffer(), d_normals.buffer(), d_ao.buffer());
+  kernels.detail(args, d_depth.buffer(), d_normals.buffer(), d_ao.buffer());
   const auto got = d_ao.read();
   std::vector<float> want = base;
-  reference::detail(s, args, depth.data(), normals.data(), want.data());
+  reference::detail(args, depth.data(), normals.data(), want.data());
   EXPECT_TRUE(d_ao.intact());
   // As for the base pass: a flipped ray changes the factor by strength / ray_count at most.
-  const float one_ray = args.strength / args.rays.march.ray_count;
+  const float one_ray = args.strength / args.rays.ray_count;
   size_t differing = 0;
   for (size_t i = 0; i < n(); ++i) {
     ASSERT_TRUE(got[i] >= 0.0f && got[i] <= 1.0f) << i;
@@ -169,25 +183,26 @@ TEST_P(KernelVsReference, DetailPath) {
 TEST_P(KernelVsReference, BlurBothDirections) {
   Device& dev = testDevice();
   Kernels kernels(dev);
-  const ScreenArgs s = testScreen(w(), h());
+  const ScreenParams s = testScreen(w(), h());
   const auto depth = structuredRandomDepth(w(), h(), 5);
   std::vector<float> ao(n());
   for (size_t i = 0; i < n(); ++i) ao[i] = static_cast<float>((i * 2654435761u) % 1000) / 999.0f;
-  for (const BlurArgs args :
-       {BlurArgs{4, 1.0f, 40.0f}, BlurArgs{1, 0.5f, 0.0f}, BlurArgs{16, 0.8f, 400.0f}}) {
-    for (const auto& [sx, sy] : {std::pair{1, 0}, std::pair{0, 1}}) {
+  for (const auto& [taps, strength, sensitivity] :
+       {std::tuple{4, 1.0f, 40.0f}, std::tuple{1, 0.5f, 0.0f}, std::tuple{16, 0.8f, 400.0f}}) {
+    for (const int horizontal : {1, 0}) {
+      const BlurParams args{s, horizontal, strength, sensitivity, taps};
       GuardedBuffer<float> d_ao(dev, n(), ao.data());
       GuardedBuffer<float> d_depth(dev, n(), depth.data());
       GuardedBuffer<float> d_out(dev, n());
-      kernels.blurPass(s, args, sx, sy, d_ao.buffer(), d_depth.buffer(), d_out.buffer());
+      kernels.blur(args, d_ao.buffer(), d_depth.buffer(), d_out.buffer());
       const auto got = d_out.read();
       std::vector<float> want(n());
-      reference::blurPass(s, args, sx, sy, ao.data(), depth.data(), want.data());
+      reference::blur(args, ao.data(), depth.data(), want.data());
       EXPECT_TRUE(d_out.intact());
       size_t bad = 0;
       for (size_t i = 0; i < n(); ++i)
         if (!(std::fabs(got[i] - want[i]) <= kBlurTolerance)) ++bad;
-      EXPECT_EQ(bad, 0u) << "taps " << args.taps << " step " << sx << "," << sy;
+      EXPECT_EQ(bad, 0u) << "taps " << taps << (horizontal ? " horizontal" : " vertical");
     }
   }
 }
@@ -213,7 +228,7 @@ TEST_P(ResampleVsReference, DownsampleAndUpsample) {
   const size_t n = static_cast<size_t>(w) * h;
   Device& dev = testDevice();
   Kernels kernels(dev);
-  const ScreenArgs full = testScreen(w, h), half = halfScreen(full);
+  const ScreenParams full = testScreen(w, h), half = halfScreen(full);
   const size_t m = static_cast<size_t>(half.width) * half.height;
   ASSERT_EQ(half.width, (w + 1) / 2);
   ASSERT_EQ(half.height, (h + 1) / 2);
@@ -223,11 +238,12 @@ TEST_P(ResampleVsReference, DownsampleAndUpsample) {
 
   GuardedBuffer<float> d_depth(dev, n, depth.data()), d_normals(dev, 3 * n, normals_planar.data());
   GuardedBuffer<float> d_half_depth(dev, m), d_half_normals(dev, 3 * m);
-  kernels.downsample(full, d_depth.buffer(), &d_normals.buffer(), d_half_depth.buffer(),
+  const ResampleParams down = resampleParams(full, true), up = resampleParams(full, false);
+  kernels.downsample(down, d_depth.buffer(), &d_normals.buffer(), d_half_depth.buffer(),
                      d_half_normals.buffer());
   std::vector<float> want_depth(m);
   std::vector<glm::vec3> want_normals(m);
-  reference::downsample(full, depth.data(), normals.data(), want_depth.data(), want_normals.data());
+  reference::downsample(down, depth.data(), normals.data(), want_depth.data(), want_normals.data());
   const auto got_depth = d_half_depth.read();
   const auto got_normals = interleavedNormals(d_half_normals.read());
   EXPECT_TRUE(d_half_depth.intact() && d_half_normals.intact());
@@ -240,10 +256,9 @@ TEST_P(ResampleVsReference, DownsampleAndUpsample) {
   std::vector<float> half_ao(m);
   for (size_t i = 0; i < m; ++i) half_ao[i] = static_cast<float>((i * 40503u) % 997) / 996.0f;
   GuardedBuffer<float> d_half_ao(dev, m, half_ao.data()), d_ao(dev, n);
-  kernels.upsample(full, d_half_ao.buffer(), d_half_depth.buffer(), d_depth.buffer(),
-                   d_ao.buffer());
+  kernels.upsample(up, d_half_ao.buffer(), d_half_depth.buffer(), d_depth.buffer(), d_ao.buffer());
   std::vector<float> want_ao(n);
-  reference::upsample(full, half_ao.data(), want_depth.data(), depth.data(), want_ao.data());
+  reference::upsample(up, half_ao.data(), want_depth.data(), depth.data(), want_ao.data());
   const auto got_ao = d_ao.read();
   EXPECT_TRUE(d_ao.intact());
   for (size_t i = 0; i < n; ++i) {
@@ -257,7 +272,7 @@ TEST_P(ResampleVsReference, CombineTerrain) {
   const size_t n = static_cast<size_t>(w) * h;
   Device& dev = testDevice();
   Kernels kernels(dev);
-  const ScreenArgs s = testScreen(w, h);
+  const ScreenParams s = testScreen(w, h);
   const auto terrain = structuredRandomDepth(w, h, 31);
   std::vector<float> depth = terrain, smooth(n);
   for (size_t i = 0; i < n; ++i) {
@@ -269,11 +284,12 @@ TEST_P(ResampleVsReference, CombineTerrain) {
   GuardedBuffer<float> d_depth(dev, n, depth.data()), d_terrain(dev, n, terrain.data());
   GuardedBuffer<float> d_smooth(dev, n, smooth.data()), d_out(dev, n);
   GuardedBuffer<float> d_normals(dev, 3 * n, normals_planar.data());
-  kernels.combineTerrain(s, d_depth.buffer(), d_terrain.buffer(), d_smooth.buffer(), d_out.buffer(),
-                         &d_normals.buffer());
+  const CombineTerrainParams args = combineTerrainParams(s, true);
+  kernels.combineTerrain(args, d_depth.buffer(), d_terrain.buffer(), d_smooth.buffer(),
+                         d_out.buffer(), &d_normals.buffer());
   std::vector<float> want(n);
   std::vector<glm::vec3> want_normals = normals;
-  reference::combineTerrain(s, depth.data(), terrain.data(), smooth.data(), want.data(),
+  reference::combineTerrain(args, depth.data(), terrain.data(), smooth.data(), want.data(),
                             want_normals.data());
   const auto got = d_out.read();
   const auto got_normals = interleavedNormals(d_normals.read());
@@ -281,6 +297,38 @@ TEST_P(ResampleVsReference, CombineTerrain) {
   for (size_t i = 0; i < n; ++i) {
     ASSERT_EQ(std::memcmp(&got[i], &want[i], sizeof(float)), 0) << i;
     ASSERT_EQ(std::isnan(got_normals[i].x), std::isnan(want_normals[i].x)) << i;
+  }
+}
+
+TEST_P(ResampleVsReference, TerrainBlurBothDirections) {
+  const auto [w, h] = GetParam();
+  const size_t n = static_cast<size_t>(w) * h;
+  Device& dev = testDevice();
+  Kernels kernels(dev);
+  const ScreenParams s = testScreen(w, h);
+  const auto terrain = structuredRandomDepth(w, h, 41);
+  // Radii that clamp the tap spacing to one pixel, and that spread it over many pixels.
+  for (const float radius : {0.01f, 2.0f}) {
+    for (const bool horizontal : {true, false}) {
+      const TerrainBlurParams args = terrainBlurParams(s, radius, horizontal);
+      GuardedBuffer<float> d_in(dev, n, terrain.data()), d_out(dev, n);
+      kernels.terrainBlur(args, d_in.buffer(), d_out.buffer());
+      std::vector<float> want(n);
+      reference::terrainBlur(args, terrain.data(), want.data());
+      const auto got = d_out.read();
+      EXPECT_TRUE(d_out.intact());
+      size_t bad = 0;
+      for (size_t i = 0; i < n; ++i) {
+        const bool same_bits = std::memcmp(&got[i], &want[i], sizeof(float)) == 0;
+        // A weighted mean of 17 reciprocals, inverted: OpenCL C divisions may be off by 2.5 ulp
+        // and contracted into fused operations; the worst seen is 4e-5 relative. Beyond that,
+        // a pair of taps whose keep test sits on its threshold may flip: 2 pixels in 2 million
+        // seen, bounded below at 1 in 10000.
+        if (!same_bits && !(std::fabs(got[i] - want[i]) <= 1e-4f * std::fabs(want[i]))) ++bad;
+      }
+      EXPECT_LE(bad, n / 10000) << "radius " << radius
+                                << (horizontal ? " horizontal" : " vertical");
+    }
   }
 }
 

@@ -15,7 +15,7 @@ namespace ssao::testing {
 namespace {
 
 bool isSky(float d) {
-  return !(d > 0.0f && d < 1e9f);
+  return ssao::isSky(d);
 }
 
 struct Mode {
@@ -32,16 +32,16 @@ ConfigVars varsFor(const Mode& m) {
 }
 
 std::string modeName(const Mode& m) {
-  return std::string(m.method == SSM_HQ ? "HQ" : "Default") + (m.half ? "_Half" : "") +
+  return std::string(methodFor(m.method).spec_name) + (m.half ? "_Half" : "") +
          (m.optimized ? "_Optimized" : "") + (m.double_depth ? "_DoubleDepth" : "");
 }
 
 std::vector<Mode> allModes() {
   std::vector<Mode> modes;
-  for (int method : {SSM_DEFAULT, SSM_HQ})
+  for (const Method& method : methods())
     for (int half : {0, 1})
       for (int optimized : {0, 1})
-        for (int dd : {0, 1}) modes.push_back({method, half, optimized, dd});
+        for (int dd : {0, 1}) modes.push_back({method.id, half, optimized, dd});
   return modes;
 }
 
@@ -186,7 +186,7 @@ DoubleDepthErrors doubleDepthErrors(const std::string& name) {
   const auto sil = silhouetteMask(r.width, r.height, r.depth);
   for (size_t i = 0; i < r.depth.size(); ++i) {
     if (isSky(r.depth[i]) || sil[i]) continue;
-    const bool on_terrain = r.terrain_depth[i] < 1e9f && r.depth[i] >= r.terrain_depth[i] * 0.999f;
+    const bool on_terrain = !isSky(r.terrain_depth[i]) && r.depth[i] >= r.terrain_depth[i] * 0.999f;
     if (!on_terrain) {
       other[i] = 1;
       continue;

@@ -4,7 +4,7 @@
 #include <fstream>
 
 #include "cl_test_env.hpp"
-#include "ssao/program_cache.hpp"
+#include "opencl/program_cache.hpp"
 
 namespace ssao {
 namespace {

@@ -2,6 +2,7 @@
 
 #include <set>
 
+#include "frame/params.hpp"
 #include "ssao/error.hpp"
 #include "ssao/method.hpp"
 #include "ssao/settings.hpp"
@@ -110,7 +111,7 @@ TEST(ConfigVars, UnknownAndBadValues) {
   ConfigVars v;
   EXPECT_FALSE(setConfigVar(v, "r_no_such_var", "1"));
   EXPECT_THROW(setConfigVar(v, "r_ssao_method", "x"), Error);
-  EXPECT_THROW(setConfigVar(v, "r_ssao_method", "3"), Error);
+  EXPECT_THROW(setConfigVar(v, "r_ssao_method", std::to_string(methods().back().id + 1)), Error);
   EXPECT_THROW(setConfigVar(v, "r_ssao_quality", "5"), Error);
   EXPECT_THROW(setConfigVar(v, "r_half_scale_ssao", "yes"), Error);
   // The specification's switches: "set to non-zero value" enables, whatever the value.
@@ -142,6 +143,40 @@ TEST(ConfigVars, QualityLevelsApplyTheirRowAndLaterSetsOverride) {
   EXPECT_EQ(v.r_half_scale_ssao, 0);
   EXPECT_EQ(v.r_optimized_ssao, 1);
   EXPECT_EQ(v.r_ssao_quality, 1);
+}
+
+TEST(Method, TheTableDefinesTheVariablesRangeAndThePresets) {
+  ASSERT_GE(methods().size(), 2u);
+  for (size_t i = 0; i < methods().size(); ++i) {
+    const Method& m = methods()[i];
+    EXPECT_EQ(m.id, methods().front().id + static_cast<int>(i)) << "ids are consecutive";
+    EXPECT_EQ(&methodFor(m.id), &m);
+    EXPECT_EQ(methodNamed(m.name), &m);
+    EXPECT_NE(presetNames().find(m.name), std::string::npos);
+    ConfigVars v;
+    EXPECT_TRUE(setConfigVar(v, "r_ssao_method", std::to_string(m.id))) << m.name;
+    EXPECT_EQ(&settingsFor(v), m.settings);
+    EXPECT_NO_THROW(validate(*m.settings));
+    EXPECT_NO_THROW(validate(rayMarchFor(v)));
+  }
+  EXPECT_EQ(methodFor(SSM_DEFAULT).settings, &kDefaultSSAOSettings);
+  EXPECT_EQ(methodFor(SSM_HQ).settings, &kHQSSAOSettings);
+  EXPECT_THROW(methodFor(methods().back().id + 1), Error);
+  EXPECT_EQ(methodNamed("no such method"), nullptr);
+}
+
+TEST(Method, ConfigureTakesTheInstanceOfTheMethodUnlessAPresetIsNamed) {
+  // r_ssao_method picks the instance, wherever it comes in the list.
+  EffectConfig c = configure("", {{"BlurPassCount", "0"}, {"r_ssao_method", "2"}});
+  EXPECT_EQ(c.preset, "hq");
+  EXPECT_EQ(c.vars.r_ssao_method, SSM_HQ);
+  EXPECT_EQ(c.settings.DetailPathEnable, kHQSSAOSettings.DetailPathEnable);
+  EXPECT_EQ(c.settings.BlurPassCount, 0);  // fields apply after the instance
+  c = configure("default", {{"r_ssao_method", "2"}});
+  EXPECT_EQ(c.preset, "default");
+  EXPECT_EQ(c.settings.DetailPathEnable, 0);
+  EXPECT_THROW(configure("ultra", {}), Error);
+  EXPECT_THROW(configure("", {{"NoSuchName", "1"}}), Error);
 }
 
 TEST(Method, OptimizedHalvesTheRaysAndTilesTheRandomization) {

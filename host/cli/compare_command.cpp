@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "options.hpp"
 #include "output_files.hpp"
 #include "ssao/compare.hpp"
 #include "ssao/error.hpp"
@@ -27,7 +28,6 @@ constexpr char kCompareUsage[] =
 // Looked for in this order when not named. The candidate written by `ssao render` has only Y;
 // the reference is a ground-truth render (AO.Y) or a Blender multilayer file.
 constexpr const char* kReferenceChannels[] = {"AO.Y", "ViewLayer.AO.R"};
-constexpr const char* kDepthChannels[] = {"Z", "ViewLayer.Depth.Z", "depth.Z"};
 
 struct CompareArgs {
   std::string candidate, reference;
@@ -62,12 +62,9 @@ CompareArgs parseCompareArgs(const Args& args) {
     } else if (a == "--json") {
       o.json = true;
     } else if (a == "--sky-depth") {
-      const std::string& v = arg.value();
-      char* end = nullptr;
-      const float d = std::strtof(v.c_str(), &end);
-      if (v.empty() || *end != '\0' || !std::isfinite(d) || !(d > 0.0f))
-        throw UsageError("--sky-depth: '" + v + "' is not a positive number");
-      o.options.sky_depth = d;
+      const double d = realOption(a, arg.value());
+      if (!(d > 0.0)) throw UsageError("--sky-depth must be > 0");
+      o.options.sky_depth = static_cast<float>(d);
     } else if (!a.empty() && a[0] == '-') {
       throw UsageError("unknown option '" + a + "' (" + kCompareUsage + ")");
     } else {

@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "options.hpp"
+#include "ssao/error.hpp"
 
 namespace ssao::cli {
 namespace {
@@ -22,12 +23,6 @@ const Command kCommands[] = {
     {"scene", sceneCommand},
     {"compare", compareCommand},
 };
-
-std::string oneLine(std::string s) {
-  for (char& c : s)
-    if (c == '\n' || c == '\r') c = ' ';
-  return s;
-}
 
 }  // namespace
 }  // namespace ssao::cli
@@ -45,13 +40,13 @@ int main(int argc, char** argv) {
       if (args[0] == c.name) return c.run(rest);
     throw UsageError("unknown command '" + args[0] + "' (try --help)");
   } catch (const UsageError& e) {
-    std::cerr << "ssao: " << oneLine(e.what()) << "\n";
+    std::cerr << "ssao: " << ssao::oneLine(e.what()) << "\n";
     return 2;
   } catch (const cl::Error& e) {
     std::cerr << "ssao: OpenCL error in " << e.what() << " (" << e.err() << ")\n";
     return 1;
   } catch (const std::exception& e) {
-    std::cerr << "ssao: " << oneLine(e.what()) << "\n";
+    std::cerr << "ssao: " << ssao::oneLine(e.what()) << "\n";
     return 1;
   }
 }

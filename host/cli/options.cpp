@@ -3,9 +3,10 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "config/parse_number.hpp"
+#include "ssao/effect.hpp"
 #include "ssao/error.hpp"
 #include "ssao/method.hpp"
-#include "ssao/pass_args.hpp"
 
 namespace ssao::cli {
 
@@ -32,17 +33,21 @@ const char* kUsage =
     "  --sky-depth D           depths >= D are sky (default 1e9)\n"
     "  --seed N                seed of the per-pixel ray rotation (default 0)\n";
 
-namespace {
-
-float parseFloatOption(const std::string& name, const std::string& text) {
-  char* end = nullptr;
-  const float v = std::strtof(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(v))
-    throw UsageError(name + ": '" + text + "' is not a number");
-  return v;
+double realOption(const std::string& option, const std::string& text) {
+  try {
+    return parseReal(text, option);
+  } catch (const Error& e) {
+    throw UsageError(e.what());
+  }
 }
 
-}  // namespace
+long integerOption(const std::string& option, const std::string& text, long min, long max) {
+  try {
+    return parseInteger(text, option, min, max);
+  } catch (const Error& e) {
+    throw UsageError(e.what());
+  }
+}
 
 RenderOptions parseRenderOptions(const std::vector<std::string>& args) {
   RenderOptions o;
@@ -61,9 +66,9 @@ RenderOptions parseRenderOptions(const std::vector<std::string>& args) {
     } else if (a == "--camera") {
       o.camera.camera_file = arg.value();
     } else if (a == "--fov-x") {
-      const float fov = parseFloatOption(a, arg.value());
+      const double fov = realOption(a, arg.value());
       if (!(fov > 0.0f && fov < 180.0f)) throw UsageError("--fov-x must be in (0, 180) degrees");
-      o.camera.fov_x = fov;
+      o.camera.fov_x = static_cast<float>(fov);
     } else if (a == "--depth") {
       o.channels.depth = arg.value();
     } else if (a == "--terrain-depth") {
@@ -82,8 +87,8 @@ RenderOptions parseRenderOptions(const std::vector<std::string>& args) {
       o.ignore_normals = true;
     } else if (a == "--preset") {
       o.preset = arg.value();
-      if (o.preset != "default" && o.preset != "hq")
-        throw UsageError("--preset must be 'default' or 'hq', not '" + o.preset + "'");
+      if (!methodNamed(o.preset))
+        throw UsageError("--preset must be one of " + presetNames() + ", not '" + o.preset + "'");
     } else if (a == "--set") {
       const std::string& v = arg.value();
       const size_t eq = v.find('=');
@@ -93,15 +98,10 @@ RenderOptions parseRenderOptions(const std::vector<std::string>& args) {
     } else if (a == "--device") {
       o.device = arg.value();
     } else if (a == "--sky-depth") {
-      o.sky_depth = parseFloatOption(a, arg.value());
+      o.sky_depth = static_cast<float>(realOption(a, arg.value()));
       if (!(o.sky_depth > 0.0f)) throw UsageError("--sky-depth must be > 0");
     } else if (a == "--seed") {
-      const std::string& v = arg.value();
-      char* end = nullptr;
-      const unsigned long s = std::strtoul(v.c_str(), &end, 10);
-      if (v.empty() || *end != '\0' || s > 0xffffffffUL || v[0] == '-')
-        throw UsageError("--seed: '" + v + "' is not a 32-bit unsigned integer");
-      o.seed = static_cast<unsigned int>(s);
+      o.seed = static_cast<unsigned int>(integerOption(a, arg.value(), 0, 0xffffffffL));
     } else {
       arg.positional(&o.input);
     }
@@ -111,20 +111,13 @@ RenderOptions parseRenderOptions(const std::vector<std::string>& args) {
   if (o.ignore_normals && !o.channels.normal_prefix.empty())
     throw UsageError("--no-normals and --normal contradict each other");
 
-  // Config variables first: r_ssao_method picks the settings instance unless --preset does;
-  // then the SSAOSettings fields, in the order given.
-  std::vector<std::pair<std::string, std::string>> field_sets;
   try {
-    for (const auto& set : sets)
-      if (!setConfigVar(o.vars, set.first, set.second)) field_sets.push_back(set);
-    if (o.preset.empty()) o.preset = o.vars.r_ssao_method == SSM_HQ ? "hq" : "default";
-    o.settings = o.preset == "hq" ? kHQSSAOSettings : kDefaultSSAOSettings;
-    for (const auto& [name, v] : field_sets)
-      if (!setSettingsField(o.settings, name, v))
-        throw UsageError("--set: unknown name '" + name +
-                         "' (not an SSAOSettings field nor a config variable)");
+    EffectConfig config = configure(o.preset, sets);
+    o.settings = config.settings;
+    o.vars = config.vars;
+    o.preset = config.preset;
   } catch (const Error& e) {
-    throw UsageError(e.what());
+    throw UsageError(std::string("--set: ") + e.what());
   }
   return o;
 }

@@ -7,7 +7,7 @@
 
 #include "commands.hpp"
 #include "ssao/camera_source.hpp"
-#include "ssao/gbuffer.hpp"
+#include "ssao/exr_io.hpp"
 #include "ssao/settings.hpp"
 #include "ssao/vars.hpp"
 
@@ -25,12 +25,16 @@ struct RenderOptions {
   // Resolved from --preset and --set, in that order.
   ConfigVars vars;
   SSAOSettings settings;
-  std::string preset;  // "default" or "hq": the instance the settings started from
+  std::string preset;  // the method (ssao/method.hpp) whose instance the settings started from
 };
 
 // Parses the arguments after "render". Throws UsageError.
 RenderOptions parseRenderOptions(const std::vector<std::string>& args);
 
 extern const char* kUsage;
+
+// Number options, parsed as all user input is (config/parse_number.hpp); errors are usage errors.
+double realOption(const std::string& option, const std::string& text);
+long integerOption(const std::string& option, const std::string& text, long min, long max);
 
 }  // namespace ssao::cli

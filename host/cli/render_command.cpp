@@ -72,7 +72,7 @@ int renderCommand(const Args& args) {
   if (!o.png.empty()) writeGrayPng(outputs.stage(o.png), g.width, g.height, ao);
   if (!o.report.empty()) {
     const RenderRecord record{
-        o, g, camera, use_normals, effect->deviceName(), device != nullptr, effect->timings()};
+        o, g, camera, use_normals, effect->deviceName(), effect->deviceTiming(), effect->timings()};
     writeText(outputs.stage(o.report), reportJson(record));
   }
   outputs.commit();

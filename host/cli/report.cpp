@@ -19,12 +19,20 @@ std::string reportJson(const RenderRecord& r) {
   j["preset"] = r.options.preset;
   for (const auto& f : settingsFields(r.options.settings)) j["settings"][f.name] = f.value;
   for (const auto& v : configVarValues(r.options.vars)) j["config_vars"][v.name] = v.value;
-  const RayMarch m = rayMarchFor(r.options.vars);
-  j["ray_march"] = {{"ray_count", m.ray_count},
-                    {"step_count", m.step_count},
-                    {"thickness_scale", m.thickness_scale},
-                    {"normal_bias", m.normal_bias},
-                    {"depth_epsilon", m.depth_epsilon}};
+  const Method& method = methodFor(r.options.vars.r_ssao_method);
+  j["method"] = {
+      {"r_ssao_method", method.id}, {"name", method.spec_name}, {"summary", method.summary}};
+  auto march = [](const RayMarch& m) {
+    return nlohmann::ordered_json{{"ray_count", m.ray_count},
+                                  {"step_count", m.step_count},
+                                  {"thickness_scale", m.thickness_scale},
+                                  {"normal_bias", m.normal_bias},
+                                  {"depth_epsilon", m.depth_epsilon},
+                                  {"tiled", m.tiled}};
+  };
+  j["ray_march"] = march(rayMarchFor(r.options.vars));
+  if (usesDetailPath(r.options.vars, r.options.settings))
+    j["detail_ray_march"] = march(detailRayMarchFor(r.options.vars));
   j["seed"] = r.options.seed;
   double total = 0.0;
   j["kernels"] = nlohmann::json::array();

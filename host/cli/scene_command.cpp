@@ -11,7 +11,9 @@
 #include <string>
 
 #include "commands.hpp"
+#include "options.hpp"
 #include "output_files.hpp"
+#include "ssao/effect.hpp"
 #include "ssao/error.hpp"
 #include "ssao/scene.hpp"
 
@@ -34,17 +36,6 @@ struct SceneOptions {
   bool help = false;
 };
 
-long parseLong(const std::string& option, const std::string& text, long lo, long hi) {
-  char* end = nullptr;
-  errno = 0;
-  const long v = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || errno != 0 || v < lo || v > hi ||
-      std::isspace(static_cast<unsigned char>(text[0])))
-    throw UsageError(option + ": '" + text + "' is not an integer in [" + std::to_string(lo) +
-                     ", " + std::to_string(hi) + "]");
-  return v;
-}
-
 SceneOptions parseSceneOptions(const Args& args) {
   SceneOptions o;
   o.render.progress = ::isatty(STDERR_FILENO) != 0;
@@ -55,15 +46,15 @@ SceneOptions parseSceneOptions(const Args& args) {
     } else if (a == "-o" || a == "--output") {
       o.output = arg.value();
     } else if (a == "--width") {
-      o.render.width = static_cast<int>(parseLong(a, arg.value(), 1, 16384));
+      o.render.width = static_cast<int>(integerOption(a, arg.value(), 1, kMaxImageSide));
     } else if (a == "--height") {
-      o.render.height = static_cast<int>(parseLong(a, arg.value(), 1, 16384));
+      o.render.height = static_cast<int>(integerOption(a, arg.value(), 1, kMaxImageSide));
     } else if (a == "--spp") {
-      o.render.spp = static_cast<int>(parseLong(a, arg.value(), 1, 1 << 20));
+      o.render.spp = static_cast<int>(integerOption(a, arg.value(), 1, 1 << 20));
     } else if (a == "--seed") {
-      o.render.seed = static_cast<unsigned>(parseLong(a, arg.value(), 0, 0xffffffffL));
+      o.render.seed = static_cast<unsigned>(integerOption(a, arg.value(), 0, 0xffffffffL));
     } else if (a == "--threads") {
-      o.render.threads = static_cast<int>(parseLong(a, arg.value(), 1, 1024));
+      o.render.threads = static_cast<int>(integerOption(a, arg.value(), 1, 1024));
     } else if (a == "--progress") {
       o.render.progress = true;
     } else {

@@ -49,13 +49,9 @@ std::vector<glm::vec3> randomNormals(int width, int height, unsigned seed) {
   return n;
 }
 
-ScreenArgs testScreen(int width, int height) {
-  ScreenArgs s;
-  s.width = width;
-  s.height = height;
+ScreenParams testScreen(int width, int height) {
   const float t = std::tan(glm::radians(30.0f));
-  s.scale = glm::vec2(t, t * height / width);
-  return s;
+  return {width, height, t, t * height / width, 0, kDefaultSkyDepth};
 }
 
 }  // namespace ssao::testing

@@ -2,7 +2,7 @@
 #include <glm/glm.hpp>
 #include <vector>
 
-#include "ssao/pass_args.hpp"
+#include "frame/plan.hpp"
 
 namespace ssao::testing {
 
@@ -14,6 +14,6 @@ std::vector<float> structuredRandomDepth(int width, int height, unsigned seed);
 std::vector<glm::vec3> randomNormals(int width, int height, unsigned seed);
 
 // Perspective screen with a 60 degree horizontal field of view.
-ScreenArgs testScreen(int width, int height);
+ScreenParams testScreen(int width, int height);
 
 }  // namespace ssao::testing

@@ -4,6 +4,9 @@
 
 namespace ssao {
 
+// The space a renderer wrote its normals in: world (Blender) or camera.
+enum class NormalSpace { World, Camera };
+
 // The camera of a G-buffer, in Blender's convention: camera space looks down -Z with +Y up,
 // cam_to_world maps camera space to world space. Width and height come from the image.
 struct Camera {

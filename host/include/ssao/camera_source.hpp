@@ -3,7 +3,7 @@
 #include <string>
 
 #include "ssao/camera.hpp"
-#include "ssao/gbuffer.hpp"
+#include "ssao/exr_io.hpp"
 
 namespace ssao {
 

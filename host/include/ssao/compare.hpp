@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "ssao/pass_args.hpp"
+#include "ssao/effect.hpp"
 
 namespace ssao {
 

@@ -1,22 +1,31 @@
 #pragma once
+// The SSAO effect of the specification: RenderSSAOEffect, then BlurSSAO, on one frame's
+// G-buffer, computed by OpenCL kernels (makeOpenCLEffect) or by their plain C++ reference
+// (makeReferenceEffect). Both run the same passes (docs/ARCHITECTURE.md).
 #include <glm/glm.hpp>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "ssao/camera.hpp"
-#include "ssao/device.hpp"
-#include "ssao/gbuffer.hpp"
 #include "ssao/method.hpp"
-#include "ssao/pass_args.hpp"
 #include "ssao/settings.hpp"
 #include "ssao/vars.hpp"
 
 namespace ssao {
 
-// One frame's inputs. Depth is planar view depth in world units; a pixel whose depth is not
-// finite, <= 0 or >= sky_depth is sky (AO exactly 1). Normals are optional; unusable ones
-// (zero, NaN) are reconstructed from depth.
+class Device;
+
+// Sky/background: any depth that is not finite, <= 0, or >= the sky threshold (Cycles writes
+// 1e10 for the background, EEVEE 65504: pass a lower threshold for the latter). Sky AO is 1.
+constexpr float kDefaultSkyDepth = 1e9f;
+bool isSky(float depth, float sky_depth = kDefaultSkyDepth);
+
+// The largest image side the effect, the EXR reader and the scene renderer accept.
+constexpr int kMaxImageSide = 16384;
+
+// One frame's inputs. Depth is planar view depth in world units (row 0 = top). Normals are
+// optional; unusable ones (zero, NaN) are reconstructed from depth.
 struct FrameInput {
   int width = 0;
   int height = 0;
@@ -30,26 +39,14 @@ struct FrameInput {
 };
 
 struct KernelTiming {
-  std::string name;
-  double device_ms;
-};
-
-// What one frame runs, decided from the frame, the settings and the config variables.
-struct FramePlan {
-  bool off = false;           // r_ssao_quality = 0: AO = 1, nothing runs
-  bool double_depth = false;  // r_double_depth_ssao: blurred terrain under the rest
-  bool half = false;          // r_half_scale_ssao: the SSAO passes at ceil(w/2) x ceil(h/2)
-  ScreenArgs full, work;      // work = full, or its half-resolution screen
-  NormalArgs normals;
-  RaycastArgs raycast;
-  bool detail = false;  // SSM_HQ with DetailPathEnable
-  DetailArgs detail_args;
+  std::string name;  // the pass, e.g. "raycast", "blur_h"
+  double device_ms;  // OpenCL profiling events; host wall clock for the reference
 };
 
 // The SSAO effect for one resolution. It owns its intermediate buffers and reuses them across
-// frames. Per frame, RenderSSAOEffect: [double-depth combine] -> [half-scale downsample] ->
-// normals -> ray casting (+ detail path) -> brightness/contrast; BlurSSAO: depth-aware
-// separable blur -> [depth-aware upsample]; then ao().
+// frames. Per frame: RenderSSAOEffect ([double-depth combine] -> [half-scale downsample] ->
+// normals -> ray casting (+ detail path) -> brightness/contrast); BlurSSAO (depth-aware
+// separable blur -> [depth-aware upsample]); then ao(). Errors throw ssao::Error.
 class SSAOEffect {
  public:
   virtual ~SSAOEffect() = default;
@@ -58,30 +55,20 @@ class SSAOEffect {
                                 const ConfigVars& vars) = 0;
   virtual void BlurSSAO(const SSAOSettings& settings) = 0;
 
-  virtual std::vector<float> ao() = 0;  // 1 = open, row 0 = top
-  // Device time of each kernel enqueued since the last RenderSSAOEffect started.
+  // 1 = open, row 0 = top. A frame that skipped BlurSSAO still comes back at full resolution.
+  virtual std::vector<float> ao() = 0;
+  // Each pass run since the last RenderSSAOEffect started, in order.
   virtual std::vector<KernelTiming> timings() = 0;
   virtual std::string deviceName() const = 0;
+  virtual bool deviceTiming() const = 0;  // timings from OpenCL profiling events
 
-  int width() const { return width_; }
-  int height() const { return height_; }
-
- protected:
-  SSAOEffect(int width, int height);
-  // Checks the frame, settings and variables against this effect before any work is done, and
-  // returns what the frame runs. Throws ssao::Error.
-  FramePlan planFrame(const FrameInput& frame, const SSAOSettings& settings,
-                      const ConfigVars& vars) const;
-  int width_, height_;
+  virtual int width() const = 0;
+  virtual int height() const = 0;
 };
 
-constexpr int kMaxImageSide = 16384;
-
+// Throws ssao::Error for a size outside 1..kMaxImageSide.
 std::unique_ptr<SSAOEffect> makeOpenCLEffect(Device& device, int width, int height);
 // The same effect computed by the scalar C++ reference (no OpenCL needed).
 std::unique_ptr<SSAOEffect> makeReferenceEffect(int width, int height);
-
-// The rotation that takes the frame's normals into view space.
-glm::mat3 normalsToView(const FrameInput& frame);
 
 }  // namespace ssao

@@ -1,5 +1,6 @@
 #pragma once
 #include <stdexcept>
+#include <string>
 
 namespace ssao {
 
@@ -8,5 +9,14 @@ namespace ssao {
 struct Error : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+// A message of other libraries (OpenEXR, OpenCL build logs) on one line: line breaks become
+// spaces, trailing spaces go.
+inline std::string oneLine(std::string text) {
+  for (char& c : text)
+    if (c == '\n' || c == '\r') c = ' ';
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  return text;
+}
 
 }  // namespace ssao

@@ -1,5 +1,6 @@
 #pragma once
-#include <glm/glm.hpp>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "ssao/settings.hpp"
@@ -7,10 +8,10 @@
 
 namespace ssao {
 
-// How the ray-casting pass samples, per method. Not part of SSAOSettings: the specification
-// ties ray counts to r_ssao_method ("casts more rays") rather than to a settings field.
+// How a ray-casting pass samples. Not part of SSAOSettings: the specification ties ray counts
+// to r_ssao_method ("casts more rays") rather than to a settings field.
 struct RayMarch {
-  int ray_count;          // directions per pixel (compile-time constant in the kernel)
+  int ray_count;          // directions per pixel
   int step_count;         // depth-buffer tests per ray, evenly spaced over the radius
   float thickness_scale;  // occluder thickness, in radii: a step behind the visible surface
                           // by more than this is not evidence of an occluder (halo control)
@@ -23,29 +24,50 @@ struct RayMarch {
 constexpr int kMaxRayCount = 64;
 constexpr int kMaxStepCount = 32;
 
+// One rendering method, one value of r_ssao_method: everything that differs between methods.
+// The table (host/src/config/methods.cpp) is the single source of the variable's range, the
+// presets of the CLI and the bench, the report's sampling block and the mode tests' list.
+struct Method {
+  int id;                        // the r_ssao_method value
+  const char* name;              // its preset name (--preset)
+  const char* spec_name;         // e.g. SSM_DEFAULT
+  const char* summary;           // one line for usage texts and reports
+  const SSAOSettings* settings;  // the SSAOSettings instance it starts from
+  RayMarch rays;                 // the base ray casting
+  RayMarch detail;               // the detail path (with DetailPathEnable); ray_count 0: none
+};
+
+// Every method, by increasing id (ids are consecutive).
+const std::vector<Method>& methods();
+// The method of an r_ssao_method value; throws ssao::Error outside the table.
+const Method& methodFor(int id);
+// The method whose preset name is `name`, or null.
+const Method* methodNamed(const std::string& name);
+// "default|hq|...": the preset names, for usage texts and errors.
+std::string presetNames();
+
+// The settings instance of the frame's method (r_ssao_method).
+const SSAOSettings& settingsFor(const ConfigVars& vars);
+
+// The sampling the frame's variables select: the method's rays, with r_optimized_ssao's
+// halving and tiling applied; the detail path's likewise (ray_count 0 when it has none).
 RayMarch rayMarchFor(const ConfigVars& vars);
-// The detail path's sampling (SSM_HQ with DetailPathEnable); r_optimized_ssao applies too.
-RayMarch detailRayMarch(const ConfigVars& vars);
-// Whether the frame runs the detail path: SSM_HQ and DetailPathEnable.
+RayMarch detailRayMarchFor(const ConfigVars& vars);
+// Whether the frame runs the detail path: the method has one and DetailPathEnable is set.
 bool usesDetailPath(const ConfigVars& vars, const SSAOSettings& settings);
 
 // Throws ssao::Error when a count or scale is outside its documented range.
 void validate(const RayMarch& march);
 
-// `count` unit directions in tangent space (z along the normal), cosine-distributed and
-// stratified: a Fibonacci spiral on the unit disk lifted onto the hemisphere (Malley's method),
-// so equal weights give the cosine-weighted integral. w = 0.
-std::vector<glm::vec4> cosineDirections(int count);
-
-// AO for b = 0..ray_count blocked rays: clamp(brightness * (1 - b / ray_count)^contrast, 0, 1).
-// The visibility takes only these values, so the tone curve is applied exactly by lookup.
-std::vector<float> toneTable(int ray_count, float brightness, float contrast);
-
-// Spatial weights of the depth-aware blur, index 0..taps: exp(-i^2 / (2 sigma^2)) with
-// sigma = taps / 2 pixels.
-std::vector<float> blurSpatialWeights(int taps);
-
-// The settings instance a method starts from.
-const SSAOSettings& settingsFor(const ConfigVars& vars);
+// Settings and variables from a command line's choices, the same for every tool: the config
+// variables of `sets` first (in order), then the preset (empty: the instance of r_ssao_method),
+// then the SSAOSettings fields of `sets` in order. Throws ssao::Error naming a bad name or value.
+struct EffectConfig {
+  SSAOSettings settings;
+  ConfigVars vars;
+  std::string preset;  // the preset used
+};
+EffectConfig configure(const std::string& preset,
+                       const std::vector<std::pair<std::string, std::string>>& sets);
 
 }  // namespace ssao

@@ -31,8 +31,9 @@ extern const SSAOSettings kDefaultSSAOSettings;
 extern const SSAOSettings kHQSSAOSettings;
 
 // Settings under which the raw output estimates physical ambient visibility within `radius`
-// (Brightness = Contrast = DepthRange = 1, no radius expansion, no blur).
-SSAOSettings neutralSSAOSettings(float radius);
+// (Brightness = Contrast = DepthRange = 1, no radius expansion, no blur), with the detail path
+// of `instance` (DetailPathEnable, DetailStrength, DetailRadius, DetailFadeOut) on top.
+SSAOSettings neutralSSAOSettings(float radius, const SSAOSettings& instance = kDefaultSSAOSettings);
 
 constexpr int kMaxBlurTapCount = 16;
 constexpr int kMaxBlurPassCount = 8;

@@ -4,7 +4,7 @@
 
 namespace ssao {
 
-// r_ssao_method values.
+// r_ssao_method values (the method table, ssao/method.hpp, has one row each).
 constexpr int SSM_DEFAULT = 1;
 constexpr int SSM_HQ = 2;
 
@@ -30,10 +30,10 @@ constexpr QualityLevel kQualityLevels[] = {
     {"ultra", SSM_HQ, 0, 0},                                     // more rays and the detail path
 };
 constexpr int kQualityOff = 0;
+constexpr int kQualityLevelCount = sizeof(kQualityLevels) / sizeof(kQualityLevels[0]);
 
 // Sets a variable by name from text. Returns false when `name` is not a config variable;
-// throws ssao::Error when the value does not parse, is out of range, or selects behaviour
-// this build does not implement ("not implemented yet": never silently ignored).
+// throws ssao::Error when the value does not parse or is out of range.
 bool setConfigVar(ConfigVars& vars, const std::string& name, const std::string& value);
 
 struct ConfigVarValue {

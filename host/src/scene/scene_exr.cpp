@@ -3,7 +3,7 @@
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 
-#include "json_number.hpp"
+#include "io/json_number.hpp"
 #include "ssao/exr_io.hpp"
 #include "ssao/scene.hpp"
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "ssao/effect.hpp"
 #include "ssao/error.hpp"
 #include "ssao/scene.hpp"
 
@@ -17,7 +18,6 @@ namespace {
 
 using nlohmann::json;
 
-constexpr int kMaxImageSide = 16384;
 // Ids are written to a FLOAT channel, which holds every integer below 2^24 exactly.
 constexpr double kMaxId = 16777215.0;
 constexpr int kMaxTessellation = 4096;

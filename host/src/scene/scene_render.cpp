@@ -13,6 +13,7 @@
 
 #include "ray_scene.hpp"
 #include "sampling.hpp"
+#include "ssao/effect.hpp"
 #include "ssao/error.hpp"
 #include "ssao/scene.hpp"
 
@@ -24,7 +25,6 @@ using scene::RayScene;
 using scene::RaySceneContent;
 using scene::TerrainLevel;
 
-constexpr int kMaxImageSide = 16384;
 constexpr int kMaxSpp = 1 << 20;
 // The AO ray origin is lifted off the surface by this much relative to the magnitudes in the
 // hit point's computation: well above float rounding of the hit (a few ulps), well below any

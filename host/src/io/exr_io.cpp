@@ -33,15 +33,6 @@ constexpr size_t kMaxListedChannels = 12;
 
 using ChannelSet = std::set<std::string>;
 
-// Library exceptions (Iex) may carry several lines; the CLI contract wants one.
-std::string oneLine(std::string text) {
-  for (char& c : text) {
-    if (c == '\n' || c == '\r') c = ' ';
-  }
-  while (!text.empty() && text.back() == ' ') text.pop_back();
-  return text;
-}
-
 // Messages name the file the user asked for, not the temporary one written first.
 std::string replaceAll(std::string text, const std::string& from, const std::string& to) {
   for (size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) {
@@ -93,7 +84,7 @@ std::string findDepth(const std::string& path, const std::string& requested,
       missing(path, "depth channel '" + requested + "'", channels);
     return requested;
   }
-  for (const char* name : {"ViewLayer.Depth.Z", "Z", "depth.Z"}) {
+  for (const char* name : kDepthChannels) {
     if (channels.count(name)) return name;
   }
   if (auto name = uniqueEndingWith(channels, ".Depth.Z")) return *name;

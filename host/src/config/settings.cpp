@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "parse_number.hpp"
+#include "config/parse_number.hpp"
 #include "ssao/error.hpp"
 
 namespace ssao {
@@ -52,8 +52,12 @@ const SSAOSettings kHQSSAOSettings = {
     /*BlurPassCount=*/2,
 };
 
-SSAOSettings neutralSSAOSettings(float radius) {
+SSAOSettings neutralSSAOSettings(float radius, const SSAOSettings& instance) {
   SSAOSettings s = kDefaultSSAOSettings;
+  s.DetailPathEnable = instance.DetailPathEnable;
+  s.DetailStrength = instance.DetailStrength;
+  s.DetailRadius = instance.DetailRadius;
+  s.DetailFadeOut = instance.DetailFadeOut;
   s.Radius = radius;
   s.DepthRange = 1.0f;
   s.Brightness = 1.0f;

@@ -1,4 +1,4 @@
-#include "ssao/program_cache.hpp"
+#include "opencl/program_cache.hpp"
 
 #include <unistd.h>
 

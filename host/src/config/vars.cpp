@@ -1,7 +1,8 @@
 #include "ssao/vars.hpp"
 
-#include "parse_number.hpp"
+#include "config/parse_number.hpp"
 #include "ssao/error.hpp"
+#include "ssao/method.hpp"
 
 namespace ssao {
 namespace {
@@ -10,21 +11,24 @@ struct VarSpec {
   const char* name;
   int ConfigVars::*member;
   int min, max;
-  int max_implemented;  // values above this are accepted by the grammar but not built yet
 };
 
-const VarSpec kVars[] = {
-    {"r_ssao_method", &ConfigVars::r_ssao_method, SSM_DEFAULT, SSM_HQ, SSM_HQ},
-    {"r_half_scale_ssao", &ConfigVars::r_half_scale_ssao, 0, 1, 1},
-    {"r_optimized_ssao", &ConfigVars::r_optimized_ssao, 0, 1, 1},
-    {"r_ssao_quality", &ConfigVars::r_ssao_quality, 0, 4, 4},
-    {"r_double_depth_ssao", &ConfigVars::r_double_depth_ssao, 0, 1, 1},
-};
+// r_ssao_method's range is the method table's.
+const std::vector<VarSpec>& varSpecs() {
+  static const std::vector<VarSpec> specs = {
+      {"r_ssao_method", &ConfigVars::r_ssao_method, methods().front().id, methods().back().id},
+      {"r_half_scale_ssao", &ConfigVars::r_half_scale_ssao, 0, 1},
+      {"r_optimized_ssao", &ConfigVars::r_optimized_ssao, 0, 1},
+      {"r_ssao_quality", &ConfigVars::r_ssao_quality, 0, kQualityLevelCount - 1},
+      {"r_double_depth_ssao", &ConfigVars::r_double_depth_ssao, 0, 1},
+  };
+  return specs;
+}
 
 }  // namespace
 
 bool setConfigVar(ConfigVars& vars, const std::string& name, const std::string& value) {
-  for (const VarSpec& v : kVars) {
+  for (const VarSpec& v : varSpecs()) {
     if (name != v.name) continue;
     long parsed = parseInteger(value, name);
     // Booleans in the engine's style: any non-zero value enables.
@@ -32,7 +36,6 @@ bool setConfigVar(ConfigVars& vars, const std::string& name, const std::string& 
     if (parsed < v.min || parsed > v.max)
       throw Error(name + " = " + value + " is outside [" + std::to_string(v.min) + ", " +
                   std::to_string(v.max) + "]");
-    if (parsed > v.max_implemented) throw Error(name + " = " + value + ": not implemented yet");
     vars.*v.member = static_cast<int>(parsed);
     if (v.member == &ConfigVars::r_ssao_quality) {
       const QualityLevel& level = kQualityLevels[parsed];
@@ -47,7 +50,7 @@ bool setConfigVar(ConfigVars& vars, const std::string& name, const std::string& 
 
 std::vector<ConfigVarValue> configVarValues(const ConfigVars& vars) {
   std::vector<ConfigVarValue> out;
-  for (const VarSpec& v : kVars) out.push_back({v.name, vars.*v.member});
+  for (const VarSpec& v : varSpecs()) out.push_back({v.name, vars.*v.member});
   return out;
 }
 

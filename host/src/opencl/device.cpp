@@ -4,9 +4,9 @@
 #include <cctype>
 #include <sstream>
 
-#include "embedded_kernels.hpp"
+#include "opencl/embedded_kernels.hpp"
+#include "opencl/program_cache.hpp"
 #include "ssao/error.hpp"
-#include "ssao/program_cache.hpp"
 
 namespace ssao {
 namespace {

@@ -10,7 +10,7 @@ namespace ssao {
 namespace {
 
 bool showsGeometry(float depth, float sky_depth) {
-  return std::isfinite(depth) && depth > 0.0f && depth < sky_depth;
+  return !isSky(depth, sky_depth);
 }
 
 void checkSize(int width, int height, const std::vector<float>& values, const char* what) {

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <string>
 
-#include "json_number.hpp"
+#include "io/json_number.hpp"
 #include "ssao/error.hpp"
 
 namespace ssao {

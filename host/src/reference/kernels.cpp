@@ -1,8 +1,9 @@
-#include "ssao/reference.hpp"
+#include "reference/kernels.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace ssao::reference {
 namespace {
@@ -11,26 +12,30 @@ namespace {
 #include "rotation.h"  // and their polynomial cos/sin of the per-pixel angle
 
 bool isSurface(float d, float sky_depth) {
-  return d > 0.0f && d < sky_depth;
+  return ssao_is_surface(d, sky_depth);
 }
 
-glm::vec3 viewPosition(const ScreenArgs& s, float px, float py, float depth) {
+glm::vec2 scaleOf(const ScreenParams& s) {
+  return {s.scale_x, s.scale_y};
+}
+
+glm::vec3 viewPosition(const ScreenParams& s, float px, float py, float depth) {
   const glm::vec2 ndc(2.0f * px / s.width - 1.0f, 1.0f - 2.0f * py / s.height);
-  const glm::vec2 xy = ndc * s.scale * (s.ortho ? 1.0f : depth);
+  const glm::vec2 xy = ndc * scaleOf(s) * (s.ortho ? 1.0f : depth);
   return {xy.x, xy.y, -depth};
 }
 
-glm::vec2 projectToPixel(const ScreenArgs& s, const glm::vec3& v) {
-  const glm::vec2 ndc = glm::vec2(v.x, v.y) / (s.scale * (s.ortho ? 1.0f : -v.z));
+glm::vec2 projectToPixel(const ScreenParams& s, const glm::vec3& v) {
+  const glm::vec2 ndc = glm::vec2(v.x, v.y) / (scaleOf(s) * (s.ortho ? 1.0f : -v.z));
   return {(ndc.x + 1.0f) * 0.5f * s.width, (1.0f - ndc.y) * 0.5f * s.height};
 }
 
-glm::vec3 towardsEye(const ScreenArgs& s, const glm::vec3& p) {
+glm::vec3 towardsEye(const ScreenParams& s, const glm::vec3& p) {
   return s.ortho ? glm::vec3(0, 0, 1) : glm::normalize(-p);
 }
 
 // The one-sided difference towards the neighbour nearer in depth (see cl/normals.cl).
-bool pickTangent(const ScreenArgs& s, const float* depth, int x, int y, int dx, int dy,
+bool pickTangent(const ScreenParams& s, const float* depth, int x, int y, int dx, int dy,
                  glm::vec3* tangent) {
   const float d0 = depth[y * s.width + x];
   const glm::vec3 p0 = viewPosition(s, x + 0.5f, y + 0.5f, d0);
@@ -62,8 +67,12 @@ void basisAround(const glm::vec3& n, glm::vec3* t, glm::vec3* b) {
 
 }  // namespace
 
-void normals(const ScreenArgs& s, const NormalArgs& args, const float* depth,
-             const glm::vec3* normals_in, glm::vec3* out) {
+void normals(const NormalsParams& p, const float* depth, const glm::vec3* normals_in,
+             glm::vec3* out) {
+  const ScreenParams& s = p.screen;
+  glm::mat3 to_view;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) to_view[c][r] = p.to_view[3 * r + c];
   for (int y = 0; y < s.height; ++y) {
     for (int x = 0; x < s.width; ++x) {
       const int idx = y * s.width + x;
@@ -76,8 +85,8 @@ void normals(const ScreenArgs& s, const NormalArgs& args, const float* depth,
       const glm::vec3 to_eye = towardsEye(s, p0);
       glm::vec3 n(0.0f);
       bool have = false;
-      if (args.has_input && normals_in) {
-        const glm::vec3 v = args.to_view * normals_in[idx];
+      if (p.has_input && normals_in) {
+        const glm::vec3 v = to_view * normals_in[idx];
         const float len2 = glm::dot(v, v);
         have = len2 > 1e-12f && len2 < 1e30f;
         if (have) n = v / std::sqrt(len2);
@@ -99,9 +108,10 @@ void normals(const ScreenArgs& s, const NormalArgs& args, const float* depth,
 namespace {
 
 // The rays of pixel (x, y) blocked within the radius (cl/raycast.cl's march).
-int blockedRays(const ScreenArgs& s, const RaycastArgs& a, const std::vector<glm::vec4>& directions,
+int blockedRays(const RaycastParams& a, const std::vector<glm::vec4>& directions,
                 const float* depth, const glm::vec3* normals, int x, int y) {
-  const int steps = a.march.step_count;
+  const ScreenParams& s = a.screen;
+  const int steps = a.step_count;
   const float d = depth[y * s.width + x];
   const glm::vec3 p = viewPosition(s, x + 0.5f, y + 0.5f, d);
   const glm::vec3 n = normals[y * s.width + x];
@@ -109,13 +119,13 @@ int blockedRays(const ScreenArgs& s, const RaycastArgs& a, const std::vector<glm
   basisAround(n, &t, &b);
 
   const float r = a.radius * (1.0f + a.expand_coef * std::max(0.0f, d - a.expand_start));
-  const float thickness = a.march.thickness_scale * r;
-  const glm::vec3 origin = p + n * a.march.normal_bias * r;
+  const float thickness = a.thickness_scale * r;
+  const glm::vec3 origin = p + n * a.normal_bias * r;
 
   // Per-pixel rotation of the direction set and jitter of the step positions.
   unsigned h;
   float jitter;
-  if (a.march.tiled) {  // r_optimized_ssao: from the 4x4 tile
+  if (a.tiled) {  // r_optimized_ssao: from the 4x4 tile
     const unsigned k = ssao_tile_rank(x, y, a.seed);
     h = ssao_tile_rotation_hash(k);
     jitter = ssao_tile_jitter(k);
@@ -143,8 +153,8 @@ int blockedRays(const ScreenArgs& s, const RaycastArgs& a, const std::vector<glm
       // Only a visible point above the tangent plane at p can block a hemisphere ray.
       const glm::vec3 visible = viewPosition(s, ix + 0.5f, iy + 0.5f, db);
       const float above = glm::dot(visible - p, n);
-      hit = isSurface(db, s.sky_depth) && gap > a.march.depth_epsilon * -q.z && gap < thickness &&
-            above > a.march.depth_epsilon * d;
+      hit = isSurface(db, s.sky_depth) && gap > a.depth_epsilon * -q.z && gap < thickness &&
+            above > a.depth_epsilon * d;
     }
     blocked += hit;
   }
@@ -153,42 +163,42 @@ int blockedRays(const ScreenArgs& s, const RaycastArgs& a, const std::vector<glm
 
 }  // namespace
 
-void raycast(const ScreenArgs& s, const RaycastArgs& a, const float* depth,
-             const glm::vec3* normals, float* ao) {
-  const std::vector<glm::vec4> directions = cosineDirections(a.march.ray_count);
-  const std::vector<float> tone = toneTable(a.march.ray_count, a.brightness, a.contrast);
+void raycast(const RaycastParams& a, const float* depth, const glm::vec3* normals, float* ao) {
+  const ScreenParams& s = a.screen;
+  const std::vector<glm::vec4> directions = cosineDirections(a.ray_count);
+  const std::vector<float> tone = toneTable(a.ray_count, a.brightness, a.contrast);
   for (int y = 0; y < s.height; ++y) {
     for (int x = 0; x < s.width; ++x) {
       const int idx = y * s.width + x;
       ao[idx] = isSurface(depth[idx], s.sky_depth)
-                    ? tone[blockedRays(s, a, directions, depth, normals, x, y)]
+                    ? tone[blockedRays(a, directions, depth, normals, x, y)]
                     : 1.0f;
     }
   }
 }
 
-void detail(const ScreenArgs& s, const DetailArgs& a, const float* depth, const glm::vec3* normals,
-            float* ao) {
-  const std::vector<glm::vec4> directions = cosineDirections(a.rays.march.ray_count);
+void detail(const DetailParams& a, const float* depth, const glm::vec3* normals, float* ao) {
+  const ScreenParams& s = a.rays.screen;
+  const std::vector<glm::vec4> directions = cosineDirections(a.rays.ray_count);
   for (int y = 0; y < s.height; ++y) {
     for (int x = 0; x < s.width; ++x) {
       const int idx = y * s.width + x;
       const float d = depth[idx];
       if (!isSurface(d, s.sky_depth)) continue;  // sky keeps its 1
       const float occlusion =
-          static_cast<float>(blockedRays(s, a.rays, directions, depth, normals, x, y)) /
-          a.rays.march.ray_count;
+          static_cast<float>(blockedRays(a.rays, directions, depth, normals, x, y)) /
+          a.rays.ray_count;
       const float fade = std::max(0.0f, 1.0f - a.fade_out * d);
       ao[idx] *= 1.0f - a.strength * fade * occlusion;
     }
   }
 }
 
-void downsample(const ScreenArgs& full, const float* depth, const glm::vec3* normals,
+void downsample(const ResampleParams& p, const float* depth, const glm::vec3* normals,
                 float* half_depth, glm::vec3* half_normals) {
-  const ScreenArgs half = halfScreen(full);
-  for (int hy = 0; hy < half.height; ++hy) {
-    for (int hx = 0; hx < half.width; ++hx) {
+  const ScreenParams& full = p.full;
+  for (int hy = 0; hy < p.half_height; ++hy) {
+    for (int hx = 0; hx < p.half_width; ++hx) {
       // The 2x2 block's nearest surface on even pixels, farthest on odd ones (checkerboard);
       // sky only when the whole block is sky. Ties keep the first in x-major block order.
       const bool want_far = ((hx + hy) & 1) != 0;
@@ -204,16 +214,17 @@ void downsample(const ScreenArgs& full, const float* depth, const glm::vec3* nor
             !best_surface || (want_far ? depth[i] > depth[best] : depth[i] < depth[best]);
         if (better) best = i, best_surface = true;
       }
-      const int out = hy * half.width + hx;
+      const int out = hy * p.half_width + hx;
       half_depth[out] = depth[best];
-      if (normals) half_normals[out] = normals[best];
+      if (normals && p.has_normals) half_normals[out] = normals[best];
     }
   }
 }
 
-void upsample(const ScreenArgs& full, const float* half_ao, const float* half_depth,
+void upsample(const ResampleParams& p, const float* half_ao, const float* half_depth,
               const float* depth, float* ao) {
-  const ScreenArgs half = halfScreen(full);
+  const ScreenParams& full = p.full;
+  const int half_width = p.half_width, half_height = p.half_height;
   for (int y = 0; y < full.height; ++y) {
     for (int x = 0; x < full.width; ++x) {
       const float d = depth[y * full.width + x];
@@ -225,16 +236,16 @@ void upsample(const ScreenArgs& full, const float* half_ao, const float* half_de
       // sample's depth is within the tolerance; else the sample nearest in depth.
       const float u = 0.5f * (x + 0.5f) - 0.5f, v = 0.5f * (y + 0.5f) - 0.5f;
       const float fu = std::floor(u), fv = std::floor(v), tu = u - fu, tv = v - fv;
-      const int cols[2] = {std::clamp(static_cast<int>(fu), 0, half.width - 1),
-                           std::clamp(static_cast<int>(fu) + 1, 0, half.width - 1)};
-      const int rows[2] = {std::clamp(static_cast<int>(fv), 0, half.height - 1),
-                           std::clamp(static_cast<int>(fv) + 1, 0, half.height - 1)};
+      const int cols[2] = {std::clamp(static_cast<int>(fu), 0, half_width - 1),
+                           std::clamp(static_cast<int>(fu) + 1, 0, half_width - 1)};
+      const int rows[2] = {std::clamp(static_cast<int>(fv), 0, half_height - 1),
+                           std::clamp(static_cast<int>(fv) + 1, 0, half_height - 1)};
       const float wu[2] = {1.0f - tu, tu}, wv[2] = {1.0f - tv, tv};
-      const float tol2 = kUpsampleDepthTolerance * kUpsampleDepthTolerance * d * d;
+      const float tol2 = p.tolerance * p.tolerance * d * d;
       float sum = 0, weight = 0, nearest = 1.0f, nearest_d2 = INFINITY;
       for (int j = 0; j < 2; ++j) {
         for (int i = 0; i < 2; ++i) {
-          const int k = rows[j] * half.width + cols[i];
+          const int k = rows[j] * half_width + cols[i];
           const float h = half_depth[k];
           const float d2 = isSurface(h, full.sky_depth) ? (h - d) * (h - d) : INFINITY;
           if (d2 <= tol2) sum += wu[i] * wv[j] * half_ao[k], weight += wu[i] * wv[j];
@@ -246,9 +257,10 @@ void upsample(const ScreenArgs& full, const float* half_ao, const float* half_de
   }
 }
 
-void terrainBlurPass(const ScreenArgs& s, float radius, int step_x, int /*step_y*/, const float* in,
-                     float* out) {
-  const std::vector<float> spatial = blurSpatialWeights(kTerrainBlurTaps);
+void terrainBlur(const TerrainBlurParams& p, const float* in, float* out) {
+  const ScreenParams& s = p.screen;
+  const int step_x = p.horizontal;
+  const std::vector<float> spatial = blurSpatialWeights(p.taps);
   const int extent = step_x ? s.width : s.height;
   for (int y = 0; y < s.height; ++y) {
     for (int x = 0; x < s.width; ++x) {
@@ -261,8 +273,8 @@ void terrainBlurPass(const ScreenArgs& s, float radius, int step_x, int /*step_y
       // Taps spaced to span the radius at this depth (between pixels: linear interpolation),
       // inverse depth averaged in symmetric pairs.
       const float w0 = 1.0f / d0;
-      const float pixels_per_unit = 0.5f * s.width / (s.scale.x * (s.ortho ? 1.0f : d0));
-      const float spacing = std::clamp(radius * pixels_per_unit / kTerrainBlurTaps, 1.0f, 64.0f);
+      const float pixels_per_unit = 0.5f * s.width / (s.scale_x * (s.ortho ? 1.0f : d0));
+      const float spacing = std::clamp(p.radius * pixels_per_unit / p.taps, 1.0f, 64.0f);
       const int pos = step_x ? x : y;
       // Inverse depth at position p along the pass; false off the image or on the sky.
       auto inverseAt = [&](float p, float* w) {
@@ -276,11 +288,11 @@ void terrainBlurPass(const ScreenArgs& s, float radius, int step_x, int /*step_y
         return true;
       };
       float sum = w0 * spatial[0], weight_sum = spatial[0];
-      for (int k = 1; k <= kTerrainBlurTaps; ++k) {
+      for (int k = 1; k <= p.taps; ++k) {
         float lo = 0, hi = 0;
         if (!inverseAt(pos - k * spacing, &lo) || !inverseAt(pos + k * spacing, &hi)) continue;
         const float pair = 0.5f * lo + 0.5f * hi;
-        if (kTerrainBlurSensitivity * std::fabs(pair - w0) > w0) continue;  // a discontinuity
+        if (p.sensitivity * std::fabs(pair - w0) > w0) continue;  // a discontinuity
         sum += 2.0f * spatial[k] * pair;
         weight_sum += 2.0f * spatial[k];
       }
@@ -289,19 +301,21 @@ void terrainBlurPass(const ScreenArgs& s, float radius, int step_x, int /*step_y
   }
 }
 
-void combineTerrain(const ScreenArgs& s, const float* depth, const float* terrain,
+void combineTerrain(const CombineTerrainParams& p, const float* depth, const float* terrain,
                     const float* terrain_smooth, float* combined, glm::vec3* normals) {
+  const ScreenParams& s = p.screen;
   const float nan = std::numeric_limits<float>::quiet_NaN();
   for (int i = 0; i < s.width * s.height; ++i) {
     const bool on_terrain =
-        isSurface(terrain[i], s.sky_depth) && !(depth[i] < terrain[i] * (1.0f - kTerrainEpsilon));
+        isSurface(terrain[i], s.sky_depth) && !(depth[i] < terrain[i] * (1.0f - p.epsilon));
     combined[i] = on_terrain ? terrain_smooth[i] : depth[i];
-    if (normals && on_terrain) normals[i] = glm::vec3(nan);
+    if (normals && p.has_normals && on_terrain) normals[i] = glm::vec3(nan);
   }
 }
 
-void blurPass(const ScreenArgs& s, const BlurArgs& a, int step_x, int step_y, const float* ao_in,
-              const float* depth, float* ao_out) {
+void blur(const BlurParams& a, const float* ao_in, const float* depth, float* ao_out) {
+  const ScreenParams& s = a.screen;
+  const int step_x = a.horizontal, step_y = 1 - a.horizontal;
   const std::vector<float> spatial = blurSpatialWeights(a.taps);
   auto surfaceAt = [&](int x, int y, float* d) {
     if (x < 0 || x >= s.width || y < 0 || y >= s.height) return false;

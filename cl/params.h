@@ -1,0 +1,80 @@
+// The parameters of every kernel, one struct per kernel, shared verbatim by the OpenCL C
+// kernels (each takes its struct as one argument, by value) and the C++ side (the planner
+// fills them, the OpenCL backend passes them, the reference reads them). Plain 4-byte scalars
+// only, so the layout is the same on the host and on every device.
+//
+// Fields marked "build option" are compile-time constants in the kernel (loops unroll on them):
+// the OpenCL backend builds one program variant per value, the kernel reads the macro, and the
+// reference reads the field.
+#ifndef SSAO_CL_PARAMS_H
+#define SSAO_CL_PARAMS_H
+
+// The screen a pass works on. Pixel (x, y) maps to view space as in screen.h.
+typedef struct {
+  int width, height;
+  float scale_x, scale_y;  // tan(fov/2) per axis (perspective), half extents (orthographic)
+  int ortho;
+  float sky_depth;  // depths that are not finite, <= 0 or >= this are sky (sky.h)
+} ScreenParams;
+
+// normals.cl: view-space normals from the renderer's (rotated by to_view) or from depth.
+typedef struct {
+  ScreenParams screen;
+  int has_input;     // use the input normals where they are usable
+  float to_view[9];  // row-major rotation of the input normals into view space
+} NormalsParams;
+
+// raycast.cl, ssao_raycast: the base ray casting. Also the ray set of the detail path.
+typedef struct {
+  ScreenParams screen;
+  float radius, depth_range, expand_start, expand_coef;  // SSAOSettings, or its Detail* fields
+  float brightness, contrast;  // through the tone table (method.hpp); unused by the detail path
+  float thickness_scale;       // occluder thickness, in radii (a depth buffer has no back faces)
+  float normal_bias;           // ray origin offset along the normal, in radii
+  float depth_epsilon;         // relative depth tolerance of the occlusion tests
+  unsigned int seed;           // of the per-pixel rotation and step jitter
+  int ray_count;               // build option RAY_COUNT
+  int step_count;              // build option STEP_COUNT
+  int tiled;                   // build option TILED_RANDOMIZATION (r_optimized_ssao)
+} RaycastParams;
+
+// raycast.cl built with DETAIL_PATH, ssao_detail: the detail path of SSM_HQ, mixed into the AO.
+typedef struct {
+  RaycastParams rays;  // with the Detail* settings
+  float strength;      // DetailStrength
+  float fade_out;      // DetailFadeOut
+} DetailParams;
+
+// blur.cl: one 1-D pass of the depth-aware blur.
+typedef struct {
+  ScreenParams screen;
+  int horizontal;                     // 1: along rows, 0: along columns
+  float strength, depth_sensitivity;  // BlurStrength, BlurDepthSensitivity
+  int taps;                           // build option TAPS: BlurTapCount
+} BlurParams;
+
+// resample.cl, ssao_downsample and ssao_upsample (r_half_scale_ssao).
+typedef struct {
+  ScreenParams full;  // the full-resolution screen
+  int half_width, half_height;
+  int has_normals;  // downsample: carry the input normals too
+  float tolerance;  // upsample: relative depth within which half-resolution samples blend
+} ResampleParams;
+
+// terrain.cl, ssao_terrain_blur: one 1-D pass of the double-depth terrain blur.
+typedef struct {
+  ScreenParams screen;
+  int horizontal;
+  float radius;       // world units the blur spans at each pixel's depth
+  float sensitivity;  // pairs more than 1 / sensitivity (relative) off the centre are left out
+  int taps;           // build option TAPS
+} TerrainBlurParams;
+
+// terrain.cl, ssao_combine_terrain: the scene laid over the smoothed terrain.
+typedef struct {
+  ScreenParams screen;
+  float epsilon;    // relative: an object this far in front of the terrain keeps its depth
+  int has_normals;  // mark the input normals of terrain pixels unusable
+} CombineTerrainParams;
+
+#endif

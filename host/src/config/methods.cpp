@@ -1,0 +1,108 @@
+#include <algorithm>
+#include <string>
+
+#include "ssao/error.hpp"
+#include "ssao/method.hpp"
+
+namespace ssao {
+namespace {
+
+// Occluder thickness 0.35 R: the best total RMSE against Cycles over the three Blender
+// fixtures among 0.25 .. 0.5 R (tests/test_blender_fixtures.cpp). Thicker registers solid
+// occluders better (sphere on floor), thinner casts less halo behind thin ones (pillars).
+// The origin bias and the depth epsilon keep flat and grazing surfaces free of self-occlusion.
+constexpr RayMarch march(int ray_count, int step_count) {
+  return {ray_count, step_count, 0.35f, 0.02f, 1e-3f};
+}
+constexpr RayMarch kNoDetailPath = {0, 0, 0.0f, 0.0f, 0.0f};
+
+// The method table: one row per r_ssao_method value.
+std::vector<Method> methodTable() {
+  return {
+      {SSM_DEFAULT, "default", "SSM_DEFAULT", "8 rays x 6 steps", &kDefaultSSAOSettings,
+       march(8, 6), kNoDetailPath},
+      {SSM_HQ, "hq", "SSM_HQ", "16 rays x 8 steps + the detail path (8 rays x 4 steps)",
+       &kHQSSAOSettings, march(16, 8), march(8, 4)},
+  };
+}
+
+// r_optimized_ssao: half the rays per pixel; the 4x4 tile of rotations makes up for it after
+// the blur.
+RayMarch optimized(RayMarch m) {
+  m.ray_count = std::max(1, m.ray_count / 2);
+  m.tiled = true;
+  return m;
+}
+
+}  // namespace
+
+const std::vector<Method>& methods() {
+  static const std::vector<Method> table = methodTable();
+  return table;
+}
+
+const Method& methodFor(int id) {
+  for (const Method& m : methods())
+    if (m.id == id) return m;
+  throw Error("r_ssao_method = " + std::to_string(id) + " is not a method (" + presetNames() + ")");
+}
+
+const Method* methodNamed(const std::string& name) {
+  for (const Method& m : methods())
+    if (name == m.name) return &m;
+  return nullptr;
+}
+
+std::string presetNames() {
+  std::string names;
+  for (const Method& m : methods()) names += (names.empty() ? "" : "|") + std::string(m.name);
+  return names;
+}
+
+const SSAOSettings& settingsFor(const ConfigVars& vars) {
+  return *methodFor(vars.r_ssao_method).settings;
+}
+
+RayMarch rayMarchFor(const ConfigVars& vars) {
+  const RayMarch& m = methodFor(vars.r_ssao_method).rays;
+  return vars.r_optimized_ssao ? optimized(m) : m;
+}
+
+RayMarch detailRayMarchFor(const ConfigVars& vars) {
+  const RayMarch& m = methodFor(vars.r_ssao_method).detail;
+  return vars.r_optimized_ssao && m.ray_count > 0 ? optimized(m) : m;
+}
+
+bool usesDetailPath(const ConfigVars& vars, const SSAOSettings& settings) {
+  return methodFor(vars.r_ssao_method).detail.ray_count > 0 && settings.DetailPathEnable != 0;
+}
+
+void validate(const RayMarch& m) {
+  auto fail = [](const std::string& what) { throw Error("ray march: " + what); };
+  if (m.ray_count < 1 || m.ray_count > kMaxRayCount)
+    fail("ray_count must be in [1, " + std::to_string(kMaxRayCount) + "]");
+  if (m.step_count < 1 || m.step_count > kMaxStepCount)
+    fail("step_count must be in [1, " + std::to_string(kMaxStepCount) + "]");
+  if (!(m.thickness_scale > 0.0f && m.thickness_scale <= 1e6f))
+    fail("thickness_scale must be in (0, 1e6]");
+  if (!(m.normal_bias >= 0.0f && m.normal_bias < 1.0f)) fail("normal_bias must be in [0, 1)");
+  if (!(m.depth_epsilon >= 0.0f && m.depth_epsilon < 1.0f)) fail("depth_epsilon must be in [0, 1)");
+}
+
+EffectConfig configure(const std::string& preset,
+                       const std::vector<std::pair<std::string, std::string>>& sets) {
+  EffectConfig c;
+  std::vector<std::pair<std::string, std::string>> field_sets;
+  for (const auto& set : sets)
+    if (!setConfigVar(c.vars, set.first, set.second)) field_sets.push_back(set);
+  const Method* chosen = preset.empty() ? &methodFor(c.vars.r_ssao_method) : methodNamed(preset);
+  if (!chosen) throw Error("preset must be one of " + presetNames() + ", not '" + preset + "'");
+  c.preset = chosen->name;
+  c.settings = *chosen->settings;
+  for (const auto& [name, value] : field_sets)
+    if (!setSettingsField(c.settings, name, value))
+      throw Error("unknown name '" + name + "' (not an SSAOSettings field nor a config variable)");
+  return c;
+}
+
+}  // namespace ssao

@@ -1,0 +1,25 @@
+#pragma once
+// The kernels' parameter structs (cl/params.h) and sky predicate (cl/sky.h) in C++, and the
+// small constant tables the kernels read, computed from the parameters the same way for both
+// backends.
+#include <glm/glm.hpp>
+#include <vector>
+
+namespace ssao {
+#include "params.h"
+#include "sky.h"
+
+// `count` unit directions in tangent space (z along the normal), cosine-distributed and
+// stratified: a Fibonacci spiral on the unit disk lifted onto the hemisphere (Malley's method),
+// so equal weights give the cosine-weighted integral. w = 0.
+std::vector<glm::vec4> cosineDirections(int count);
+
+// AO for b = 0..ray_count blocked rays: clamp(brightness * (1 - b / ray_count)^contrast, 0, 1).
+// The visibility takes only these values, so the tone curve is applied exactly by lookup.
+std::vector<float> toneTable(int ray_count, float brightness, float contrast);
+
+// Spatial weights of the depth-aware blurs, index 0..taps: exp(-i^2 / (2 sigma^2)) with
+// sigma = taps / 2.
+std::vector<float> blurSpatialWeights(int taps);
+
+}  // namespace ssao

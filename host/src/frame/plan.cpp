@@ -1,0 +1,217 @@
+#include "frame/plan.hpp"
+
+#include <string>
+
+#include "ssao/error.hpp"
+
+namespace ssao {
+namespace {
+
+// Upsample: half-resolution samples within this relative depth of the pixel's are blended.
+constexpr float kUpsampleDepthTolerance = 0.05f;
+
+// Double depth: the terrain blur (cl/terrain.cl) spans the AO radius in world units with
+// kTerrainBlurTaps taps each side, kTerrainBlurPasses times (h then v); a pair of taps whose
+// mean inverse depth is more than 1 / kTerrainBlurSensitivity off the centre's is left out. An
+// object must be in front of the terrain by kTerrainEpsilon (relative) to keep its own depth.
+constexpr int kTerrainBlurTaps = 8;
+constexpr int kTerrainBlurPasses = 1;
+constexpr float kTerrainBlurSensitivity = 2.0f;
+constexpr float kTerrainEpsilon = 1e-3f;
+
+struct Planner {
+  FramePlan& plan;
+  void add(const char* name, Operation op) { plan.render.push_back({name, op}); }
+};
+
+}  // namespace
+
+ImageShape imageShape(Image image) {
+  switch (image) {
+    case Image::NormalsIn:
+    case Image::Normals:
+      return {false, 3};
+    case Image::HalfDepth:
+    case Image::HalfAo:
+    case Image::HalfAoScratch:
+      return {true, 1};
+    case Image::HalfNormalsIn:
+    case Image::HalfNormals:
+      return {true, 3};
+    default:
+      return {false, 1};
+  }
+}
+
+FramePlan planFrame(const FrameInput& frame, const SSAOSettings& settings, const ConfigVars& vars,
+                    int width, int height) {
+  if (frame.width != width || frame.height != height)
+    throw Error("frame is " + std::to_string(frame.width) + "x" + std::to_string(frame.height) +
+                " but the effect was made for " + std::to_string(width) + "x" +
+                std::to_string(height));
+  if (!frame.depth) throw Error("frame has no depth buffer");
+  if (!(frame.sky_depth > 0.0f)) throw Error("sky depth threshold must be > 0");
+  validate(settings);
+  if (vars.r_double_depth_ssao && !frame.terrain_depth)
+    throw Error("r_double_depth_ssao needs a terrain depth buffer (--terrain-depth CH)");
+  const RayMarch rays = rayMarchFor(vars);
+  validate(rays);
+  const bool detail = usesDetailPath(vars, settings);
+  const RayMarch detail_rays = detailRayMarchFor(vars);
+  if (detail) validate(detail_rays);
+
+  FramePlan plan;
+  plan.off = vars.r_ssao_quality == kQualityOff;
+  plan.full = screenParams(frame.camera, width, height, frame.sky_depth);
+  plan.half = halfScreen(plan.full);
+  if (plan.off) return plan;
+  Planner p{plan};
+  const bool has_normals = frame.normals != nullptr;
+  plan.upload_normals = has_normals;
+  const Image normals_in = has_normals ? Image::NormalsIn : Image::None;
+
+  // r_double_depth_ssao: the terrain blurred over the AO radius, the rest laid over it.
+  if (vars.r_double_depth_ssao) {
+    plan.upload_terrain = true;
+    Image source = Image::Terrain;
+    for (int pass = 0; pass < kTerrainBlurPasses; ++pass) {
+      p.add("terrain_blur_h", TerrainBlurOp{terrainBlurParams(plan.full, settings.Radius, true),
+                                            source, Image::TerrainScratch});
+      p.add("terrain_blur_v", TerrainBlurOp{terrainBlurParams(plan.full, settings.Radius, false),
+                                            Image::TerrainScratch, Image::TerrainSmooth});
+      source = Image::TerrainSmooth;
+    }
+    p.add("terrain_combine",
+          CombineTerrainOp{combineTerrainParams(plan.full, has_normals), Image::Depth,
+                           Image::Terrain, Image::TerrainSmooth, Image::Combined, normals_in});
+    plan.full_depth = Image::Combined;
+  }
+
+  // r_half_scale_ssao: the SSAO passes at half resolution.
+  ScreenParams work = plan.full;
+  Image depth = plan.full_depth, work_normals_in = normals_in, normals = Image::Normals;
+  plan.half_scale = vars.r_half_scale_ssao != 0;
+  if (plan.half_scale) {
+    work = plan.half;
+    p.add("downsample", DownsampleOp{resampleParams(plan.full, has_normals), plan.full_depth,
+                                     normals_in, Image::HalfDepth, Image::HalfNormalsIn});
+    depth = Image::HalfDepth;
+    work_normals_in = has_normals ? Image::HalfNormalsIn : Image::None;
+    normals = Image::HalfNormals;
+    plan.ao = Image::HalfAo;
+    plan.scratch = Image::HalfAoScratch;
+  }
+  plan.depth = depth;
+
+  p.add("normals", NormalsOp{normalsParams(work, has_normals, normalsToView(frame)), depth,
+                             work_normals_in, normals});
+  p.add("raycast",
+        RaycastOp{raycastParams(work, settings, rays, frame.seed), depth, normals, plan.ao});
+  if (detail)
+    p.add("detail",
+          DetailOp{detailParams(work, settings, detail_rays, frame.seed), depth, normals, plan.ao});
+  return plan;
+}
+
+std::vector<Pass> planBlur(const FramePlan& plan, const SSAOSettings& settings, int pass_count) {
+  std::vector<Pass> passes;
+  if (plan.off) return passes;
+  const ScreenParams& work = plan.half_scale ? plan.half : plan.full;
+  for (int pass = 0; pass < pass_count; ++pass) {
+    passes.push_back(
+        {"blur_h", BlurOp{blurParams(work, settings, true), plan.ao, plan.depth, plan.scratch}});
+    passes.push_back(
+        {"blur_v", BlurOp{blurParams(work, settings, false), plan.scratch, plan.depth, plan.ao}});
+  }
+  if (plan.half_scale)
+    passes.push_back({"upsample", UpsampleOp{resampleParams(plan.full, false), plan.ao, plan.depth,
+                                             plan.full_depth, Image::Ao}});
+  return passes;
+}
+
+ScreenParams screenParams(const Camera& camera, int width, int height, float sky_depth) {
+  const glm::vec2 scale = screenScale(camera, width, height);
+  return {width,
+          height,
+          scale.x,
+          scale.y,
+          camera.projection == Camera::Projection::Orthographic ? 1 : 0,
+          sky_depth};
+}
+
+ScreenParams halfScreen(const ScreenParams& full) {
+  ScreenParams half = full;
+  half.width = (full.width + 1) / 2;
+  half.height = (full.height + 1) / 2;
+  return half;
+}
+
+NormalsParams normalsParams(const ScreenParams& screen, bool has_input, const glm::mat3& to_view) {
+  NormalsParams p{};
+  p.screen = screen;
+  p.has_input = has_input ? 1 : 0;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) p.to_view[3 * r + c] = to_view[c][r];
+  return p;
+}
+
+RaycastParams raycastParams(const ScreenParams& screen, const SSAOSettings& st,
+                            const RayMarch& march, unsigned int seed) {
+  return {screen,
+          st.Radius,
+          st.DepthRange,
+          st.RadiusExpandStart,
+          st.RadiusExpandCoef,
+          st.Brightness,
+          st.Contrast,
+          march.thickness_scale,
+          march.normal_bias,
+          march.depth_epsilon,
+          seed,
+          march.ray_count,
+          march.step_count,
+          march.tiled ? 1 : 0};
+}
+
+DetailParams detailParams(const ScreenParams& screen, const SSAOSettings& st, const RayMarch& march,
+                          unsigned int seed) {
+  // A seed of its own, so the detail rays are not rotated like the base pass's. Brightness and
+  // contrast stay neutral: the detail factor multiplies the toned AO.
+  SSAOSettings detail = st;
+  detail.Radius = st.DetailRadius;
+  detail.DepthRange = st.DetailDepthRange;
+  detail.RadiusExpandStart = st.DetailRadiusExpandStart;
+  detail.RadiusExpandCoef = st.DetailRadiusExpandCoef;
+  detail.Brightness = 1.0f;
+  detail.Contrast = 1.0f;
+  return {raycastParams(screen, detail, march, seed ^ 0x9e3779b9u), st.DetailStrength,
+          st.DetailFadeOut};
+}
+
+BlurParams blurParams(const ScreenParams& screen, const SSAOSettings& st, bool horizontal) {
+  return {screen, horizontal ? 1 : 0, st.BlurStrength, st.BlurDepthSensitivity, st.BlurTapCount};
+}
+
+ResampleParams resampleParams(const ScreenParams& full, bool has_normals) {
+  const ScreenParams half = halfScreen(full);
+  return {full, half.width, half.height, has_normals ? 1 : 0, kUpsampleDepthTolerance};
+}
+
+TerrainBlurParams terrainBlurParams(const ScreenParams& screen, float radius, bool horizontal) {
+  return {screen, horizontal ? 1 : 0, radius, kTerrainBlurSensitivity, kTerrainBlurTaps};
+}
+
+CombineTerrainParams combineTerrainParams(const ScreenParams& screen, bool has_normals) {
+  return {screen, kTerrainEpsilon, has_normals ? 1 : 0};
+}
+
+glm::mat3 normalsToView(const FrameInput& frame) {
+  return frame.normal_space == NormalSpace::World ? worldToCameraRotation(frame.camera)
+                                                  : glm::mat3(1.0f);
+}
+
+bool isSky(float depth, float sky_depth) {
+  return !ssao_is_surface(depth, sky_depth);
+}
+
+}  // namespace ssao

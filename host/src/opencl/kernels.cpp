@@ -1,0 +1,163 @@
+#include "opencl/kernels.hpp"
+
+#include <cstring>
+#include <string>
+
+#include "ssao/error.hpp"
+#include "ssao/method.hpp"
+#include "ssao/settings.hpp"
+
+namespace ssao {
+namespace {
+
+// One fixed local size: PoCL compiles a work-group function per distinct size, and GPUs are
+// happy with 64-lane groups. The global size is rounded up; kernels guard x < w, y < h.
+constexpr size_t kLocalX = 64, kLocalY = 4;
+
+size_t roundUp(int n, size_t to) {
+  return (static_cast<size_t>(n) + to - 1) / to * to;
+}
+
+template <typename... Args>
+void setArgs(cl::Kernel& k, const Args&... args) {
+  cl_uint i = 0;
+  (k.setArg(i++, args), ...);
+}
+
+std::string define(const char* name, int value) {
+  return std::string(" -D ") + name + "=" + std::to_string(value);
+}
+
+// The build options of the ray casting's compile-time fields.
+std::string raycastDefines(const RaycastParams& p) {
+  RayMarch march{p.ray_count, p.step_count, p.thickness_scale, p.normal_bias, p.depth_epsilon};
+  validate(march);
+  return define("RAY_COUNT", p.ray_count) + define("STEP_COUNT", p.step_count) +
+         (p.tiled ? " -D TILED_RANDOMIZATION" : "");
+}
+
+}  // namespace
+
+Kernels::Kernels(Device& device)
+    : device_(device), dummy_normals_(device.context(), CL_MEM_READ_ONLY, 3 * sizeof(float)) {}
+
+cl::Kernel& Kernels::kernel(const std::string& file, const char* name, std::string defines,
+                            int launch_width) {
+  // Rows of whole work-groups need no clamp of the column: the EXACT_WIDTH variant's loads
+  // stay affine in the work-item id (see cl/screen.h).
+  if (launch_width % kLocalX == 0) defines += " -D EXACT_WIDTH";
+  const std::string key = file + "|" + name + "|" + defines;
+  auto it = kernels_.find(key);
+  if (it == kernels_.end())
+    it = kernels_.emplace(key, cl::Kernel(device_.program(file, defines), name)).first;
+  return it->second;
+}
+
+cl::Event Kernels::launch(cl::Kernel& kernel, int width, int height) {
+  cl::Event event;
+  device_.queue().enqueueNDRangeKernel(
+      kernel, cl::NullRange, cl::NDRange(roundUp(width, kLocalX), roundUp(height, kLocalY)),
+      cl::NDRange(kLocalX, kLocalY), nullptr, &event);
+  return event;
+}
+
+template <typename T>
+const cl::Buffer& Kernels::table(const char* slot, const std::vector<T>& values) {
+  Table& t = tables_[slot];
+  const size_t bytes = values.size() * sizeof(T);
+  if (t.bytes.size() != bytes || std::memcmp(t.bytes.data(), values.data(), bytes) != 0) {
+    t.bytes.assign(reinterpret_cast<const char*>(values.data()),
+                   reinterpret_cast<const char*>(values.data()) + bytes);
+    t.buffer = cl::Buffer(device_.context(), CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, bytes,
+                          t.bytes.data());
+  }
+  return t.buffer;
+}
+
+std::vector<float> planarNormals(const glm::vec3* normals, size_t count) {
+  std::vector<float> planar(3 * count);
+  for (size_t i = 0; i < count; ++i)
+    for (int c = 0; c < 3; ++c) planar[c * count + i] = normals[i][c];
+  return planar;
+}
+
+std::vector<glm::vec3> interleavedNormals(const std::vector<float>& planar) {
+  const size_t count = planar.size() / 3;
+  std::vector<glm::vec3> normals(count);
+  for (size_t i = 0; i < count; ++i)
+    for (int c = 0; c < 3; ++c) normals[i][c] = planar[c * count + i];
+  return normals;
+}
+
+cl::Event Kernels::normals(const NormalsParams& p, const cl::Buffer& depth,
+                           const cl::Buffer* normals_in, cl::Buffer& out) {
+  NormalsParams args = p;
+  args.has_input = p.has_input && normals_in;
+  cl::Kernel& k = kernel("normals", "ssao_normals", "", p.screen.width);
+  setArgs(k, depth, args.has_input ? *normals_in : dummy_normals_, out, args);
+  return launch(k, p.screen.width, p.screen.height);
+}
+
+cl::Event Kernels::raycast(const RaycastParams& p, const cl::Buffer& depth,
+                           const cl::Buffer& normals, cl::Buffer& ao) {
+  // Ray and step counts are compile-time constants so the loops unroll; each variant is built
+  // once per process and cached on disk.
+  cl::Kernel& k = kernel("raycast", "ssao_raycast", raycastDefines(p), p.screen.width);
+  setArgs(k, depth, normals, table("directions", cosineDirections(p.ray_count)),
+          table("tone", toneTable(p.ray_count, p.brightness, p.contrast)), ao, p);
+  return launch(k, p.screen.width, p.screen.height);
+}
+
+cl::Event Kernels::detail(const DetailParams& p, const cl::Buffer& depth, const cl::Buffer& normals,
+                          cl::Buffer& ao) {
+  const RaycastParams& r = p.rays;
+  cl::Kernel& k =
+      kernel("raycast", "ssao_detail", " -D DETAIL_PATH" + raycastDefines(r), r.screen.width);
+  setArgs(k, depth, normals, table("detail_directions", cosineDirections(r.ray_count)), ao, p);
+  return launch(k, r.screen.width, r.screen.height);
+}
+
+cl::Event Kernels::blur(const BlurParams& p, const cl::Buffer& ao_in, const cl::Buffer& depth,
+                        cl::Buffer& ao_out) {
+  if (p.taps < 1 || p.taps > kMaxBlurTapCount)
+    throw Error("blur: taps must be in [1, " + std::to_string(kMaxBlurTapCount) + "]");
+  // The tap count is a compile-time constant so the loop unrolls (one variant per count).
+  cl::Kernel& k = kernel("blur", "ssao_blur", define("TAPS", p.taps), p.screen.width);
+  setArgs(k, ao_in, depth, table("spatial", blurSpatialWeights(p.taps)), ao_out, p);
+  return launch(k, p.screen.width, p.screen.height);
+}
+
+cl::Event Kernels::downsample(const ResampleParams& p, const cl::Buffer& depth,
+                              const cl::Buffer* normals, cl::Buffer& half_depth,
+                              cl::Buffer& half_normals) {
+  ResampleParams args = p;
+  args.has_normals = p.has_normals && normals;
+  cl::Kernel& k = kernel("resample", "ssao_downsample", "", p.half_width);
+  setArgs(k, depth, args.has_normals ? *normals : dummy_normals_, half_depth, half_normals, args);
+  return launch(k, p.half_width, p.half_height);
+}
+
+cl::Event Kernels::upsample(const ResampleParams& p, const cl::Buffer& half_ao,
+                            const cl::Buffer& half_depth, const cl::Buffer& depth, cl::Buffer& ao) {
+  cl::Kernel& k = kernel("resample", "ssao_upsample", "", p.full.width);
+  setArgs(k, half_ao, half_depth, depth, ao, p);
+  return launch(k, p.full.width, p.full.height);
+}
+
+cl::Event Kernels::terrainBlur(const TerrainBlurParams& p, const cl::Buffer& in, cl::Buffer& out) {
+  cl::Kernel& k = kernel("terrain", "ssao_terrain_blur", define("TAPS", p.taps), p.screen.width);
+  setArgs(k, in, table("terrain_spatial", blurSpatialWeights(p.taps)), out, p);
+  return launch(k, p.screen.width, p.screen.height);
+}
+
+cl::Event Kernels::combineTerrain(const CombineTerrainParams& p, const cl::Buffer& depth,
+                                  const cl::Buffer& terrain, const cl::Buffer& terrain_smooth,
+                                  cl::Buffer& combined, cl::Buffer* normals) {
+  CombineTerrainParams args = p;
+  args.has_normals = p.has_normals && normals;
+  cl::Kernel& k = kernel("terrain", "ssao_combine_terrain", "", p.screen.width);
+  setArgs(k, depth, terrain, terrain_smooth, combined, normals ? *normals : dummy_normals_, args);
+  return launch(k, p.screen.width, p.screen.height);
+}
+
+}  // namespace ssao

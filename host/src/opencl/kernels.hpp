@@ -1,0 +1,71 @@
+#pragma once
+// Typed launchers of the kernels in cl/, one per kernel, on caller-owned buffers, each taking
+// the kernel's parameter struct (cl/params.h). The OpenCL backend runs the frame's passes with
+// them; the kernel tests call them one by one against the C++ reference. Each returns the event
+// of its enqueue (for profiling); none waits.
+// Normals travel between kernels as planes (all x, then all y, then all z): on CPUs the
+// work-item loop then loads and stores whole vectors instead of gathering float4s.
+#include <CL/opencl.hpp>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "frame/params.hpp"
+#include "ssao/device.hpp"
+
+namespace ssao {
+
+std::vector<float> planarNormals(const glm::vec3* normals, size_t count);
+std::vector<glm::vec3> interleavedNormals(const std::vector<float>& planar);
+
+class Kernels {
+ public:
+  explicit Kernels(Device& device);
+
+  // depth: float[w*h]; normals_in: planar float[3*w*h] or null; out: planar float[3*w*h].
+  cl::Event normals(const NormalsParams& p, const cl::Buffer& depth, const cl::Buffer* normals_in,
+                    cl::Buffer& out);
+  // normals: planar, from normals(); ao: float[w*h].
+  cl::Event raycast(const RaycastParams& p, const cl::Buffer& depth, const cl::Buffer& normals,
+                    cl::Buffer& ao);
+  // ao (float[w*h]) is multiplied in place by the detail shadowing.
+  cl::Event detail(const DetailParams& p, const cl::Buffer& depth, const cl::Buffer& normals,
+                   cl::Buffer& ao);
+  // One 1-D pass; ao_in and ao_out must differ.
+  cl::Event blur(const BlurParams& p, const cl::Buffer& ao_in, const cl::Buffer& depth,
+                 cl::Buffer& ao_out);
+  // Full depth (+ planar normals or null) -> half depth and planar half normals.
+  cl::Event downsample(const ResampleParams& p, const cl::Buffer& depth, const cl::Buffer* normals,
+                       cl::Buffer& half_depth, cl::Buffer& half_normals);
+  // Half AO + half depth + full depth -> full AO.
+  cl::Event upsample(const ResampleParams& p, const cl::Buffer& half_ao,
+                     const cl::Buffer& half_depth, const cl::Buffer& depth, cl::Buffer& ao);
+  // One 1-D pass of the terrain blur; in and out must differ.
+  cl::Event terrainBlur(const TerrainBlurParams& p, const cl::Buffer& in, cl::Buffer& out);
+  // combined = terrain_smooth where the pixel shows the terrain, else depth; normals (planar,
+  // may be null) are set to NaN on terrain pixels.
+  cl::Event combineTerrain(const CombineTerrainParams& p, const cl::Buffer& depth,
+                           const cl::Buffer& terrain, const cl::Buffer& terrain_smooth,
+                           cl::Buffer& combined, cl::Buffer* normals);
+
+ private:
+  // The kernel `name` of cl/<file>.cl built with `defines` (plus EXACT_WIDTH when the launch
+  // screen's rows are whole work-groups), created once and reused.
+  cl::Kernel& kernel(const std::string& file, const char* name, std::string defines,
+                     int launch_width);
+  cl::Event launch(cl::Kernel& kernel, int width, int height);
+  // A read-only table, uploaded again only when its contents change.
+  template <typename T>
+  const cl::Buffer& table(const char* slot, const std::vector<T>& values);
+
+  Device& device_;
+  std::map<std::string, cl::Kernel> kernels_;
+  cl::Buffer dummy_normals_;  // bound when there are no input normals
+  struct Table {
+    std::vector<char> bytes;
+    cl::Buffer buffer;
+  };
+  std::map<std::string, Table> tables_;
+};
+
+}  // namespace ssao

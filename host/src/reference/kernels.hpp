@@ -1,0 +1,38 @@
+#pragma once
+// A plain, scalar C++ version of every kernel in cl/: the oracle of the kernel tests and the
+// `--device reference` path. Written to be read; each function mirrors one kernel and takes
+// the same parameter struct (cl/params.h). Normals are interleaved here.
+#include <glm/glm.hpp>
+
+#include "frame/params.hpp"
+
+namespace ssao::reference {
+
+// cl/normals.cl. normals_in may be null (reconstruct everywhere). out: unit view-space normals
+// facing the camera.
+void normals(const NormalsParams& p, const float* depth, const glm::vec3* normals_in,
+             glm::vec3* out);
+
+// cl/raycast.cl.
+void raycast(const RaycastParams& p, const float* depth, const glm::vec3* normals, float* ao);
+
+// cl/raycast.cl built with DETAIL_PATH: multiplies ao in place by the detail shadowing.
+void detail(const DetailParams& p, const float* depth, const glm::vec3* normals, float* ao);
+
+// cl/blur.cl: one 1-D pass.
+void blur(const BlurParams& p, const float* ao_in, const float* depth, float* ao_out);
+
+// cl/resample.cl. normals may be null (half_normals is then left as it is).
+void downsample(const ResampleParams& p, const float* depth, const glm::vec3* normals,
+                float* half_depth, glm::vec3* half_normals);
+void upsample(const ResampleParams& p, const float* half_ao, const float* half_depth,
+              const float* depth, float* ao);
+
+// cl/terrain.cl: one 1-D pass of the terrain blur.
+void terrainBlur(const TerrainBlurParams& p, const float* in, float* out);
+
+// cl/terrain.cl. normals may be null.
+void combineTerrain(const CombineTerrainParams& p, const float* depth, const float* terrain,
+                    const float* terrain_smooth, float* combined, glm::vec3* normals);
+
+}  // namespace ssao::reference
