@@ -45,6 +45,20 @@ typedef struct {
   float fade_out;      // DetailFadeOut
 } DetailParams;
 
+// gtao.cl: horizon-based ambient occlusion (r_ssao_method = SSM_GTAO), beyond the specification.
+typedef struct {
+  ScreenParams screen;
+  float radius, depth_range, expand_start, expand_coef;  // SSAOSettings
+  float brightness, contrast;  // through a 256-entry tone table, linearly interpolated
+  float falloff;        // the horizon falls off over the outer `falloff` fraction of the radius
+  float thin_occluder;  // 0..1: how fast the horizon sinks back towards lower samples
+  float depth_epsilon;  // relative: a sample must be this far above the tangent plane to count
+  unsigned int seed;    // of the per-pixel slice rotation and step jitter
+  int slice_count;      // build option SLICE_COUNT
+  int step_count;       // build option STEP_COUNT: steps on each side of a slice
+  int tiled;            // build option TILED_RANDOMIZATION (r_optimized_ssao)
+} GtaoParams;
+
 // blur.cl: one 1-D pass of the depth-aware blur.
 typedef struct {
   ScreenParams screen;

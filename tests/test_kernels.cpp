@@ -180,6 +180,50 @@ TEST_P(KernelVsReference, DetailPath) {
   EXPECT_LE(differing, n() / 500 + 1);
 }
 
+TEST_P(KernelVsReference, GtaoEveryQualityAndTiled) {
+  Device& dev = testDevice();
+  Kernels kernels(dev);
+  const ScreenParams s = testScreen(w(), h());
+  const auto depth = structuredRandomDepth(w(), h(), 17);
+  std::vector<glm::vec3> normals(n());
+  reference::normals(normalsParams(s, false, glm::mat3(1.0f)), depth.data(), nullptr,
+                     normals.data());
+  const auto normals_planar = planarNormals(normals.data(), n());
+  ConfigVars vars;
+  vars.r_ssao_method = SSM_GTAO;
+  for (int quality = 0; quality < kGtaoQualityCount; ++quality) {
+    for (const bool tiled : {false, true}) {
+      vars.r_gtao_quality = quality;
+      SSAOSettings st = neutralSSAOSettings(1.0f);
+      st.Contrast = tiled ? 1.5f : 1.0f;  // the interpolated tone table, off its identity
+      const GtaoParams args = gtaoParams(s, st, horizonSearchFor(vars), tiled, 7u);
+      GuardedBuffer<float> d_depth(dev, n(), depth.data());
+      GuardedBuffer<float> d_normals(dev, 3 * n(), normals_planar.data());
+      GuardedBuffer<float> d_ao(dev, n());
+      kernels.gtao(args, d_depth.buffer(), d_normals.buffer(), d_ao.buffer());
+      const auto got = d_ao.read();
+      std::vector<float> want(n());
+      reference::gtao(args, depth.data(), normals.data(), want.data());
+      EXPECT_TRUE(d_ao.intact());
+      // Continuous in everything but the pixel a step lands on: a step on a pixel boundary may
+      // snap to the other side on a few pixels. Elsewhere, float rounding.
+      size_t differing = 0;
+      double mean_abs = 0.0;
+      for (size_t i = 0; i < n(); ++i) {
+        ASSERT_TRUE(got[i] >= 0.0f && got[i] <= 1.0f) << "pixel " << i << " = " << got[i];
+        if (!(depth[i] > 0.0f && depth[i] < s.sky_depth)) {
+          ASSERT_EQ(got[i], 1.0f) << "sky pixel " << i;
+        }
+        const float err = std::fabs(got[i] - want[i]);
+        if (err > 1e-3f) ++differing;
+        mean_abs += err / n();
+      }
+      EXPECT_LE(differing, n() / 200 + 1) << kGtaoQualities[quality].name << " tiled " << tiled;
+      EXPECT_LT(mean_abs, 2e-3) << kGtaoQualities[quality].name << " tiled " << tiled;
+    }
+  }
+}
+
 TEST_P(KernelVsReference, BlurBothDirections) {
   Device& dev = testDevice();
   Kernels kernels(dev);

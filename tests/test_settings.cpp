@@ -101,10 +101,12 @@ TEST(ConfigVars, DefaultsAndNames) {
   const ConfigVars v;
   EXPECT_EQ(v.r_ssao_method, SSM_DEFAULT);
   const auto values = configVarValues(v);
-  ASSERT_EQ(values.size(), 5u);
+  ASSERT_EQ(values.size(), 6u);  // the specification's five and r_gtao_quality
   EXPECT_EQ(values[0].name, "r_ssao_method");
+  EXPECT_EQ(values[5].name, "r_gtao_quality");
   EXPECT_EQ(SSM_DEFAULT, 1);
   EXPECT_EQ(SSM_HQ, 2);
+  EXPECT_EQ(SSM_GTAO, 3);
 }
 
 TEST(ConfigVars, UnknownAndBadValues) {
@@ -157,7 +159,10 @@ TEST(Method, TheTableDefinesTheVariablesRangeAndThePresets) {
     EXPECT_TRUE(setConfigVar(v, "r_ssao_method", std::to_string(m.id))) << m.name;
     EXPECT_EQ(&settingsFor(v), m.settings);
     EXPECT_NO_THROW(validate(*m.settings));
-    EXPECT_NO_THROW(validate(rayMarchFor(v)));
+    if (m.algorithm == Algorithm::RayCast)
+      EXPECT_NO_THROW(validate(rayMarchFor(v))) << m.name;
+    else
+      EXPECT_NO_THROW(validate(horizonSearchFor(v))) << m.name;
   }
   EXPECT_EQ(methodFor(SSM_DEFAULT).settings, &kDefaultSSAOSettings);
   EXPECT_EQ(methodFor(SSM_HQ).settings, &kHQSSAOSettings);

@@ -24,6 +24,31 @@ struct RayMarch {
 constexpr int kMaxRayCount = 64;
 constexpr int kMaxStepCount = 32;
 
+// How the horizon search of SSM_GTAO samples (cl/gtao.cl).
+struct HorizonSearch {
+  int slice_count;      // slices through the view vector per pixel
+  int step_count;       // steps on each side of a slice
+  float falloff;        // the horizon fades out over this outer fraction of the radius
+  float thin_occluder;  // 0..1: how fast the horizon sinks back towards later, lower samples
+  float depth_epsilon;  // relative: samples must lie this far above the tangent plane
+};
+
+// r_gtao_quality: slices x steps per side, as XeGTAO's presets.
+struct GtaoQuality {
+  const char* name;
+  int slice_count, step_count;
+};
+constexpr GtaoQuality kGtaoQualities[] = {
+    {"low", 1, 2}, {"medium", 2, 2}, {"high", 3, 3}, {"ultra", 9, 3}};
+constexpr int kGtaoQualityCount = sizeof(kGtaoQualities) / sizeof(kGtaoQualities[0]);
+constexpr int kMaxSliceCount = 16;
+
+// What a method's AO pass is.
+enum class Algorithm {
+  RayCast,  // cl/raycast.cl: rays counted blocked or open (the specification's methods)
+  Horizon,  // cl/gtao.cl: horizon angles integrated analytically
+};
+
 // One rendering method, one value of r_ssao_method: everything that differs between methods.
 // The table (host/src/config/methods.cpp) is the single source of the variable's range, the
 // presets of the CLI and the bench, the report's sampling block and the mode tests' list.
@@ -33,8 +58,10 @@ struct Method {
   const char* spec_name;         // e.g. SSM_DEFAULT
   const char* summary;           // one line for usage texts and reports
   const SSAOSettings* settings;  // the SSAOSettings instance it starts from
-  RayMarch rays;                 // the base ray casting
-  RayMarch detail;               // the detail path (with DetailPathEnable); ray_count 0: none
+  Algorithm algorithm;
+  RayMarch rays;          // RayCast: the base ray casting
+  RayMarch detail;        // RayCast: the detail path (with DetailPathEnable); ray_count 0: none
+  HorizonSearch horizon;  // Horizon: its slices and steps come from r_gtao_quality
 };
 
 // Every method, by increasing id (ids are consecutive).
@@ -55,9 +82,12 @@ RayMarch rayMarchFor(const ConfigVars& vars);
 RayMarch detailRayMarchFor(const ConfigVars& vars);
 // Whether the frame runs the detail path: the method has one and DetailPathEnable is set.
 bool usesDetailPath(const ConfigVars& vars, const SSAOSettings& settings);
+// The horizon search the variables select (SSM_GTAO): the method's, at r_gtao_quality.
+HorizonSearch horizonSearchFor(const ConfigVars& vars);
 
-// Throws ssao::Error when a count or scale is outside its documented range.
+// Throw ssao::Error when a count or scale is outside its documented range.
 void validate(const RayMarch& march);
+void validate(const HorizonSearch& search);
 
 // Settings and variables from a command line's choices, the same for every tool: the config
 // variables of `sets` first (in order), then the preset (empty: the instance of r_ssao_method),

@@ -7,6 +7,7 @@ namespace ssao {
 // r_ssao_method values (the method table, ssao/method.hpp, has one row each).
 constexpr int SSM_DEFAULT = 1;
 constexpr int SSM_HQ = 2;
+constexpr int SSM_GTAO = 3;  // beyond the specification: horizon-based AO (cl/gtao.cl)
 
 // The config variables of the effect, named as in the specification.
 struct ConfigVars {
@@ -15,6 +16,9 @@ struct ConfigVars {
   int r_optimized_ssao = 0;         // non-zero: cheaper ray randomization
   int r_ssao_quality = 3;           // quality level of an options menu (kQualityLevels)
   int r_double_depth_ssao = 0;      // non-zero: blurred terrain depth under the other geometry
+  // Beyond the specification: the slices x steps of SSM_GTAO, 0..3 = low, medium, high, ultra
+  // (kGtaoQualities in ssao/method.hpp).
+  int r_gtao_quality = 1;
 };
 
 // r_ssao_quality: what each level of an options menu sets among the other variables. Setting

@@ -14,15 +14,29 @@ namespace {
 constexpr RayMarch march(int ray_count, int step_count) {
   return {ray_count, step_count, 0.35f, 0.02f, 1e-3f};
 }
-constexpr RayMarch kNoDetailPath = {0, 0, 0.0f, 0.0f, 0.0f};
+constexpr RayMarch kNone = {0, 0, 0.0f, 0.0f, 0.0f};
+constexpr HorizonSearch kNoHorizon = {0, 0, 0.0f, 0.0f, 0.0f};
 
 // The method table: one row per r_ssao_method value.
 std::vector<Method> methodTable() {
   return {
       {SSM_DEFAULT, "default", "SSM_DEFAULT", "8 rays x 6 steps", &kDefaultSSAOSettings,
-       march(8, 6), kNoDetailPath},
+       Algorithm::RayCast, march(8, 6), kNone, kNoHorizon},
       {SSM_HQ, "hq", "SSM_HQ", "16 rays x 8 steps + the detail path (8 rays x 4 steps)",
-       &kHQSSAOSettings, march(16, 8), march(8, 4)},
+       &kHQSSAOSettings, Algorithm::RayCast, march(16, 8), march(8, 4), kNoHorizon},
+      // Beyond the specification (cl/gtao.cl). Against ground truth (ssao_accuracy, Medium,
+      // mean RMSE over data/): a near-hard cutoff at the radius (falloff over its outer 2 %)
+      // beat 0.1, 0.2 and 0.5, like the binary visibility within R it estimates; the
+      // thin-occluder decay 0.25 beat 0, 0.5 and 1 (0.0788 against 0.0804 without it).
+      {SSM_GTAO,
+       "gtao",
+       "SSM_GTAO",
+       "horizon-based (GTAO), slices x steps by r_gtao_quality",
+       &kDefaultSSAOSettings,
+       Algorithm::Horizon,
+       kNone,
+       kNone,
+       {0, 0, 0.02f, 0.25f, 1e-3f}},
   };
 }
 
@@ -75,6 +89,29 @@ RayMarch detailRayMarchFor(const ConfigVars& vars) {
 
 bool usesDetailPath(const ConfigVars& vars, const SSAOSettings& settings) {
   return methodFor(vars.r_ssao_method).detail.ray_count > 0 && settings.DetailPathEnable != 0;
+}
+
+HorizonSearch horizonSearchFor(const ConfigVars& vars) {
+  HorizonSearch h = methodFor(vars.r_ssao_method).horizon;
+  const int q = vars.r_gtao_quality;
+  if (q < 0 || q >= kGtaoQualityCount)
+    throw Error("r_gtao_quality = " + std::to_string(q) + " is outside [0, " +
+                std::to_string(kGtaoQualityCount - 1) + "]");
+  h.slice_count = kGtaoQualities[q].slice_count;
+  h.step_count = kGtaoQualities[q].step_count;
+  return h;
+}
+
+void validate(const HorizonSearch& h) {
+  auto fail = [](const std::string& what) { throw Error("horizon search: " + what); };
+  if (h.slice_count < 1 || h.slice_count > kMaxSliceCount)
+    fail("slice_count must be in [1, " + std::to_string(kMaxSliceCount) + "]");
+  if (h.step_count < 1 || h.step_count > kMaxStepCount)
+    fail("step_count must be in [1, " + std::to_string(kMaxStepCount) + "]");
+  if (!(h.falloff > 0.0f && h.falloff <= 1.0f)) fail("falloff must be in (0, 1]");
+  if (!(h.thin_occluder >= 0.0f && h.thin_occluder <= 1.0f))
+    fail("thin_occluder must be in [0, 1]");
+  if (!(h.depth_epsilon >= 0.0f && h.depth_epsilon < 1.0f)) fail("depth_epsilon must be in [0, 1)");
 }
 
 void validate(const RayMarch& m) {

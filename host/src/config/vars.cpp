@@ -21,6 +21,7 @@ const std::vector<VarSpec>& varSpecs() {
       {"r_optimized_ssao", &ConfigVars::r_optimized_ssao, 0, 1},
       {"r_ssao_quality", &ConfigVars::r_ssao_quality, 0, kQualityLevelCount - 1},
       {"r_double_depth_ssao", &ConfigVars::r_double_depth_ssao, 0, 1},
+      {"r_gtao_quality", &ConfigVars::r_gtao_quality, 0, kGtaoQualityCount - 1},
   };
   return specs;
 }

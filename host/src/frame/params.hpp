@@ -18,6 +18,13 @@ std::vector<glm::vec4> cosineDirections(int count);
 // The visibility takes only these values, so the tone curve is applied exactly by lookup.
 std::vector<float> toneTable(int ray_count, float brightness, float contrast);
 
+// The tone table of gtao.cl has this many intervals (interpolated linearly).
+constexpr int kGtaoToneSteps = 255;
+
+// (cos, sin) of pi * s / count for the slices s = 0..count-1 of gtao.cl: the slices' turns
+// from the per-pixel angle, spread evenly over half a circle.
+std::vector<float> sliceRotations(int count);
+
 // Spatial weights of the depth-aware blurs, index 0..taps: exp(-i^2 / (2 sigma^2)) with
 // sigma = taps / 2.
 std::vector<float> blurSpatialWeights(int taps);

@@ -54,8 +54,14 @@ FramePlan planFrame(const FrameInput& frame, const SSAOSettings& settings, const
   validate(settings);
   if (vars.r_double_depth_ssao && !frame.terrain_depth)
     throw Error("r_double_depth_ssao needs a terrain depth buffer (--terrain-depth CH)");
+  const Method& method = methodFor(vars.r_ssao_method);
+  const bool horizon = method.algorithm == Algorithm::Horizon;
   const RayMarch rays = rayMarchFor(vars);
-  validate(rays);
+  const HorizonSearch search = horizonSearchFor(vars);
+  if (horizon)
+    validate(search);
+  else
+    validate(rays);
   const bool detail = usesDetailPath(vars, settings);
   const RayMarch detail_rays = detailRayMarchFor(vars);
   if (detail) validate(detail_rays);
@@ -105,8 +111,12 @@ FramePlan planFrame(const FrameInput& frame, const SSAOSettings& settings, const
 
   p.add("normals", NormalsOp{normalsParams(work, has_normals, normalsToView(frame)), depth,
                              work_normals_in, normals});
-  p.add("raycast",
-        RaycastOp{raycastParams(work, settings, rays, frame.seed), depth, normals, plan.ao});
+  if (horizon)
+    p.add("gtao", GtaoOp{gtaoParams(work, settings, search, vars.r_optimized_ssao != 0, frame.seed),
+                         depth, normals, plan.ao});
+  else
+    p.add("raycast",
+          RaycastOp{raycastParams(work, settings, rays, frame.seed), depth, normals, plan.ao});
   if (detail)
     p.add("detail",
           DetailOp{detailParams(work, settings, detail_rays, frame.seed), depth, normals, plan.ao});
@@ -186,6 +196,24 @@ DetailParams detailParams(const ScreenParams& screen, const SSAOSettings& st, co
   detail.Contrast = 1.0f;
   return {raycastParams(screen, detail, march, seed ^ 0x9e3779b9u), st.DetailStrength,
           st.DetailFadeOut};
+}
+
+GtaoParams gtaoParams(const ScreenParams& screen, const SSAOSettings& st,
+                      const HorizonSearch& search, bool tiled, unsigned int seed) {
+  return {screen,
+          st.Radius,
+          st.DepthRange,
+          st.RadiusExpandStart,
+          st.RadiusExpandCoef,
+          st.Brightness,
+          st.Contrast,
+          search.falloff,
+          search.thin_occluder,
+          search.depth_epsilon,
+          seed,
+          search.slice_count,
+          search.step_count,
+          tiled ? 1 : 0};
 }
 
 BlurParams blurParams(const ScreenParams& screen, const SSAOSettings& st, bool horizontal) {

@@ -47,6 +47,10 @@ struct RaycastOp {
   RaycastParams params;
   Image depth, normals, ao;
 };
+struct GtaoOp {
+  GtaoParams params;
+  Image depth, normals, ao;
+};
 struct DetailOp {  // multiplies ao in place
   DetailParams params;
   Image depth, normals, ao;
@@ -71,8 +75,8 @@ struct CombineTerrainOp {  // also marks the terrain pixels' input normals unusa
   CombineTerrainParams params;
   Image depth, terrain, terrain_smooth, combined, normals;  // normals may be None
 };
-using Operation = std::variant<NormalsOp, RaycastOp, DetailOp, BlurOp, DownsampleOp, UpsampleOp,
-                               TerrainBlurOp, CombineTerrainOp>;
+using Operation = std::variant<NormalsOp, RaycastOp, GtaoOp, DetailOp, BlurOp, DownsampleOp,
+                               UpsampleOp, TerrainBlurOp, CombineTerrainOp>;
 
 struct Pass {
   const char* name;  // its name in timings and reports
@@ -110,6 +114,8 @@ RaycastParams raycastParams(const ScreenParams& screen, const SSAOSettings& sett
                             const RayMarch& march, unsigned int seed);
 DetailParams detailParams(const ScreenParams& screen, const SSAOSettings& settings,
                           const RayMarch& march, unsigned int seed);
+GtaoParams gtaoParams(const ScreenParams& screen, const SSAOSettings& settings,
+                      const HorizonSearch& search, bool tiled, unsigned int seed);
 BlurParams blurParams(const ScreenParams& screen, const SSAOSettings& settings, bool horizontal);
 ResampleParams resampleParams(const ScreenParams& full, bool has_normals);
 TerrainBlurParams terrainBlurParams(const ScreenParams& screen, float radius, bool horizontal);

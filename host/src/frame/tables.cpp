@@ -29,6 +29,16 @@ std::vector<float> toneTable(int ray_count, float brightness, float contrast) {
   return table;
 }
 
+std::vector<float> sliceRotations(int count) {
+  std::vector<float> table;
+  for (int s = 0; s < count; ++s) {
+    const double a = M_PI * s / count;
+    table.push_back(static_cast<float>(std::cos(a)));
+    table.push_back(static_cast<float>(std::sin(a)));
+  }
+  return table;
+}
+
 std::vector<float> blurSpatialWeights(int taps) {
   const double sigma = 0.5 * taps;
   std::vector<float> w;

@@ -60,6 +60,9 @@ class OpenCLBackend final : public Backend {
   cl::Event launch(const RaycastOp& op) {
     return kernels_.raycast(op.params, buffer(op.depth), buffer(op.normals), buffer(op.ao));
   }
+  cl::Event launch(const GtaoOp& op) {
+    return kernels_.gtao(op.params, buffer(op.depth), buffer(op.normals), buffer(op.ao));
+  }
   cl::Event launch(const DetailOp& op) {
     return kernels_.detail(op.params, buffer(op.depth), buffer(op.normals), buffer(op.ao));
   }

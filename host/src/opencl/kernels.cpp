@@ -108,6 +108,18 @@ cl::Event Kernels::raycast(const RaycastParams& p, const cl::Buffer& depth,
   return launch(k, p.screen.width, p.screen.height);
 }
 
+cl::Event Kernels::gtao(const GtaoParams& p, const cl::Buffer& depth, const cl::Buffer& normals,
+                        cl::Buffer& ao) {
+  validate(HorizonSearch{p.slice_count, p.step_count, p.falloff, p.thin_occluder, p.depth_epsilon});
+  const std::string defines = define("SLICE_COUNT", p.slice_count) +
+                              define("STEP_COUNT", p.step_count) +
+                              (p.tiled ? " -D TILED_RANDOMIZATION" : "");
+  cl::Kernel& k = kernel("gtao", "ssao_gtao", defines, p.screen.width);
+  setArgs(k, depth, normals, table("slice_rotation", sliceRotations(p.slice_count)),
+          table("gtao_tone", toneTable(kGtaoToneSteps, p.brightness, p.contrast)), ao, p);
+  return launch(k, p.screen.width, p.screen.height);
+}
+
 cl::Event Kernels::detail(const DetailParams& p, const cl::Buffer& depth, const cl::Buffer& normals,
                           cl::Buffer& ao) {
   const RaycastParams& r = p.rays;

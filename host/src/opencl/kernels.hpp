@@ -28,6 +28,9 @@ class Kernels {
   // normals: planar, from normals(); ao: float[w*h].
   cl::Event raycast(const RaycastParams& p, const cl::Buffer& depth, const cl::Buffer& normals,
                     cl::Buffer& ao);
+  // normals: planar, from normals(); ao: float[w*h].
+  cl::Event gtao(const GtaoParams& p, const cl::Buffer& depth, const cl::Buffer& normals,
+                 cl::Buffer& ao);
   // ao (float[w*h]) is multiplied in place by the detail shadowing.
   cl::Event detail(const DetailParams& p, const cl::Buffer& depth, const cl::Buffer& normals,
                    cl::Buffer& ao);

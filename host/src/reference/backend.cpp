@@ -45,6 +45,9 @@ class ReferenceBackend final : public Backend {
   void compute(const RaycastOp& op) {
     reference::raycast(op.params, f(op.depth), v(op.normals), f(op.ao));
   }
+  void compute(const GtaoOp& op) {
+    reference::gtao(op.params, f(op.depth), v(op.normals), f(op.ao));
+  }
   void compute(const DetailOp& op) {
     reference::detail(op.params, f(op.depth), v(op.normals), f(op.ao));
   }

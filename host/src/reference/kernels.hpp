@@ -16,6 +16,9 @@ void normals(const NormalsParams& p, const float* depth, const glm::vec3* normal
 // cl/raycast.cl.
 void raycast(const RaycastParams& p, const float* depth, const glm::vec3* normals, float* ao);
 
+// cl/gtao.cl.
+void gtao(const GtaoParams& p, const float* depth, const glm::vec3* normals, float* ao);
+
 // cl/raycast.cl built with DETAIL_PATH: multiplies ao in place by the detail shadowing.
 void detail(const DetailParams& p, const float* depth, const glm::vec3* normals, float* ao);
 
