@@ -3,6 +3,7 @@ project(ssao VERSION 0.1.0 LANGUAGES CXX)
 
 option(SSAO_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SSAO_BUILD_BENCH "Build the benchmark" ON)
+option(BUILD_SHARED_LIBS "Build libssao as a shared library" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -11,6 +12,7 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 add_compile_options(-Wall -Wextra)
+include(GNUInstallDirs)
 
 find_package(OpenCL REQUIRED)
 find_package(OpenEXR REQUIRED)
@@ -36,8 +38,14 @@ file(GLOB SSAO_LIB_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/host/src/config/*.cpp ${CMAKE_SOURCE_DIR}/host/src/frame/*.cpp
      ${CMAKE_SOURCE_DIR}/host/src/opencl/*.cpp ${CMAKE_SOURCE_DIR}/host/src/reference/*.cpp
      ${CMAKE_SOURCE_DIR}/host/src/io/*.cpp ${CMAKE_SOURCE_DIR}/host/src/metrics/*.cpp)
-add_library(ssao STATIC ${SSAO_LIB_SOURCES} ${SSAO_EMBEDDED})
-target_include_directories(ssao PUBLIC ${CMAKE_SOURCE_DIR}/host/include
+# Static or shared by BUILD_SHARED_LIBS. Position-independent either way, so that the static
+# archive links into an engine's own shared modules too.
+add_library(ssao ${SSAO_LIB_SOURCES} ${SSAO_EMBEDDED})
+add_library(ssao::ssao ALIAS ssao)
+set_target_properties(ssao PROPERTIES POSITION_INDEPENDENT_CODE ON VERSION ${PROJECT_VERSION}
+                                      SOVERSION ${PROJECT_VERSION_MAJOR})
+target_include_directories(ssao PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/host/include>
+                                       $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
                                 PRIVATE ${CMAKE_SOURCE_DIR}/host/src ${CMAKE_SOURCE_DIR}/cl)
 
 # The private headers, for the project's own tools and tests (kernel launchers, the reference,
@@ -48,9 +56,11 @@ target_include_directories(ssao_internal INTERFACE ${CMAKE_SOURCE_DIR}/host/src
 target_link_libraries(ssao_internal INTERFACE ssao)
 target_compile_definitions(ssao PUBLIC CL_HPP_TARGET_OPENCL_VERSION=120
                                        CL_HPP_MINIMUM_OPENCL_VERSION=120 CL_HPP_ENABLE_EXCEPTIONS)
+# nlohmann_json is header-only and used inside the library alone: the installed package does
+# not ask its users for it.
 target_link_libraries(ssao PUBLIC OpenCL::OpenCL glm::glm
-                           PRIVATE OpenEXR::OpenEXR PNG::PNG nlohmann_json::nlohmann_json
-                                   Threads::Threads)
+                           PRIVATE OpenEXR::OpenEXR PNG::PNG
+                                   $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> Threads::Threads)
 
 # Analytic scenes and their ray-traced ground truth (Embree): ssao scene, the accuracy tests.
 file(GLOB SSAO_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/host/src/scene/*.cpp)
@@ -70,6 +80,8 @@ add_executable(ssao_cli ${SSAO_CLI_SOURCES})
 set_target_properties(ssao_cli PROPERTIES OUTPUT_NAME ssao)
 target_include_directories(ssao_cli PRIVATE ${CMAKE_SOURCE_DIR}/host/cli)
 target_link_libraries(ssao_cli PRIVATE ssao ssao_internal ssao_scene nlohmann_json::nlohmann_json)
+
+include(cmake/Install.cmake)
 
 if(SSAO_BUILD_TESTS)
   enable_testing()
