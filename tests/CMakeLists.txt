@@ -31,3 +31,9 @@ if(OCLGRIND)
   set_tests_properties(oclgrind.kernels PROPERTIES LABELS oclgrind ENVIRONMENT
                        "SSAO_KERNEL_CACHE=${CMAKE_BINARY_DIR}/kernel-cache-oclgrind")
 endif()
+
+# The installed package as a program embedding the library uses it (label "install").
+add_test(NAME install.package
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_check.sh ${CMAKE_BINARY_DIR} ${CMAKE_COMMAND})
+set_tests_properties(install.package PROPERTIES LABELS install TIMEOUT 600
+                     ENVIRONMENT "${SSAO_TEST_ENV}")

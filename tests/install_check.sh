@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# Installs a build tree into a temporary prefix and uses it the ways a program embedding the
+# library would: examples/embed through find_package(ssao), the same main.cpp through
+# pkg-config, every installed header compiled on its own (so none includes a header that is
+# not installed), and the installed ssao tool. Any failure fails the check.
+#   install_check.sh BUILD_DIR [CMAKE]
+set -euo pipefail
+build=$(cd "$1" && pwd)
+cmake=${2:-cmake}
+src=$(cd "$(dirname "$0")/.." && pwd)
+cxx=${CXX:-g++}
+export POCL_CACHE_DIR=${POCL_CACHE_DIR:-$build/pocl-cache}
+export SSAO_KERNEL_CACHE=${SSAO_KERNEL_CACHE:-$build/kernel-cache}
+
+work=$(mktemp -d "${TMPDIR:-/tmp}/ssao-install-check.XXXXXX")
+trap 'rm -rf "$work"' EXIT
+prefix=$work/prefix
+step() { echo "== $*"; }
+
+step "install into $prefix"
+"$cmake" --install "$build" --prefix "$prefix" >"$work/install.log"
+pc=$(find "$prefix" -name ssao.pc)
+[ -n "$pc" ] || { echo "no ssao.pc under $prefix" >&2; exit 1; }
+libdir=$(dirname "$(dirname "$pc")")
+[ -f "$libdir/cmake/ssao/ssaoConfig.cmake" ] && [ -f "$libdir/cmake/ssao/ssaoConfigVersion.cmake" ]
+ls "$libdir"/libssao.* >/dev/null
+# Exactly the public headers, nothing of host/src or cl/.
+diff <(cd "$src/host/include" && ls ssao/*.hpp) <(cd "$prefix/include" && find . -type f | sed 's|^\./||' | sort)
+
+step "installed tool: ssao devices"
+"$prefix/bin/ssao" devices
+
+step "examples/embed through find_package(ssao)"
+"$cmake" -S "$src/examples/embed" -B "$work/embed" -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_FIND_PACKAGE_NO_PACKAGE_REGISTRY=ON \
+  -DCMAKE_CXX_FLAGS="-Werror" >"$work/embed-configure.log" ||
+  { cat "$work/embed-configure.log" >&2; exit 1; }
+grep -qx "ssao_DIR:PATH=$libdir/cmake/ssao" "$work/embed/CMakeCache.txt" ||
+  { echo "find_package(ssao) did not find the installed package:" >&2;
+    grep '^ssao_DIR' "$work/embed/CMakeCache.txt" >&2; exit 1; }
+"$cmake" --build "$work/embed"
+"$work/embed/embed"
+
+step "the same main.cpp through pkg-config"
+export PKG_CONFIG_PATH=$libdir/pkgconfig
+static=()
+if [ -f "$libdir/libssao.a" ]; then static=(--static); fi
+flags=$(pkg-config "${static[@]}" --cflags --libs ssao)
+echo "pkg-config ${static[*]} --cflags --libs ssao: $flags"
+# shellcheck disable=SC2086  # the flags are words
+"$cxx" -std=c++17 -O2 -Wall -Wextra -Werror "$src/examples/embed/main.cpp" -o "$work/embed-pc" \
+  $flags -Wl,-rpath,"$libdir"
+"$work/embed-pc"
+
+step "each installed header compiles alone"
+cflags=$(pkg-config --cflags ssao)
+for header in "$prefix"/include/ssao/*.hpp; do
+  # shellcheck disable=SC2086
+  echo "#include <ssao/$(basename "$header")>" |
+    "$cxx" -std=c++17 -fsyntax-only -Wall -Wextra -Werror -x c++ - $cflags ||
+    { echo "ssao/$(basename "$header") does not compile alone from the install" >&2; exit 1; }
+done
+echo "install check: ok"
