@@ -24,8 +24,12 @@ pc=$(find "$prefix" -name ssao.pc)
 libdir=$(dirname "$(dirname "$pc")")
 [ -f "$libdir/cmake/ssao/ssaoConfig.cmake" ] && [ -f "$libdir/cmake/ssao/ssaoConfigVersion.cmake" ]
 ls "$libdir"/libssao.* >/dev/null
-# Exactly the public headers, nothing of host/src or cl/.
+# Exactly the public headers, nothing of host/src or cl/; no installed text names the trees.
 diff <(cd "$src/host/include" && ls ssao/*.hpp) <(cd "$prefix/include" && find . -type f | sed 's|^\./||' | sort)
+if grep -rlF -e "$src" -e "$build" "$prefix/include" "$libdir/cmake" "$libdir/pkgconfig"; then
+  echo "installed files above refer to the source or build tree" >&2
+  exit 1
+fi
 
 step "installed tool: ssao devices"
 "$prefix/bin/ssao" devices
@@ -43,10 +47,10 @@ grep -qx "ssao_DIR:PATH=$libdir/cmake/ssao" "$work/embed/CMakeCache.txt" ||
 
 step "the same main.cpp through pkg-config"
 export PKG_CONFIG_PATH=$libdir/pkgconfig
-static=()
-if [ -f "$libdir/libssao.a" ]; then static=(--static); fi
-flags=$(pkg-config "${static[@]}" --cflags --libs ssao)
-echo "pkg-config ${static[*]} --cflags --libs ssao: $flags"
+pcargs=(--cflags --libs ssao)
+if [ -f "$libdir/libssao.a" ]; then pcargs=(--static "${pcargs[@]}"); fi
+flags=$(pkg-config "${pcargs[@]}")
+echo "pkg-config ${pcargs[*]}: $flags"
 # shellcheck disable=SC2086  # the flags are words
 "$cxx" -std=c++17 -O2 -Wall -Wextra -Werror "$src/examples/embed/main.cpp" -o "$work/embed-pc" \
   $flags -Wl,-rpath,"$libdir"
