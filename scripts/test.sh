@@ -1,7 +1,15 @@
 #!/usr/bin/env bash
-# Sets up (scripts/setup.sh), then runs the whole test suite through ctest.
+# Sets up (scripts/setup.sh), then runs the whole test suite through ctest; then builds one
+# other configuration into build-variant/ so that it keeps building, and checks its package.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 export POCL_CACHE_DIR="$PWD/build/pocl-cache"
 ctest --test-dir build --output-on-failure -j "$(nproc)"
+
+# A shared libssao, no tests, the bench: the other side of each option setup.sh leaves at its
+# default; its installed package goes through the same check as the static one.
+cmake -S . -B build-variant -DCMAKE_BUILD_TYPE=Release -DBUILD_SHARED_LIBS=ON \
+  -DSSAO_BUILD_TESTS=OFF -DSSAO_BUILD_BENCH=ON
+cmake --build build-variant -j "$(nproc)"
+tests/install_check.sh build-variant
