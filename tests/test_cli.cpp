@@ -4,7 +4,10 @@
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputFile.h>
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -19,6 +22,7 @@
 #include <random>
 #include <set>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "cli_runner.hpp"
@@ -69,6 +73,58 @@ void writeBytes(const fs::path& path, const std::string& bytes) {
 bool Contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
+
+// Reads everything written to a FIFO, on a thread, until the writer closes it.
+class FifoReader {
+ public:
+  explicit FifoReader(const fs::path& path) : path_(path) {
+    if (::mkfifo(path.c_str(), 0644) != 0) {
+      ADD_FAILURE() << "mkfifo " << path << ": " << std::strerror(errno);
+      return;
+    }
+    hold_ = ::open(path.c_str(), O_RDONLY | O_NONBLOCK);  // keeps the FIFO itself reachable
+    thread_ = std::thread([this] { bytes_ = readBytes(path_); });
+  }
+  // The bytes read. When nothing ever wrote to the FIFO (or it was replaced), a writer opened
+  // through the held descriptor unblocks the reader first.
+  const std::string& finish() {
+    if (thread_.joinable()) {
+      const std::string fifo = "/proc/self/fd/" + std::to_string(hold_);
+      const int fd = ::open(fifo.c_str(), O_WRONLY | O_NONBLOCK);
+      if (fd >= 0) ::close(fd);
+      thread_.join();
+    }
+    if (hold_ >= 0) ::close(hold_);
+    hold_ = -1;
+    return bytes_;
+  }
+  ~FifoReader() { finish(); }
+
+ private:
+  fs::path path_;
+  int hold_ = -1;
+  std::string bytes_;
+  std::thread thread_;
+};
+
+bool isFifo(const fs::path& path) {
+  struct stat st;
+  return ::lstat(path.c_str(), &st) == 0 && S_ISFIFO(st.st_mode);
+}
+
+bool isCharDevice(const fs::path& path) {
+  struct stat st;
+  return ::lstat(path.c_str(), &st) == 0 && S_ISCHR(st.st_mode);
+}
+
+// A private node of /dev/null's device (1, 3), so that a regression harms only the test's own
+// directory. False where devices cannot be made (not root).
+bool makeNullDevice(const fs::path& path) {
+  return ::mknod(path.c_str(), S_IFCHR | 0666, ::makedev(1, 3)) == 0;
+}
+
+const std::string kExrMagic = "\x76\x2f\x31\x01";
+const std::string kPngMagic = "\x89PNG\r\n\x1a\n";
 
 // --- reading results ----------------------------------------------------------------------
 
@@ -436,6 +492,62 @@ TEST_F(CliOutput, FailedRendersLeaveNoTemporaryFiles) {
     EXPECT_TRUE(r.exited && r.exit_code != 0) << r;
     EXPECT_TRUE(IsOneLine(r.err));
     EXPECT_EQ(listing(), (std::set<std::string>{"depth.exr", "x.exr"}));
+  }
+}
+
+// An output that exists and is not a regular file (a FIFO, a device) is written through, not
+// replaced by a regular file renamed over it.
+TEST_F(CliOutput, FifoAndDeviceOutputsAreWrittenThrough) {
+  const bool have_null = makeNullDevice(path("null"));
+  {
+    FifoReader exr(path("ao.fifo")), png(path("png.fifo"));
+    const RunResult r = ssao({"render", kBlenderExr.string(), "-o", p("ao.fifo"), "--png",
+                              p("png.fifo"), "--report", have_null ? p("null") : p("r.json")});
+    expectSuccess(r);
+    EXPECT_EQ(exr.finish().substr(0, 4), kExrMagic);
+    EXPECT_EQ(png.finish().substr(0, 8), kPngMagic);
+    EXPECT_TRUE(isFifo(path("ao.fifo")));
+    EXPECT_TRUE(isFifo(path("png.fifo")));
+    if (have_null) {
+      EXPECT_TRUE(isCharDevice(path("null")));
+    }
+  }
+  if (have_null) {  // two outputs may share a device
+    const RunResult r = ssao({"render", kBlenderExr.string(), "-o", p("null"), "--png", p("null"),
+                              "--report", p("null"), "--device", "reference"});
+    expectSuccess(r);
+    EXPECT_TRUE(isCharDevice(path("null")));
+  }
+  {
+    const std::string scene = (kDataDir / "scenes" / "contact.json").string();
+    FifoReader exr(path("scene.fifo"));
+    const RunResult r = ssao(
+        {"scene", scene, "-o", p("scene.fifo"), "--width", "8", "--height", "6", "--spp", "1"});
+    expectSuccess(r);
+    EXPECT_EQ(exr.finish().substr(0, 4), kExrMagic);
+    EXPECT_TRUE(isFifo(path("scene.fifo")));
+  }
+  expectSuccess(ssao({"render", kBlenderExr.string(), "-o", p("ao.exr")}));
+  {
+    FifoReader diff(path("diff.fifo")), diff_png(path("diff_png.fifo"));
+    const RunResult r =
+        ssao({"compare", p("ao.exr"), kBlenderExr.string(), "--ref-channel", "ViewLayer.AO.R",
+              "--diff", p("diff.fifo"), "--diff-png", p("diff_png.fifo")});
+    expectSuccess(r);
+    EXPECT_EQ(diff.finish().substr(0, 4), kExrMagic);
+    EXPECT_EQ(diff_png.finish().substr(0, 8), kPngMagic);
+    EXPECT_TRUE(isFifo(path("diff.fifo")));
+    EXPECT_TRUE(isFifo(path("diff_png.fifo")));
+  }
+  std::set<std::string> expected = {"ao.fifo", "png.fifo",  "scene.fifo",
+                                    "ao.exr",  "diff.fifo", "diff_png.fifo"};
+  expected.insert(have_null ? "null" : "r.json");
+  EXPECT_EQ(listing(), expected);  // no temporary files, no camera JSON beside the FIFO
+  // /dev/null itself, only once the private device survived the same run.
+  if (have_null && !HasFailure()) {
+    expectSuccess(ssao({"render", kBlenderExr.string(), "-o", "/dev/null", "--report", "/dev/null",
+                        "--device", "reference"}));
+    EXPECT_TRUE(isCharDevice("/dev/null"));
   }
 }
 

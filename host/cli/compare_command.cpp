@@ -89,7 +89,8 @@ void checkOutputs(const CompareArgs& o) {
     for (const std::string* in : {&o.candidate, &o.reference})
       if (samePath(*out, *in)) throw Error("refusing to write over the input '" + *in + "'");
   }
-  if (!o.diff.empty() && !o.diff_png.empty() && samePath(o.diff, o.diff_png))
+  if (!o.diff.empty() && !o.diff_png.empty() && samePath(o.diff, o.diff_png) &&
+      !isDeviceOrFifo(o.diff))
     throw Error("--diff and --diff-png name the same file '" + o.diff + "'");
 }
 

@@ -1,8 +1,12 @@
 #include "output_files.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -12,10 +16,58 @@ namespace ssao::cli {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+std::string reason() {
+  return std::strerror(errno);
+}
+
+// Copies `from` into the existing `to` through open and write: no rename, no new file.
+void copyInto(const std::string& from, const std::string& to) {
+  const std::string prefix = "cannot write '" + to + "': ";
+  const int in = ::open(from.c_str(), O_RDONLY | O_CLOEXEC);
+  if (in < 0) throw Error(prefix + reason());
+  const int out = ::open(to.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (out < 0) {
+    const std::string why = reason();
+    ::close(in);
+    throw Error(prefix + why);
+  }
+  char buffer[1 << 16];
+  std::string error;
+  for (;;) {
+    const ssize_t got = ::read(in, buffer, sizeof buffer);
+    if (got < 0 && errno == EINTR) continue;
+    if (got < 0) error = reason();
+    if (got <= 0) break;
+    for (ssize_t done = 0; done < got && error.empty();) {
+      const ssize_t put = ::write(out, buffer + done, static_cast<size_t>(got - done));
+      if (put < 0 && errno != EINTR) error = reason();
+      if (put > 0) done += put;
+    }
+    if (!error.empty()) break;
+  }
+  ::close(in);
+  if (::close(out) != 0 && error.empty()) error = reason();
+  if (!error.empty()) throw Error(prefix + error);
+}
+
+}  // namespace
+
 bool samePath(const std::string& a, const std::string& b) {
   std::error_code ec;
   if (fs::exists(a, ec) && fs::exists(b, ec)) return fs::equivalent(a, b, ec);
   return fs::weakly_canonical(a, ec) == fs::weakly_canonical(b, ec);
+}
+
+bool writesThrough(const std::string& path) {
+  struct stat st;
+  return ::lstat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode);
+}
+
+bool isDeviceOrFifo(const std::string& path) {
+  struct stat st;
+  return ::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode);
 }
 
 void writeText(const std::string& path, const std::string& text) {
@@ -25,20 +77,45 @@ void writeText(const std::string& path, const std::string& text) {
 }
 
 StagedOutputs::~StagedOutputs() {
-  for (const std::string& path : staged_) std::remove(path.c_str());
+  for (const Entry& e : entries_) std::remove(e.staged.c_str());
+  if (!directory_.empty()) ::rmdir(directory_.c_str());
+}
+
+std::string StagedOutputs::temporaryDirectory() {
+  if (directory_.empty()) {
+    std::error_code ec;
+    std::string pattern = (fs::temp_directory_path(ec) / "ssao-XXXXXX").string();
+    if (ec || ::mkdtemp(pattern.data()) == nullptr)
+      throw Error("cannot create a temporary directory: " + (ec ? ec.message() : reason()));
+    directory_ = pattern;
+  }
+  return directory_;
 }
 
 std::string StagedOutputs::stage(const std::string& target) {
-  targets_.push_back(target);
-  staged_.push_back(target + ".partial-" + std::to_string(::getpid()));
-  return staged_.back();
+  Entry e;
+  e.target = target;
+  e.through = writesThrough(target);
+  if (e.through) {
+    e.staged = temporaryDirectory() + "/" + std::to_string(entries_.size()) + "-" +
+               fs::path(target).filename().string();
+  } else {
+    e.staged = target + ".partial-" + std::to_string(::getpid());
+  }
+  entries_.push_back(e);
+  return entries_.back().staged;
 }
 
 void StagedOutputs::commit() {
-  for (size_t i = 0; i < staged_.size(); ++i)
-    if (std::rename(staged_[i].c_str(), targets_[i].c_str()) != 0)
-      throw Error("cannot move the output into place at '" + targets_[i] + "'");
-  staged_.clear();
+  // Writing through first: when one fails, nothing has been renamed into place yet.
+  for (const Entry& e : entries_)
+    if (e.through) copyInto(e.staged, e.target);
+  for (const Entry& e : entries_)
+    if (!e.through && std::rename(e.staged.c_str(), e.target.c_str()) != 0)
+      throw Error("cannot move the output into place at '" + e.target + "'");
+  for (const Entry& e : entries_)
+    if (e.through) std::remove(e.staged.c_str());
+  entries_.clear();
 }
 
 }  // namespace ssao::cli

@@ -7,12 +7,22 @@ namespace ssao::cli {
 // True when a and b name the same file (existing or not).
 bool samePath(const std::string& a, const std::string& b);
 
+// True when path exists and is not a regular file (a device such as /dev/null, a FIFO, a
+// symbolic link): an output there is written through it, never renamed over it.
+bool writesThrough(const std::string& path);
+
+// True when path is (or links to) a device or a FIFO: two outputs may share it, and nothing
+// is written beside it.
+bool isDeviceOrFifo(const std::string& path);
+
 // Writes text to path; throws ssao::Error on failure.
 void writeText(const std::string& path, const std::string& text);
 
-// All outputs of a render are first written beside their targets under temporary names, and
-// renamed into place only once every one of them was written: a failure leaves neither a
-// partial set of outputs nor a damaged earlier one.
+// All outputs of a render are first written under temporary names, and put in place only once
+// every one of them was written: a failure leaves neither a partial set of outputs nor a
+// damaged earlier one. A regular (or new) target is written beside itself and renamed into
+// place; a target that writesThrough() is written to a private temporary directory and copied
+// into it at commit time.
 class StagedOutputs {
  public:
   StagedOutputs() = default;
@@ -22,11 +32,17 @@ class StagedOutputs {
 
   // The temporary path to write `target` to.
   std::string stage(const std::string& target);
-  // Renames every staged file onto its target.
+  // Copies the staged files into the targets written through, then renames the others.
   void commit();
 
  private:
-  std::vector<std::string> targets_, staged_;
+  struct Entry {
+    std::string target, staged;
+    bool through = false;
+  };
+  std::string temporaryDirectory();
+  std::vector<Entry> entries_;
+  std::string directory_;  // for the targets written through; created on demand
 };
 
 }  // namespace ssao::cli

@@ -22,7 +22,8 @@ void checkOutputs(const RenderOptions& o) {
     if (samePath(*outputs[i], o.input))
       throw Error("refusing to write over the input '" + o.input + "'");
     for (size_t j = 0; j < i; ++j)
-      if (!outputs[j]->empty() && samePath(*outputs[i], *outputs[j]))
+      if (!outputs[j]->empty() && samePath(*outputs[i], *outputs[j]) &&
+          !isDeviceOrFifo(*outputs[i]))
         throw Error("two outputs name the same file '" + *outputs[i] + "'");
   }
 }

@@ -21,7 +21,7 @@ namespace {
 const char* kSceneUsage =
     "usage: ssao scene SCENE.json -o OUT.exr [options]\n"
     "Writes Z, N.X/N.Y/N.Z, id, terrain.Z, AO.Y (ground truth) and AO.stderr to OUT.exr and\n"
-    "the camera JSON to OUT.json.\n"
+    "the camera JSON to OUT.json (not when OUT is a device or a FIFO).\n"
     "  --width W, --height H   image size (default: the scene's; one alone keeps its aspect)\n"
     "  --spp N                 AO rays per pixel (default 256)\n"
     "  --seed S                seed of the AO rays (default 1)\n"
@@ -104,7 +104,8 @@ int sceneCommand(const Args& args) {
 
   StagedOutputs outputs;
   writeSceneExr(outputs.stage(o.output), render);
-  writeText(outputs.stage(camera_path), sceneCameraJson(render));
+  // A device or a FIFO has no "beside": the camera is in the EXR's Note attribute anyway.
+  if (!isDeviceOrFifo(o.output)) writeText(outputs.stage(camera_path), sceneCameraJson(render));
   outputs.commit();
 
   std::printf("%s: %dx%d, %d spp, %.2f s, %.1f Mrays/s -> %s\n", o.input.c_str(), render.width,
