@@ -495,6 +495,33 @@ TEST_F(CliOutput, FailedRendersLeaveNoTemporaryFiles) {
   }
 }
 
+// A later output that cannot be put in place (a directory, a missing directory) fails the run
+// before anything is renamed: no new output appears and no old one is replaced.
+TEST_F(CliOutput, UnusableLaterOutputLeavesNothingNewAndNothingReplaced) {
+  writeBytes(path("out.exr"), "old output");
+  writeBytes(path("d.exr"), "old diff");
+  for (const char* name : {"dir.png", "dir.json", "s.json"}) fs::create_directories(path(name));
+  const std::set<std::string> before = listing();
+  const std::vector<std::vector<std::string>> cases = {
+      {"render", kBlenderExr.string(), "-o", p("out.exr"), "--png", p("dir.png")},
+      {"render", kBlenderExr.string(), "-o", p("out.exr"), "--report", p("dir.json")},
+      {"render", kBlenderExr.string(), "-o", p("out.exr"), "--png", p("new.png"), "--report",
+       p("missing/r.json")},
+      {"scene", (kDataDir / "scenes" / "contact.json").string(), "-o", p("s.exr"), "--width", "8",
+       "--height", "6", "--spp", "1"},
+      {"compare", kBlenderExr.string(), kBlenderExr.string(), "--cand-channel", "ViewLayer.AO.R",
+       "--diff", p("d.exr"), "--diff-png", p("dir.png")},
+  };
+  const std::vector<std::string> mentions = {"dir.png", "dir.json", "missing", "s.json", "dir.png"};
+  for (size_t i = 0; i < cases.size(); ++i) {
+    SCOPED_TRACE(cases[i].front() + " " + mentions[i]);
+    expectError(ssao(cases[i]), 1, mentions[i], {"new.png", "s.exr"});
+    EXPECT_EQ(listing(), before);
+    EXPECT_EQ(readBytes(path("out.exr")), "old output");
+    EXPECT_EQ(readBytes(path("d.exr")), "old diff");
+  }
+}
+
 // An output that exists and is not a regular file (a FIFO, a device) is written through, not
 // replaced by a regular file renamed over it.
 TEST_F(CliOutput, FifoAndDeviceOutputsAreWrittenThrough) {

@@ -86,6 +86,7 @@ void checkOutputs(const CompareArgs& o) {
   const std::vector<const std::string*> outputs = {&o.diff, &o.diff_png};
   for (const std::string* out : outputs) {
     if (out->empty()) continue;
+    checkDestination(*out);
     for (const std::string* in : {&o.candidate, &o.reference})
       if (samePath(*out, *in)) throw Error("refusing to write over the input '" + *in + "'");
   }

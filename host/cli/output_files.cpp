@@ -62,12 +62,31 @@ bool samePath(const std::string& a, const std::string& b) {
 
 bool writesThrough(const std::string& path) {
   struct stat st;
-  return ::lstat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode);
+  if (::lstat(path.c_str(), &st) != 0 || S_ISREG(st.st_mode)) return false;
+  return ::stat(path.c_str(), &st) != 0 || !S_ISDIR(st.st_mode);  // a dangling link is created
 }
 
 bool isDeviceOrFifo(const std::string& path) {
   struct stat st;
   return ::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode);
+}
+
+void checkDestination(const std::string& path) {
+  const std::string prefix = "cannot write '" + path + "': ";
+  struct stat st;
+  if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+    throw Error(prefix + "it is a directory");
+  if (writesThrough(path)) {
+    if (::access(path.c_str(), W_OK) != 0) throw Error(prefix + reason());
+    return;
+  }
+  // Renamed into place: the temporary file is written beside the target.
+  std::string directory = fs::path(path).parent_path().string();
+  if (directory.empty()) directory = ".";
+  if (::stat(directory.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
+    throw Error(prefix + "no directory '" + directory + "'");
+  if (::access(directory.c_str(), W_OK) != 0)
+    throw Error(prefix + "directory '" + directory + "' is not writable");
 }
 
 void writeText(const std::string& path, const std::string& text) {
@@ -107,6 +126,7 @@ std::string StagedOutputs::stage(const std::string& target) {
 }
 
 void StagedOutputs::commit() {
+  for (const Entry& e : entries_) checkDestination(e.target);
   // Writing through first: when one fails, nothing has been renamed into place yet.
   for (const Entry& e : entries_)
     if (e.through) copyInto(e.staged, e.target);

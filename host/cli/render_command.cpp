@@ -19,6 +19,7 @@ void checkOutputs(const RenderOptions& o) {
   const std::vector<const std::string*> outputs = {&o.output, &o.png, &o.report};
   for (size_t i = 0; i < outputs.size(); ++i) {
     if (outputs[i]->empty()) continue;
+    checkDestination(*outputs[i]);
     if (samePath(*outputs[i], o.input))
       throw Error("refusing to write over the input '" + o.input + "'");
     for (size_t j = 0; j < i; ++j)

@@ -98,6 +98,8 @@ int sceneCommand(const Args& args) {
   if (samePath(camera_path, o.input))
     throw Error("the camera JSON '" + camera_path +
                 "' would overwrite the scene file: " + "choose another output name");
+  checkDestination(o.output);
+  if (!isDeviceOrFifo(o.output)) checkDestination(camera_path);
 
   const Scene scene = loadScene(o.input);
   const SceneRender render = renderScene(scene, o.render);
