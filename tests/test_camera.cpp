@@ -266,6 +266,8 @@ TEST_F(ResolveCamera, BesideJsonBeforeBesideCameraJsonBeforeNote) {
   resolved = resolveCamera({}, path("scene.exr"), gbuffer);
   EXPECT_FLOAT_EQ(resolved.camera.fov_x_deg, 30.0f);
   EXPECT_EQ(resolved.source, path("scene.json"));
+  EXPECT_EQ(resolved.file, path("scene.json"));
+  EXPECT_EQ(cameraFileFor({}, path("scene.exr")), path("scene.json"));
   EXPECT_TRUE(resolved.has_rotation);
 }
 
@@ -291,6 +293,7 @@ TEST_F(ResolveCamera, NoteIsUsedWhenNoFileIsBeside) {
   const ResolvedCamera resolved = resolveCamera({}, path("scene.exr"), gbuffer);
   EXPECT_FLOAT_EQ(resolved.camera.fov_x_deg, 40.0f);
   EXPECT_EQ(resolved.source, "EXR Note attribute");
+  EXPECT_EQ(resolved.file, "");
   EXPECT_TRUE(resolved.has_rotation);
 }
 

@@ -437,6 +437,47 @@ TEST_F(CliOutput, RefusesToWriteOverInput) {
   EXPECT_EQ(listing(), (std::set<std::string>{"in.exr", "in.json"}));
 }
 
+// The camera file a render reads is an input too: --camera FILE, IN.json or IN.camera.json.
+TEST_F(CliOutput, RefusesToWriteOverTheCameraFile) {
+  copyIn(kBlenderExr, "in.exr");
+  copyIn(kBlenderExr, "b.exr");
+  copyIn(kBlenderJson, "in.json");
+  copyIn(kBlenderJson, "b.camera.json");
+  copyIn(kBlenderJson, "cam.json");
+  const std::string camera = readBytes(kBlenderJson);
+  const std::set<std::string> before = listing();
+  struct Case {
+    std::vector<std::string> args;
+    std::string camera_file;
+  };
+  const std::vector<Case> cases = {
+      {{"render", p("in.exr"), "-o", p("in.json")}, "in.json"},
+      {{"render", p("in.exr"), "-o", p("out.exr"), "--png", p("in.json")}, "in.json"},
+      {{"render", p("in.exr"), "-o", p("out.exr"), "--report", (dir() / "." / "in.json").string()},
+       "in.json"},
+      {{"render", p("b.exr"), "-o", p("out.exr"), "--report", p("b.camera.json")}, "b.camera.json"},
+      {{"render", p("in.exr"), "--camera", p("cam.json"), "-o", p("out.exr"), "--report",
+        p("cam.json")},
+       "cam.json"},
+      {{"compare", p("in.exr"), p("b.exr"), "--cand-channel", "ViewLayer.AO.R", "--diff",
+        p("b.exr")},
+       "b.exr"},
+      {{"compare", p("in.exr"), p("b.exr"), "--cand-channel", "ViewLayer.AO.R", "--diff-png",
+        p("in.exr")},
+       "in.exr"},
+  };
+  const std::string exr = readBytes(path("in.exr"));
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.args.back());
+    expectError(ssao(c.args), 1, c.camera_file);
+    EXPECT_EQ(listing(), before);
+    for (const char* name : {"in.json", "b.camera.json", "cam.json"})
+      EXPECT_EQ(readBytes(path(name)), camera) << name;
+    EXPECT_EQ(readBytes(path("in.exr")), exr);
+    EXPECT_EQ(readBytes(path("b.exr")), exr);
+  }
+}
+
 // The report and the preview are written after the AO image: when one of them cannot be
 // written the render fails, and the AO image must not stay behind either.
 TEST_F(CliOutput, LateWriteFailureLeavesNoOutput) {

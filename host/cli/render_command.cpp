@@ -15,13 +15,17 @@
 namespace ssao::cli {
 namespace {
 
+// Every file the run reads is an input, never an output: the EXR and the camera file.
 void checkOutputs(const RenderOptions& o) {
+  const std::string camera_file = cameraFileFor(o.camera, o.input);
   const std::vector<const std::string*> outputs = {&o.output, &o.png, &o.report};
   for (size_t i = 0; i < outputs.size(); ++i) {
     if (outputs[i]->empty()) continue;
     checkDestination(*outputs[i]);
     if (samePath(*outputs[i], o.input))
       throw Error("refusing to write over the input '" + o.input + "'");
+    if (!camera_file.empty() && samePath(*outputs[i], camera_file))
+      throw Error("refusing to write over the camera file '" + camera_file + "'");
     for (size_t j = 0; j < i; ++j)
       if (!outputs[j]->empty() && samePath(*outputs[i], *outputs[j]) &&
           !isDeviceOrFifo(*outputs[i]))

@@ -141,17 +141,25 @@ ResolvedCamera fromExrAttributes(const std::string& input_path, const GBuffer& g
 
 }  // namespace
 
+std::string cameraFileFor(const CameraOptions& options, const std::string& input_path) {
+  if (!options.camera_file.empty()) return options.camera_file;
+  if (options.fov_x) return "";
+  for (const std::string& candidate : besideCandidates(input_path)) {
+    if (fileExists(candidate)) return candidate;
+  }
+  return "";
+}
+
 ResolvedCamera resolveCamera(const CameraOptions& options, const std::string& input_path,
                              const GBuffer& gbuffer) {
+  const std::string file = cameraFileFor(options, input_path);
   if (!options.camera_file.empty()) {
-    return {cameraFromFile(options.camera_file), "--camera " + options.camera_file, true};
+    return {cameraFromFile(file), "--camera " + file, true, file};
   }
   if (options.fov_x) return fromFovOption(*options.fov_x);
+  if (!file.empty()) return {cameraFromFile(file), file, true, file};
   const std::vector<std::string> beside = besideCandidates(input_path);
-  for (const std::string& candidate : beside) {
-    if (fileExists(candidate)) return {cameraFromFile(candidate), candidate, true};
-  }
-  if (auto camera = cameraFromNote(gbuffer.note)) return {*camera, "EXR Note attribute", true};
+  if (auto camera = cameraFromNote(gbuffer.note)) return {*camera, "EXR Note attribute", true, ""};
   if (gbuffer.world_to_camera) return fromExrAttributes(input_path, gbuffer);
   throw Error("no camera: pass --camera FILE.json or --fov-x DEG, or put " +
               std::filesystem::path(beside.front()).filename().string() + " beside the input");

@@ -16,7 +16,13 @@ struct ResolvedCamera {
   Camera camera;
   std::string source;         // e.g. "--camera scene.json", "IN.json", "EXR Note attribute"
   bool has_rotation = false;  // false for --fov-x: world-space normals cannot be rotated
+  std::string file;           // the camera file read; empty when none was
 };
+
+// The camera file resolveCamera reads for these options and this input (--camera, else IN.json
+// or IN.camera.json beside the input unless --fov-x is given); empty when it reads none. It is
+// an input of the run, like the EXR.
+std::string cameraFileFor(const CameraOptions& options, const std::string& input_path);
 
 // The first found of: --camera, --fov-x, IN.json / IN.camera.json beside the input (IN is the
 // path without ".exr"), the JSON in the EXR Note attribute, the worldToCamera/worldToNDC
