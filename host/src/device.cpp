@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <regex>
 #include <sstream>
 
 #include "embedded_kernels.hpp"
@@ -64,6 +65,23 @@ std::vector<cl::Device> devicesOf(const cl::Platform& p) {
   return list;
 }
 
+// A program built from a cached binary is used only when every kernel in it can be created
+// and is one that `source` declares; otherwise it is rebuilt from source (and the entry
+// rewritten).
+bool usableBinary(cl::Program& program, const std::string& source) {
+  std::vector<cl::Kernel> kernels;
+  if (program.createKernels(&kernels) != CL_SUCCESS || kernels.empty()) return false;
+  for (const cl::Kernel& k : kernels) {
+    std::string name = k.getInfo<CL_KERNEL_FUNCTION_NAME>();
+    name.erase(std::find(name.begin(), name.end(), '\0'), name.end());
+    const auto identifier = [](unsigned char c) { return std::isalnum(c) || c == '_'; };
+    if (name.empty() || !std::all_of(name.begin(), name.end(), identifier)) return false;
+    const std::regex declaration("(__)?kernel\\s+void\\s+" + name + "\\s*\\(");
+    if (!std::regex_search(source, declaration)) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 std::vector<DeviceInfo> listDevices() {
@@ -121,6 +139,7 @@ const cl::Program& Device::program(const std::string& kernel_name, const std::st
     try {
       program = cl::Program(context_, {device_}, cl::Program::Binaries{*binary});
       program.build({device_}, options.c_str());
+      if (!usableBinary(program, source)) program = cl::Program();
     } catch (const cl::Error&) {
       program = cl::Program();  // stale or rejected binary: rebuild from source below
     }

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -12,7 +13,7 @@
 namespace ssao {
 namespace {
 
-constexpr char kMagic[8] = {'S', 'S', 'A', 'O', 'B', 'I', 'N', '1'};
+constexpr char kMagic[8] = {'S', 'S', 'A', 'O', 'B', 'I', 'N', '2'};
 
 uint64_t fnv1a(const void* data, size_t size, uint64_t h = 0xcbf29ce484222325ULL) {
   const auto* p = static_cast<const unsigned char*>(data);
@@ -34,35 +35,42 @@ ProgramCache::ProgramCache(std::string directory)
 
 std::string ProgramCache::key(const std::string& source, const std::string& options,
                               const std::string& device, const std::string& driver) {
-  uint64_t h = 0xcbf29ce484222325ULL;
-  for (const std::string* part : {&source, &options, &device, &driver}) {
-    h = fnv1a(part->data(), part->size(), h);
-    h = fnv1a("\0", 1, h);  // separator: ("ab","c") and ("a","bc") differ
-  }
-  char text[17];
-  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
-  return text;
+  char hash[17];
+  std::snprintf(hash, sizeof hash, "%016llx",
+                static_cast<unsigned long long>(fnv1a(source.data(), source.size())));
+  return "source " + std::string(hash) + " (" + std::to_string(source.size()) +
+         " bytes)\noptions " + options + "\ndevice " + device + "\ndriver " + driver;
 }
 
 std::string ProgramCache::pathFor(const std::string& key) const {
-  return directory_ + "/" + key + ".bin";
+  char name[17];
+  std::snprintf(name, sizeof name, "%016llx",
+                static_cast<unsigned long long>(fnv1a(key.data(), key.size())));
+  return directory_ + "/" + name + ".bin";
 }
 
-// Layout: magic, payload size (u64), payload checksum (u64), payload.
+// Layout: magic, key size (u64), key, payload size (u64), checksum of key and payload (u64),
+// payload.
 std::optional<std::vector<unsigned char>> ProgramCache::load(const std::string& key) const {
   if (!enabled()) return std::nullopt;
   std::ifstream in(pathFor(key), std::ios::binary);
   if (!in) return std::nullopt;
   char magic[8];
-  uint64_t size = 0, sum = 0;
+  uint64_t key_size = 0, size = 0, sum = 0;
   if (!in.read(magic, 8) || std::memcmp(magic, kMagic, 8) != 0) return std::nullopt;
+  if (!in.read(reinterpret_cast<char*>(&key_size), 8) || key_size != key.size())
+    return std::nullopt;
+  std::string stored(key_size, '\0');
+  if (!in.read(stored.data(), static_cast<std::streamsize>(key_size)) || stored != key)
+    return std::nullopt;
   if (!in.read(reinterpret_cast<char*>(&size), 8) || !in.read(reinterpret_cast<char*>(&sum), 8))
     return std::nullopt;
   if (size == 0 || size > (1ULL << 30)) return std::nullopt;
   std::vector<unsigned char> payload(size);
   if (!in.read(reinterpret_cast<char*>(payload.data()), static_cast<std::streamsize>(size)))
     return std::nullopt;
-  if (fnv1a(payload.data(), payload.size()) != sum) return std::nullopt;
+  if (fnv1a(payload.data(), payload.size(), fnv1a(key.data(), key.size())) != sum)
+    return std::nullopt;
   return payload;
 }
 
@@ -74,8 +82,11 @@ void ProgramCache::store(const std::string& key, const std::vector<unsigned char
   const std::string tmp = final_path + ".tmp" + std::to_string(getpid());
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    const uint64_t size = binary.size(), sum = fnv1a(binary.data(), binary.size());
+    const uint64_t key_size = key.size(), size = binary.size();
+    const uint64_t sum = fnv1a(binary.data(), binary.size(), fnv1a(key.data(), key.size()));
     out.write(kMagic, 8);
+    out.write(reinterpret_cast<const char*>(&key_size), 8);
+    out.write(key.data(), static_cast<std::streamsize>(key_size));
     out.write(reinterpret_cast<const char*>(&size), 8);
     out.write(reinterpret_cast<const char*>(&sum), 8);
     out.write(reinterpret_cast<const char*>(binary.data()), static_cast<std::streamsize>(size));
