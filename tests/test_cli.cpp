@@ -12,6 +12,7 @@
 
 #include <atomic>
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -637,6 +638,30 @@ TEST_F(CliInput, TruncatedExrIsAnInputError) {
   copyIn(kBlenderJson, "half.json");
   const RunResult r = ssao({"render", p("half.exr"), "-o", p("out.exr")});
   expectError(r, 1, "half.exr");
+}
+
+// A 9 KB EXR whose header declares 16384x16384: refused from the file's size at once, not
+// after allocating gigabytes and reading to an early end of file.
+TEST_F(CliInput, HugeDataWindowInASmallFileIsRefused) {
+  std::mt19937 random(9);
+  std::uniform_real_distribution<float> uniform(1.0f, 100.0f);
+  std::vector<float> depth(48 * 48);
+  for (float& d : depth) d = uniform(random);
+  writeSingleChannelExr(p("small.exr"), 48, 48, depth, "Z");
+  std::string bytes = readBytes(path("small.exr"));
+  ASSERT_GT(bytes.size(), 1024u * 8) << "the offset table of 16384 rows must fit";
+  const std::string tag("dataWindow\0box2i\0", 17);
+  const size_t at = bytes.find(tag);
+  ASSERT_NE(at, std::string::npos);
+  for (int corner : {2, 3})  // xMax, yMax after the size and xMin, yMin
+    for (int b = 0; b < 4; ++b)
+      bytes[at + tag.size() + 4 + 4 * corner + b] = char((16383u >> (8 * b)) & 0xff);
+  writeBytes(path("small.exr"), bytes);
+  const auto start = std::chrono::steady_clock::now();
+  const RunResult r = ssao({"render", p("small.exr"), "-o", p("out.exr"), "--fov-x", "60"});
+  expectError(r, 1, "small.exr");
+  EXPECT_TRUE(Contains(r.err, "16384x16384 data window")) << r;
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(3));
 }
 
 TEST_F(CliInput, NonFiniteAndNonPositiveDepthsAreSky) {

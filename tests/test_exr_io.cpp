@@ -5,11 +5,14 @@
 #include <OpenEXR/ImfMatrixAttribute.h>
 #include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfStringAttribute.h>
+#include <OpenEXR/ImfTiledOutputFile.h>
 #include <gtest/gtest.h>
 #include <png.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -401,6 +404,75 @@ TEST_F(ExrIo, TruncatedFiles) {
       writeBytes(path("cut.exr"), std::vector<char>(bytes.begin(), bytes.begin() + keep));
       expectReadFails(path("cut.exr"));
     }
+  }
+}
+
+// Rewrites the dataWindow attribute of an EXR in place (name, type "box2i", size 16, then
+// xMin, yMin, xMax, yMax as little-endian int32).
+void patchDataWindow(const std::string& file, int32_t width, int32_t height) {
+  std::vector<char> bytes = readBytes(file);
+  const std::string tag("dataWindow\0box2i\0", 17);
+  const auto at = std::search(bytes.begin(), bytes.end(), tag.begin(), tag.end());
+  ASSERT_NE(at, bytes.end()) << file << " has no dataWindow attribute";
+  const size_t box = size_t(at - bytes.begin()) + tag.size() + 4;
+  const int32_t values[4] = {0, 0, width - 1, height - 1};
+  for (int i = 0; i < 4; ++i)
+    for (int b = 0; b < 4; ++b)
+      bytes[box + 4 * i + b] = char((uint32_t(values[i]) >> (8 * b)) & 0xff);
+  writeBytes(file, bytes);
+}
+
+// A small file whose header declares a huge image is refused from its size, before the pixels
+// are allocated: as many rows as make the offset table fill about 2/3 of the file, so that
+// OpenEXR opens it, and as many columns as make 2^28 pixels (1 GiB for the one channel).
+TEST_F(ExrIo, HugeDataWindowInASmallFileIsRefusedBeforeAllocating) {
+  const std::pair<Imf::Compression, int> cases[] = {
+      {Imf::NO_COMPRESSION, 1}, {Imf::ZIP_COMPRESSION, 16}, {Imf::PIZ_COMPRESSION, 32}};
+  for (const auto& [compression, lines_per_chunk] : cases) {
+    SCOPED_TRACE(compression);
+    TestImage image;
+    image.width = 64;
+    image.height = 64;
+    image.compression = compression;
+    std::mt19937 rng(5);
+    std::vector<float> noise(64 * 64);
+    for (float& v : noise) v = float(rng() % 1000);
+    image.channels = {{"Z", noise}};
+    writeExr(path("small.exr"), image);
+    const auto file_size = int32_t(fs::file_size(path("small.exr")));
+    const int32_t height = file_size / 12 * lines_per_chunk;
+    const int32_t width = std::min(1 << 16, (1 << 28) / height);
+    patchDataWindow(path("small.exr"), width, height);
+    const auto start = std::chrono::steady_clock::now();
+    expectReadFails(path("small.exr"));
+    EXPECT_THROW(readExrChannels(path("small.exr"), {"Z"}), Error);
+    try {
+      readGBuffer(path("small.exr"), {});
+    } catch (const Error& e) {
+      const std::string size = std::to_string(width) + "x" + std::to_string(height);
+      EXPECT_NE(std::string(e.what()).find(size + " data window ("), std::string::npos) << e.what();
+    }
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(2));
+  }
+  // Tiled: the tile count bounds the size the same way.
+  {
+    Imf::Header header(4, 4);
+    header.channels().insert("Z", Imf::Channel(Imf::FLOAT));
+    header.setTileDescription(Imf::TileDescription(2, 2, Imf::ONE_LEVEL));
+    std::vector<float> z(16, 1.0f);
+    Imf::FrameBuffer frame;
+    frame.insert("Z", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(z.data()), sizeof(float),
+                                 4 * sizeof(float)));
+    {
+      Imf::TiledOutputFile out(path("tiled.exr").c_str(), header);
+      out.setFrameBuffer(frame);
+      out.writeTiles(0, out.numXTiles() - 1, 0, out.numYTiles() - 1);
+    }
+    ASSERT_EQ(readGBuffer(path("tiled.exr"), {}).depth, z);
+    patchDataWindow(path("tiled.exr"), 8192, 8192);
+    const auto start = std::chrono::steady_clock::now();
+    expectReadFails(path("tiled.exr"));
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(2));
   }
 }
 

@@ -7,8 +7,10 @@
 #include <OpenEXR/ImfMatrixAttribute.h>
 #include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfStringAttribute.h>
+#include <OpenEXR/ImfTileDescription.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cerrno>
@@ -16,6 +18,7 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <filesystem>
 #include <optional>
 #include <set>
 #include <string>
@@ -172,6 +175,92 @@ void sizeFromDataWindow(const std::string& path, const Imath::Box2i& window, GBu
   gbuffer.height = static_cast<int>(height);
 }
 
+// Scan lines per chunk of a compression (OpenEXR's numLinesInBuffer); unknown ones count as
+// the largest, which keeps the bound below conservative.
+int64_t linesPerChunk(Imf::Compression compression) {
+  switch (compression) {
+    case Imf::NO_COMPRESSION:
+    case Imf::RLE_COMPRESSION:
+    case Imf::ZIPS_COMPRESSION:
+      return 1;
+    case Imf::ZIP_COMPRESSION:
+    case Imf::PXR24_COMPRESSION:
+      return 16;
+    case Imf::PIZ_COMPRESSION:
+    case Imf::B44_COMPRESSION:
+    case Imf::B44A_COMPRESSION:
+    case Imf::DWAA_COMPRESSION:
+      return 32;
+    default:
+      return 256;  // DWAB
+  }
+}
+
+// At most this many uncompressed bytes per stored byte: none for the uncompressed, 4x the
+// format's limit for run-length (about 64:1) and deflate (1032:1), 0 (no bound) for the
+// wavelet and lossy ones.
+int64_t maxCompressionRatio(Imf::Compression compression) {
+  switch (compression) {
+    case Imf::NO_COMPRESSION:
+      return 1;
+    case Imf::RLE_COMPRESSION:
+      return 256;
+    case Imf::ZIPS_COMPRESSION:
+    case Imf::ZIP_COMPRESSION:
+    case Imf::PXR24_COMPRESSION:
+      return 4096;
+    default:
+      return 0;
+  }
+}
+
+// Uncompressed bytes of one full-resolution row, all channels.
+int64_t bytesPerRow(const Imf::ChannelList& channels, int64_t width) {
+  int64_t bytes = 0;
+  for (auto it = channels.begin(); it != channels.end(); ++it) {
+    const Imf::Channel& c = it.channel();
+    const int64_t size = c.type == Imf::HALF ? 2 : 4;
+    const int64_t x_sampling = std::max(1, c.xSampling), y_sampling = std::max(1, c.ySampling);
+    bytes += size * (width / x_sampling) / y_sampling;
+  }
+  return bytes;
+}
+
+// A header claiming a data window far larger than the file can hold is refused before the
+// pixels are allocated. A lower bound of the file's size, whatever the compression: every
+// chunk has an 8-byte entry in the offset table and a chunk header (scan lines: y and size, 8
+// bytes; tiles: 4 coordinates and size, 20 bytes), and scan-line chunks of the formats with a
+// bounded compression ratio hold at least their pixels' bytes divided by it.
+void checkFileSize(const std::string& path, const Imf::Header& header) {
+  const Imath::Box2i window = header.dataWindow();
+  const int64_t width = int64_t{window.max.x} - window.min.x + 1;
+  const int64_t height = int64_t{window.max.y} - window.min.y + 1;
+  if (width <= 0 || height <= 0 || width * height > kMaxPixels) return;  // said elsewhere
+  int64_t chunks = 0, needed = 0;
+  if (header.hasTileDescription()) {
+    const Imf::TileDescription& tiles = header.tileDescription();
+    const int64_t tile_x = std::max<int64_t>(1, tiles.xSize);
+    const int64_t tile_y = std::max<int64_t>(1, tiles.ySize);
+    chunks = ((width + tile_x - 1) / tile_x) * ((height + tile_y - 1) / tile_y);  // level 0
+    needed = chunks * (8 + 20);
+  } else {
+    const int64_t lines = linesPerChunk(header.compression());
+    chunks = (height + lines - 1) / lines;
+    needed = chunks * (8 + 8);
+    if (const int64_t ratio = maxCompressionRatio(header.compression()))
+      needed += bytesPerRow(header.channels(), width) * height / ratio;
+  }
+  std::error_code ec;
+  const uintmax_t file_size = std::filesystem::file_size(path, ec);
+  if (ec) return;  // not a regular file: OpenEXR reports what it finds
+  if (file_size < static_cast<uintmax_t>(needed)) {
+    throw Error("cannot read EXR '" + path + "': its " + std::to_string(width) + "x" +
+                std::to_string(height) + " data window (" + std::to_string(chunks) +
+                " chunks) needs at least " + std::to_string(needed) + " bytes, but the file has " +
+                std::to_string(file_size) + ": truncated, or a corrupt header");
+  }
+}
+
 // Slice::Make offsets the base pointer so the data window's top-left corner lands on
 // element 0, whatever the window's origin.
 void addSlice(Imf::FrameBuffer& frame, const std::string& channel, float* first,
@@ -184,6 +273,7 @@ void readInto(const std::string& path, const ChannelRequest& request, GBuffer& g
   const Imf::Header& header = file.header();
   const Imath::Box2i window = header.dataWindow();
   sizeFromDataWindow(path, window, gbuffer);
+  checkFileSize(path, header);
   const ChannelSet channels = channelNames(header.channels());
   const size_t pixels = size_t(gbuffer.width) * size_t(gbuffer.height);
 
@@ -288,6 +378,7 @@ ExrChannels readExrChannels(const std::string& path, const std::vector<std::stri
     const Imath::Box2i window = file.header().dataWindow();
     GBuffer size;
     sizeFromDataWindow(path, window, size);
+    checkFileSize(path, file.header());
     const ChannelSet channels = channelNames(file.header().channels());
     ExrChannels image;
     image.width = size.width;
