@@ -141,6 +141,20 @@ TEST(CameraJson, ErrorsNameTheField) {
        R"("ortho_width" is required)"},
       {R"({"projection": "orthographic", "ortho_width": 0, "cam_to_world": )" + id + "}",
        R"("ortho_width" must be a number > 0)"},
+      // Out of range: beyond a double (the parser's) or a float (what is used).
+      {R"({"fov_x_deg": 1e999, "cam_to_world": )" + id + "}",
+       R"("fov_x_deg" is out of range (1e999)"},
+      {R"({"fov_x_deg": 60, "near": 1e39, "cam_to_world": )" + id + "}",
+       R"("near" is out of range (1e+39; the largest is 3.4e38))"},
+      {R"({"fov_x_deg": 60, "far": -1e999, "cam_to_world": )" + id + "}",
+       R"("far" is out of range (-1e999)"},
+      {withMatrix("[[1,0,0,0],[0,1,0,0],[0,0,1,1e400],[0,0,0,1]]"),
+       R"("cam_to_world[2][3]" is out of range (1e400)"},
+      {withMatrix("[[1,0,0,0],[0,1,0,0],[0,0,1,-1e39],[0,0,0,1]]"),
+       R"("cam_to_world[2][3]" is out of range)"},
+      {R"({"fov_x_deg": 60, "extra": {"deep": [0, 1e999]}, "cam_to_world": )" + id + "}",
+       R"("extra.deep[1]" is out of range)"},
+      {R"({"fov_x_deg": 60, "cam_to_world": [[1,0,0,0],[0,1,0,0] x)", R"(at "cam_to_world[2]")"},
   };
   for (const auto& [json, expected] : cases) {
     SCOPED_TRACE(json);
@@ -285,6 +299,24 @@ TEST_F(ResolveCamera, InvalidBesideFileIsAnErrorNotSkipped) {
   const std::string message = errorOf({}, path("scene.exr"), gbuffer);
   EXPECT_NE(message.find(path("scene.json")), std::string::npos) << message;
   EXPECT_NE(message.find("\"fov_x_deg\""), std::string::npos) << message;
+}
+
+// A number out of range names the file (or the Note of which EXR) and the key.
+TEST_F(ResolveCamera, OutOfRangeNumbersNameTheFileAndTheKey) {
+  const std::string bad =
+      R"({"fov_x_deg": 1e999, "cam_to_world": )" + std::string(kIdentityRows) + "}";
+  write("scene.json", bad);
+  std::string message = errorOf({}, path("scene.exr"), GBuffer{});
+  EXPECT_EQ(message, "camera file '" + path("scene.json") +
+                         "': \"fov_x_deg\" is out of range (1e999; the largest is 1.8e308)");
+  fs::remove(path("scene.json"));
+  GBuffer gbuffer;
+  gbuffer.note = bad;
+  message = errorOf({}, path("scene.exr"), gbuffer);
+  EXPECT_EQ(message, "EXR Note attribute of '" + path("scene.exr") +
+                         "': \"fov_x_deg\" is out of range (1e999; the largest is 1.8e308)");
+  gbuffer.note = R"({"fov_x_deg": 1e999})";  // no camera matrix: not meant as the camera
+  EXPECT_EQ(errorOf({}, path("scene.exr"), gbuffer).rfind("no camera", 0), 0u);
 }
 
 TEST_F(ResolveCamera, NoteIsUsedWhenNoFileIsBeside) {

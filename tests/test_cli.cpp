@@ -358,6 +358,31 @@ TEST_F(CliCamera, FovWithNoNormalsRenders) {
   EXPECT_TRUE(fs::exists(path("out.exr")));
 }
 
+// A number out of range in the camera JSON beside the input, given with --camera, or in the
+// EXR's Note, or in a scene: one line naming the file and the key, not the parser's own text.
+TEST_F(CliCamera, OutOfRangeNumbersNameTheFileAndTheKey) {
+  copyIn(kBlenderExr, "in.exr");
+  std::string camera = readBytes(kBlenderJson);
+  const size_t far = camera.find("\"far\": ");
+  ASSERT_NE(far, std::string::npos);
+  camera.replace(far, camera.find_first_of(",}", far) - far, "\"far\": 1e999");
+  writeBytes(path("in.json"), camera);
+  RunResult r = ssao({"render", p("in.exr"), "-o", p("out.exr")});
+  expectError(r, 1, "camera file '" + p("in.json") + "': \"far\" is out of range (1e999");
+  r = ssao({"render", kBlenderExr.string(), "--camera", p("in.json"), "-o", p("out.exr")});
+  expectError(r, 1, "camera file '" + p("in.json") + "': \"far\" is out of range (1e999");
+
+  writeSingleChannelExr(p("note.exr"), 4, 4, std::vector<float>(16, 2.0f), "Z", camera);
+  r = ssao({"render", p("note.exr"), "-o", p("out.exr")});
+  expectError(r, 1, "EXR Note attribute of '" + p("note.exr") + "': \"far\" is out of range");
+
+  writeBytes(path("scene.json"), R"({"camera": {"position": [0, 1, 5], "target": [0, 0, 0],
+      "fov_x_deg": 50}, "ao_distance": 1, "primitives": [{"type": "sphere", "center": [0, 0, 0],
+      "radius": 1e999}]})");
+  r = ssao({"scene", p("scene.json"), "-o", p("out.exr")});
+  expectError(r, 1, "scene '" + p("scene.json") + "': \"primitives[0].radius\" is out of range");
+}
+
 // --- channels -----------------------------------------------------------------------------
 
 TEST_F(CliChannels, MissingDepthChannelIsNamed) {

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "json_number.hpp"
+#include "json_parse.hpp"
 #include "ssao/error.hpp"
 
 namespace ssao {
@@ -27,6 +28,12 @@ std::string quoted(const char* key) {
   return std::string("\"") + key + "\"";
 }
 
+// Values are used as floats: one past FLT_MAX would become infinite.
+void checkFloatRange(const std::string& key, const json& value) {
+  if (!std::isfinite(static_cast<float>(value.get<double>())))
+    fail(quoted(key.c_str()) + " is out of range (" + value.dump() + "; the largest is 3.4e38)");
+}
+
 // The value of a finite numeric field; `fallback` when it is absent and not required.
 double numberField(const json& object, const char* key, bool required, double fallback,
                    const char* expectation) {
@@ -38,6 +45,7 @@ double numberField(const json& object, const char* key, bool required, double fa
   if (!it->is_number() || !std::isfinite(it->get<double>())) {
     fail(quoted(key) + " must be " + expectation);
   }
+  checkFloatRange(key, *it);
   return it->get<double>();
 }
 
@@ -62,6 +70,8 @@ glm::mat4 matrixField(const json& object) {
       if (!r[col].is_number() || !std::isfinite(r[col].get<double>())) {
         fail("\"cam_to_world\" must be 4 rows of 4 finite numbers");
       }
+      checkFloatRange("cam_to_world[" + std::to_string(row) + "][" + std::to_string(col) + "]",
+                      r[col]);
       m[col][row] = r[col].get<float>();
     }
   }
@@ -98,13 +108,9 @@ std::string numberText(float value) {
 Camera cameraFromJson(const std::string& text) {
   json object;
   try {
-    object = json::parse(text);
-  } catch (const json::parse_error& e) {
-    // Drop the library's "[json.exception.parse_error.101] " tag; keep the position.
-    const std::string message = e.what();
-    const size_t tag_end = message.find("] ");
-    fail("not valid JSON (" +
-         (tag_end == std::string::npos ? message : message.substr(tag_end + 2)) + ")");
+    object = parseJson(text);
+  } catch (const Error& e) {
+    fail(e.what());
   }
   if (!object.is_object()) fail("must be an object");
 

@@ -62,13 +62,16 @@ bool fileExists(const std::string& path) {
   return std::filesystem::exists(path, ignored);
 }
 
-// The Note attribute is free text; only JSON that is a valid camera counts.
-std::optional<Camera> cameraFromNote(const std::string& note) {
+// The Note attribute is free text; only JSON that is a valid camera counts. A Note that names
+// "cam_to_world" is meant as the camera, though: an error in it is an error, not a reason to
+// look further.
+std::optional<Camera> cameraFromNote(const std::string& note, const std::string& input_path) {
   if (note.empty()) return std::nullopt;
   try {
     return cameraFromJson(note);
-  } catch (const Error&) {
-    return std::nullopt;
+  } catch (const Error& e) {
+    if (note.find("\"cam_to_world\"") == std::string::npos) return std::nullopt;
+    throw Error("EXR Note attribute of '" + input_path + "': " + withoutCameraJsonPrefix(e.what()));
   }
 }
 
@@ -159,7 +162,8 @@ ResolvedCamera resolveCamera(const CameraOptions& options, const std::string& in
   if (options.fov_x) return fromFovOption(*options.fov_x);
   if (!file.empty()) return {cameraFromFile(file), file, true, file};
   const std::vector<std::string> beside = besideCandidates(input_path);
-  if (auto camera = cameraFromNote(gbuffer.note)) return {*camera, "EXR Note attribute", true, ""};
+  if (auto camera = cameraFromNote(gbuffer.note, input_path))
+    return {*camera, "EXR Note attribute", true, ""};
   if (gbuffer.world_to_camera) return fromExrAttributes(input_path, gbuffer);
   throw Error("no camera: pass --camera FILE.json or --fov-x DEG, or put " +
               std::filesystem::path(beside.front()).filename().string() + " beside the input");

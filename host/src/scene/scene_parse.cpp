@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "json_parse.hpp"
 #include "ssao/error.hpp"
 #include "ssao/scene.hpp"
 
@@ -285,16 +286,7 @@ float terrainHeight(const SceneTerrain& terrain, float x, float z) {
 }
 
 Scene parseScene(const std::string& text) {
-  json root;
-  try {
-    root = json::parse(text);
-  } catch (const json::parse_error& e) {
-    // Drop the library's "[json.exception.parse_error.101] " tag; keep the position.
-    const std::string message = e.what();
-    const size_t tag_end = message.find("] ");
-    throw Error("not valid JSON (" +
-                (tag_end == std::string::npos ? message : message.substr(tag_end + 2)) + ")");
-  }
+  const json root = parseJson(text);
   const Node node{root, ""};
   if (!root.is_object()) fail(node, "a scene must be a JSON object");
   Scene scene;
