@@ -74,6 +74,15 @@ std::string parseError(const std::string& text) {
 
 // --- parsing ------------------------------------------------------------------------------
 
+TEST(SceneParse, LargestValuesInRangeAreAccepted) {
+  const Scene scene = parseScene(sceneJson(
+      R"({"type": "plane", "id": 16777215, "point": [0, -1e6, 0], "normal": [0, 1, 0]},
+         {"type": "sphere", "center": [0, 1, 0], "radius": 1e6})",
+      "\"position\": [0, 3, 5], \"target\": [0, 0, 0], \"fov_x_deg\": 60", "\"ao_distance\": 1e6"));
+  EXPECT_EQ(scene.planes.at(0).id, 16777215);
+  EXPECT_EQ(scene.ao_distance, 1e6f);
+}
+
 TEST(SceneParse, ErrorsNameTheKey) {
   const std::string floor = R"({"type": "plane", "point": [0, 0, 0], "normal": [0, 1, 0]})";
   struct Case {
@@ -104,16 +113,16 @@ TEST(SceneParse, ErrorsNameTheKey) {
        "\"ao_distance\" is required"},
       {sceneJson(floor, "\"position\": [0, 3, 5], \"target\": [0, 0, 0], \"fov_x_deg\": 60",
                  "\"ao_distance\": -1"),
-       "\"ao_distance\" must be a number > 0"},
+       "\"ao_distance\" must be a number in (0, 1e6]"},
       {R"({"camera": {"position": [0, 3, 5], "target": [0, 0, 0], "fov_x_deg": 60},
            "ao_distance": 1})",
        "\"primitives\" is required"},
       {sceneJson(floor + R"(, {"type": "box", "center": [0, 1, 0]})"),
        "primitives[1] (box): \"size\" is required"},
       {sceneJson(R"({"type": "box", "center": [0, 1, 0], "size": [1, 0, 1]})"),
-       "primitives[0] (box): \"size\" must be 3 numbers > 0"},
+       "primitives[0] (box): \"size\" must be 3 numbers in (0, 1e6]"},
       {sceneJson(R"({"type": "sphere", "center": [0, 1, 0], "radius": 0})"),
-       "primitives[0] (sphere): \"radius\" must be a number > 0"},
+       "primitives[0] (sphere): \"radius\" must be a number in (0, 1e6]"},
       {sceneJson(R"({"type": "plane", "point": [0, 0, 0], "normal": [0, 0, 0]})"),
        "primitives[0] (plane): \"normal\" must not be zero"},
       {sceneJson(R"({"type": "plane", "point": [0, 0, 0], "normal": [0, 1, 0],
@@ -134,10 +143,31 @@ TEST(SceneParse, ErrorsNameTheKey) {
        "primitives[0] (terrain): \"tessellation\" must be"},
       {sceneJson(R"({"type": "terrain", "origin": [0, 0, 0], "size": [10, 10],
                      "height": {"sines": [{"amplitude": 1, "wavelength": 0}]}})"),
-       "primitives[0] (terrain): height.sines[0]: \"wavelength\" must be a number > 0"},
+       "primitives[0] (terrain): height.sines[0]: \"wavelength\" must be a number in (0, 1e6]"},
       {sceneJson(R"({"type": "terrain", "origin": [0, 0, 0], "size": [10, 10],
                      "height": {"sines": [{"wavelength": 3}]}})"),
        "height.sines[0]: \"amplitude\" is required"},
+      // Finite but far out of range: the message gives the range.
+      {sceneJson(floor, "\"position\": [0, 3, 5], \"target\": [0, 0, 0], \"fov_x_deg\": 60",
+                 "\"ao_distance\": 1e308"),
+       "\"ao_distance\" must be a number in (0, 1e6]"},
+      {sceneJson(floor, "\"position\": [0, 3, 1e300], \"target\": [0, 0, 0], \"fov_x_deg\": 60"),
+       "camera: \"position\" must be 3 numbers in [-1e6, 1e6]"},
+      {sceneJson(R"({"type": "sphere", "center": [0, 1, 0], "radius": 2e6})"),
+       "primitives[0] (sphere): \"radius\" must be a number in (0, 1e6]"},
+      {sceneJson(R"({"type": "box", "center": [0, 1, 0], "size": [1, 1e300, 1]})"),
+       "primitives[0] (box): \"size\" must be 3 numbers in (0, 1e6]"},
+      {sceneJson(R"({"type": "plane", "point": [0, 0, 0], "normal": [0, 1e7, 0]})"),
+       "primitives[0] (plane): \"normal\" must be 3 numbers in [-1e6, 1e6]"},
+      {sceneJson(R"({"type": "terrain", "origin": [0, 0, 0], "size": [10, 1e9],
+                     "height": {"sines": [{"amplitude": 1, "wavelength": 3}]}})"),
+       "primitives[0] (terrain): \"size\" must be 2 numbers in (0, 1e6]"},
+      {sceneJson(R"({"type": "terrain", "origin": [0, 0, 0], "size": [10, 10],
+                     "height": {"sines": [{"amplitude": -1e200, "wavelength": 3}]}})"),
+       "height.sines[0]: \"amplitude\" must be a number in [-1e6, 1e6]"},
+      {sceneJson(R"({"type": "terrain", "origin": [0, 0, 0], "size": [10, 10],
+                     "height": {"sines": [{"amplitude": 1, "wavelength": 3, "phase_deg": 1e300}]}})"),
+       "height.sines[0]: \"phase_deg\" must be a number in [-1e6, 1e6]"},
   };
   for (const Case& c : cases) {
     const std::string message = parseError(c.text);
@@ -644,6 +674,16 @@ TEST(SceneCli, RefusesBadOptionsAndOverwritingTheScene) {
     EXPECT_EQ(r.exit_code, 2) << args.back() << ": " << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   }
+  // A finite number far out of range: the message gives the range.
+  std::string text = before;
+  const size_t at = text.find("\"ao_distance\"");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, text.find_first_of(",}", at) - at, "\"ao_distance\": 1e308");
+  std::ofstream((dir / "far.json").string()) << text;
+  r = runCli(dir, {(dir / "far.json").string(), "-o", out});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "ssao: scene '" + (dir / "far.json").string() +
+                       "': \"ao_distance\" must be a number in (0, 1e6]\n");
   r = runCli(dir, {(dir / "nope.json").string(), "-o", out});
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("nope.json"), std::string::npos) << r.err;

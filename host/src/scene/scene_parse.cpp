@@ -26,7 +26,7 @@ constexpr int kMaxTessellation = 4096;
 constexpr int kMaxDefaultTruthTessellation = 2048;
 
 // A JSON object and where it sits in the file, for messages such as
-// `primitives[2] (box): "size" must be 3 numbers > 0`.
+// `primitives[2] (box): "size" must be 3 numbers in (0, 1e6]`.
 struct Node {
   const json& object;
   std::string where;
@@ -51,16 +51,20 @@ bool isFinite(const json& value) {
 
 using Check = std::function<bool(double)>;
 
-bool anyValue(double) {
-  return true;
+// Lengths, coordinates and angles are used as floats; far beyond any scene, a number is refused
+// with its range, before it turns into infinity.
+constexpr double kMaxMagnitude = 1e6;
+
+bool bounded(double v) {
+  return std::fabs(v) <= kMaxMagnitude;
 }
 bool positive(double v) {
-  return v > 0.0;
+  return v > 0.0 && v <= kMaxMagnitude;
 }
 
 // A finite number satisfying `ok`; `fallback` when absent and not required (no fallback).
 double number(const Node& node, const char* key, const char* expectation,
-              std::optional<double> fallback = std::nullopt, const Check& ok = anyValue) {
+              std::optional<double> fallback = std::nullopt, const Check& ok = bounded) {
   const json* value = find(node, key);
   if (value == nullptr) {
     if (!fallback) fail(node, quoted(key) + " is required (" + expectation + ")");
@@ -75,7 +79,7 @@ int integer(const Node& node, const char* key, const char* expectation, double l
             std::optional<int> fallback = std::nullopt) {
   const json* value = find(node, key);
   if (value == nullptr && fallback) return *fallback;
-  const double v = number(node, key, expectation);
+  const double v = number(node, key, expectation, std::nullopt, [](double) { return true; });
   if (v != std::floor(v) || v < lo || v > hi) fail(node, quoted(key) + " must be " + expectation);
   return static_cast<int>(v);
 }
@@ -83,7 +87,7 @@ int integer(const Node& node, const char* key, const char* expectation, double l
 // An array of `n` finite numbers, each satisfying `ok`.
 std::vector<double> numbers(const Node& node, const char* key, size_t n, const char* expectation,
                             std::optional<std::vector<double>> fallback = std::nullopt,
-                            const Check& ok = anyValue) {
+                            const Check& ok = bounded) {
   const json* value = find(node, key);
   if (value == nullptr) {
     if (!fallback) fail(node, quoted(key) + " is required (" + expectation + ")");
@@ -102,7 +106,7 @@ glm::vec3 vec3(const Node& node, const char* key,
                std::optional<glm::vec3> fallback = std::nullopt) {
   std::optional<std::vector<double>> fb;
   if (fallback) fb = std::vector<double>{fallback->x, fallback->y, fallback->z};
-  const auto v = numbers(node, key, 3, "3 numbers", fb);
+  const auto v = numbers(node, key, 3, "3 numbers in [-1e6, 1e6]", fb);
   return glm::vec3(v[0], v[1], v[2]);
 }
 
@@ -169,7 +173,7 @@ ScenePlane parsePlane(const Node& node, int index) {
   plane.point = vec3(node, "point");
   plane.normal = direction(node, "normal");
   if (find(node, "size") != nullptr) {
-    const auto size = numbers(node, "size", 2, "2 numbers > 0", std::nullopt, positive);
+    const auto size = numbers(node, "size", 2, "2 numbers in (0, 1e6]", std::nullopt, positive);
     plane.size = glm::vec2(size[0], size[1]);
   }
   // The tangent is projected into the plane; by default world X, or world Z for planes
@@ -187,7 +191,7 @@ SceneBox parseBox(const Node& node, int index) {
   SceneBox box;
   box.id = primitiveId(node, index);
   box.center = vec3(node, "center");
-  const auto size = numbers(node, "size", 3, "3 numbers > 0", std::nullopt, positive);
+  const auto size = numbers(node, "size", 3, "3 numbers in (0, 1e6]", std::nullopt, positive);
   box.size = glm::vec3(size[0], size[1], size[2]);
   box.rotation_deg = vec3(node, "rotation_deg", glm::vec3(0.0f));
   return box;
@@ -197,7 +201,7 @@ SceneSphere parseSphere(const Node& node, int index) {
   SceneSphere sphere;
   sphere.id = primitiveId(node, index);
   sphere.center = vec3(node, "center");
-  sphere.radius = static_cast<float>(number(node, "radius", "a number > 0", {}, positive));
+  sphere.radius = static_cast<float>(number(node, "radius", "a number in (0, 1e6]", {}, positive));
   return sphere;
 }
 
@@ -214,11 +218,13 @@ std::vector<TerrainWave> parseHeight(const Node& terrain) {
     const Node wave_node{(*sines)[i], node.where + ".sines[" + std::to_string(i) + "]"};
     if (!wave_node.object.is_object()) fail(wave_node, "must be an object");
     TerrainWave wave;
-    wave.amplitude = static_cast<float>(number(wave_node, "amplitude", "a number"));
+    wave.amplitude = static_cast<float>(number(wave_node, "amplitude", "a number in [-1e6, 1e6]"));
     wave.wavelength =
-        static_cast<float>(number(wave_node, "wavelength", "a number > 0", {}, positive));
-    wave.direction_deg = static_cast<float>(number(wave_node, "direction_deg", "a number", 0.0));
-    wave.phase_deg = static_cast<float>(number(wave_node, "phase_deg", "a number", 0.0));
+        static_cast<float>(number(wave_node, "wavelength", "a number in (0, 1e6]", {}, positive));
+    wave.direction_deg =
+        static_cast<float>(number(wave_node, "direction_deg", "a number in [-1e6, 1e6]", 0.0));
+    wave.phase_deg =
+        static_cast<float>(number(wave_node, "phase_deg", "a number in [-1e6, 1e6]", 0.0));
     waves.push_back(wave);
   }
   return waves;
@@ -228,7 +234,7 @@ SceneTerrain parseTerrain(const Node& node, int index) {
   SceneTerrain terrain;
   terrain.id = primitiveId(node, index);
   terrain.origin = vec3(node, "origin");
-  const auto size = numbers(node, "size", 2, "2 numbers > 0", std::nullopt, positive);
+  const auto size = numbers(node, "size", 2, "2 numbers in (0, 1e6]", std::nullopt, positive);
   terrain.size = glm::vec2(size[0], size[1]);
   terrain.waves = parseHeight(node);
   const std::string range = "an integer in [1, " + std::to_string(kMaxTessellation) + "]";
@@ -291,7 +297,8 @@ Scene parseScene(const std::string& text) {
   if (!root.is_object()) fail(node, "a scene must be a JSON object");
   Scene scene;
   parseCamera(node, scene);
-  scene.ao_distance = static_cast<float>(number(node, "ao_distance", "a number > 0", {}, positive));
+  scene.ao_distance =
+      static_cast<float>(number(node, "ao_distance", "a number in (0, 1e6]", {}, positive));
   parsePrimitives(node, scene);
   return scene;
 }
