@@ -755,6 +755,48 @@ TEST_F(CliUsage, NoArgumentsIsUsageError) {
   EXPECT_TRUE(Contains(capturedStdout(), "usage"));
 }
 
+// `ssao COMMAND --help` prints that command's usage on stdout and exits 0; that usage, the
+// overall `ssao --help` and the README list every option the command takes.
+TEST_F(CliUsage, EveryCommandHasHelpListingEveryOption) {
+  const std::vector<std::pair<std::string, std::vector<std::string>>> commands = {
+      {"render",
+       {"-o", "--output", "--png", "--report", "--camera", "--fov-x", "--depth", "--normal",
+        "--terrain-depth", "--normal-space", "--no-normals", "--preset", "--set", "--device",
+        "--sky-depth", "--seed"}},
+      {"scene",
+       {"-o", "--output", "--width", "--height", "--spp", "--seed", "--threads", "--progress"}},
+      {"compare",
+       {"--cand-channel", "--ref-channel", "--depth-channel", "--sky-depth", "--diff", "--diff-png",
+        "--json"}},
+      {"devices", {}},
+  };
+  const RunResult all = ssao({"--help"});
+  expectSuccess(all);
+  const std::string usage = capturedStdout();
+  const std::string readme = readBytes(kDataDir.parent_path() / "README.md");
+  for (const auto& [command, options] : commands) {
+    SCOPED_TRACE(command);
+    for (const char* help : {"--help", "-h"}) {
+      const RunResult r = ssao({command, help});
+      expectSuccess(r);
+      EXPECT_EQ(r.err, "");
+      const std::string text = capturedStdout();
+      EXPECT_EQ(text.rfind("usage: ssao " + command, 0), 0u) << text;
+      for (const std::string& option : options) {
+        EXPECT_TRUE(Contains(text, " " + option + " ") || Contains(text, " " + option + ","))
+            << option << " is not in `ssao " << command << " --help`:\n"
+            << text;
+      }
+    }
+    EXPECT_TRUE(Contains(usage, "ssao " + command)) << usage;
+    for (const std::string& option : options) {
+      EXPECT_TRUE(Contains(usage, " " + option + " ") || Contains(usage, " " + option + ","))
+          << option << " is not in `ssao --help`";
+      EXPECT_TRUE(Contains(readme, option)) << option << " is not in README.md";
+    }
+  }
+}
+
 TEST_F(CliUsage, RenderWithoutOutputIsUsageError) {
   expectError(ssao({"render", kBlenderExr.string()}), 2, "-o");
 }

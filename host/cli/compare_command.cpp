@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "options.hpp"
 #include "output_files.hpp"
 #include "ssao/compare.hpp"
 #include "ssao/error.hpp"
@@ -20,7 +21,7 @@
 namespace ssao::cli {
 namespace {
 
-constexpr char kCompareUsage[] =
+constexpr char kCompareSynopsis[] =
     "usage: ssao compare CAND.exr REF.exr [--cand-channel NAME] [--ref-channel NAME]"
     " [--depth-channel NAME] [--sky-depth D] [--diff FILE.exr] [--diff-png FILE.png] [--json]";
 
@@ -35,6 +36,7 @@ struct CompareArgs {
   std::string ref_channel, depth_channel;  // empty: detect
   std::string diff, diff_png;
   bool json = false;
+  bool help = false;
   CompareOptions options;
 };
 
@@ -43,6 +45,10 @@ CompareArgs parseCompareArgs(const Args& args) {
   std::vector<std::string> positional;
   for (ArgCursor arg(args); arg.next();) {
     const std::string& a = arg.current();
+    if (a == "-h" || a == "--help") {
+      o.help = true;
+      return o;
+    }
     // An empty name would silently mean "detect" for the reference and depth.
     auto channel = [&]() -> const std::string& {
       const std::string& v = arg.value();
@@ -69,14 +75,14 @@ CompareArgs parseCompareArgs(const Args& args) {
         throw UsageError("--sky-depth: '" + v + "' is not a positive number");
       o.options.sky_depth = d;
     } else if (!a.empty() && a[0] == '-') {
-      throw UsageError("unknown option '" + a + "' (" + kCompareUsage + ")");
+      throw UsageError("unknown option '" + a + "' (" + kCompareSynopsis + ")");
     } else {
       positional.push_back(a);
     }
   }
   if (positional.size() != 2)
     throw UsageError("compare needs two EXRs, the candidate and the reference (" +
-                     std::string(kCompareUsage) + ")");
+                     std::string(kCompareSynopsis) + ")");
   o.candidate = positional[0];
   o.reference = positional[1];
   return o;
@@ -205,6 +211,10 @@ std::string json(const CompareArgs& o, const std::string& ref_channel, const Dep
 
 int compareCommand(const Args& args) {
   const CompareArgs o = parseCompareArgs(args);
+  if (o.help) {
+    std::cout << kCompareUsage;
+    return 0;
+  }
   checkOutputs(o);
 
   const std::vector<std::string> cand_names = exrChannelNames(o.candidate);

@@ -2,11 +2,16 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "options.hpp"
 #include "ssao/device.hpp"
 
 namespace ssao::cli {
 
 int devicesCommand(const Args& args) {
+  if (args.size() == 1 && (args[0] == "-h" || args[0] == "--help")) {
+    std::cout << kDevicesUsage;
+    return 0;
+  }
   if (!args.empty()) throw UsageError("devices takes no arguments");
   for (const DeviceInfo& d : listDevices()) {
     std::cout << d.platform << " / " << d.name << "\n"

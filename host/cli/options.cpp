@@ -9,12 +9,10 @@
 
 namespace ssao::cli {
 
-const char* kUsage =
-    "usage: ssao render IN.exr -o OUT.exr [options]\n"
-    "       ssao scene SCENE.json -o OUT.exr [--width W --height H --spp N]  (--help)\n"
-    "       ssao compare CAND.exr REF.exr [--json] [--diff D.exr] [--diff-png D.png]\n"
-    "       ssao devices\n"
-    "render options:\n"
+namespace {
+
+const std::string kRenderOptions =
+    "  -o, --output OUT.exr    the AO image: FLOAT channel Y, 1 open, 0 occluded\n"
     "  --png FILE              8-bit grayscale preview of the AO\n"
     "  --report FILE.json      settings, device, per-kernel device ms, total_device_ms\n"
     "  --camera FILE.json      camera (else --fov-x, IN.json / IN.camera.json, EXR Note,\n"
@@ -31,6 +29,52 @@ const char* kUsage =
     "                          (default: $SSAO_DEVICE, else first GPU, else first CPU)\n"
     "  --sky-depth D           depths >= D are sky (default 1e9)\n"
     "  --seed N                seed of the per-pixel ray rotation (default 0)\n";
+
+const std::string kSceneOptions =
+    "  -o, --output OUT.exr    Z, N.X/N.Y/N.Z, id, terrain.Z, AO.Y (ground truth) and\n"
+    "                          AO.stderr; the camera JSON goes to OUT.json beside it\n"
+    "                          (not when OUT is a device or a FIFO)\n"
+    "  --width W, --height H   image size (default: the scene's; one alone keeps its aspect)\n"
+    "  --spp N                 AO rays per pixel (default 256)\n"
+    "  --seed S                seed of the AO rays (default 1)\n"
+    "  --threads T             worker threads (default: all)\n"
+    "  --progress              progress bar on stderr even when it is not a terminal\n";
+
+const std::string kCompareOptions =
+    "  --cand-channel NAME     the candidate's AO channel (default Y)\n"
+    "  --ref-channel NAME      the reference's AO channel (default AO.Y, else ViewLayer.AO.R)\n"
+    "  --depth-channel NAME    depth for the sky and silhouette masks, from the reference,\n"
+    "                          else the candidate (default Z, ViewLayer.Depth.Z, depth.Z)\n"
+    "  --sky-depth D           depths >= D are sky and not compared (default 1e9)\n"
+    "  --diff FILE.exr         candidate - reference per pixel (channel Y, 0 on the sky)\n"
+    "  --diff-png FILE.png     the difference in colour: blue too dark, red too open\n"
+    "  --json                  the metrics as JSON instead of a table\n";
+
+const std::string kHelpOption = "  -h, --help              this text\n";
+
+}  // namespace
+
+const std::string kRenderUsage =
+    "usage: ssao render IN.exr -o OUT.exr [options]\n" + kRenderOptions + kHelpOption;
+const std::string kSceneUsage =
+    "usage: ssao scene SCENE.json -o OUT.exr [options]\n" + kSceneOptions + kHelpOption;
+const std::string kCompareUsage =
+    "usage: ssao compare CAND.exr REF.exr [options]\n"
+    "RMSE, MAE, bias, PSNR and SSIM of CAND against REF over the pixels that show geometry,\n"
+    "interior and silhouettes apart.\n" +
+    kCompareOptions + kHelpOption;
+const std::string kDevicesUsage =
+    "usage: ssao devices\n"
+    "Lists the OpenCL platforms and devices with their capabilities, and the C++ reference\n"
+    "(--device reference), which is always there.\n";
+const std::string kUsage =
+    "usage: ssao render IN.exr -o OUT.exr [options]\n"
+    "       ssao scene SCENE.json -o OUT.exr [options]\n"
+    "       ssao compare CAND.exr REF.exr [options]\n"
+    "       ssao devices\n"
+    "       ssao COMMAND --help\n"
+    "render options:\n" +
+    kRenderOptions + "scene options:\n" + kSceneOptions + "compare options:\n" + kCompareOptions;
 
 namespace {
 
@@ -52,7 +96,10 @@ RenderOptions parseRenderOptions(const std::vector<std::string>& args) {
 
   for (ArgCursor arg(args); arg.next();) {
     const std::string& a = arg.current();
-    if (a == "-o" || a == "--output") {
+    if (a == "-h" || a == "--help") {
+      o.help = true;
+      return o;
+    } else if (a == "-o" || a == "--output") {
       o.output = arg.value();
     } else if (a == "--png") {
       o.png = arg.value();

@@ -26,11 +26,13 @@ struct RenderOptions {
   ConfigVars vars;
   SSAOSettings settings;
   std::string preset;  // "default" or "hq": the instance the settings started from
+  bool help = false;   // -h / --help: print kRenderUsage, nothing else parsed
 };
 
 // Parses the arguments after "render". Throws UsageError.
 RenderOptions parseRenderOptions(const std::vector<std::string>& args);
 
-extern const char* kUsage;
+// Usage texts: each subcommand's (its --help), and kUsage, all of them together.
+extern const std::string kRenderUsage, kSceneUsage, kCompareUsage, kDevicesUsage, kUsage;
 
 }  // namespace ssao::cli

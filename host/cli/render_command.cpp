@@ -1,4 +1,5 @@
 // `ssao render IN.exr -o OUT.exr ...`: a G-buffer EXR in, an AO EXR (+ PNG, + report) out.
+#include <iostream>
 #include <memory>
 
 #include "commands.hpp"
@@ -37,6 +38,10 @@ void checkOutputs(const RenderOptions& o) {
 
 int renderCommand(const Args& args) {
   const RenderOptions o = parseRenderOptions(args);
+  if (o.help) {
+    std::cout << kRenderUsage;
+    return 0;
+  }
   checkOutputs(o);
   ChannelRequest channels = o.channels;
   const GBuffer g = readGBuffer(o.input, channels);

@@ -11,22 +11,13 @@
 #include <string>
 
 #include "commands.hpp"
+#include "options.hpp"
 #include "output_files.hpp"
 #include "ssao/error.hpp"
 #include "ssao/scene.hpp"
 
 namespace ssao::cli {
 namespace {
-
-const char* kSceneUsage =
-    "usage: ssao scene SCENE.json -o OUT.exr [options]\n"
-    "Writes Z, N.X/N.Y/N.Z, id, terrain.Z, AO.Y (ground truth) and AO.stderr to OUT.exr and\n"
-    "the camera JSON to OUT.json (not when OUT is a device or a FIFO).\n"
-    "  --width W, --height H   image size (default: the scene's; one alone keeps its aspect)\n"
-    "  --spp N                 AO rays per pixel (default 256)\n"
-    "  --seed S                seed of the AO rays (default 1)\n"
-    "  --threads T             worker threads (default: all)\n"
-    "  --progress              progress bar on stderr even when it is not a terminal\n";
 
 struct SceneOptions {
   std::string input, output;
