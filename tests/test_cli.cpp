@@ -797,6 +797,31 @@ TEST_F(CliUsage, EveryCommandHasHelpListingEveryOption) {
   }
 }
 
+// An empty or blank SSAO_DEVICE is ignored, as if unset; a set one is used.
+TEST_F(CliUsage, EmptySsaoDeviceIsIgnored) {
+  const auto deviceOf = [&](const std::vector<std::string>& env,
+                            const std::vector<std::string>& extra = {}) {
+    std::vector<std::string> args = {"render",     kBlenderExr.string(), "-o",
+                                     p("out.exr"), "--report",           p("r.json")};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const RunResult r = ssao(args, env);
+    expectSuccess(r);
+    return fs::exists(path("r.json")) ? readJson(path("r.json"))["device"].get<std::string>()
+                                      : std::string("(no report)");
+  };
+  const std::string by_default = deviceOf({});
+  EXPECT_NE(by_default, "(no report)");
+  EXPECT_EQ(deviceOf({"SSAO_DEVICE="}), by_default);
+  EXPECT_EQ(deviceOf({"SSAO_DEVICE=  "}), by_default);
+  EXPECT_EQ(deviceOf({"SSAO_DEVICE="}, {"--device", "reference"}), "reference (scalar C++)");
+  EXPECT_EQ(deviceOf({"SSAO_DEVICE=reference"}), "reference (scalar C++)");
+  expectError(
+      ssao({"render", kBlenderExr.string(), "-o", p("bad.exr")}, {"SSAO_DEVICE=no-such-device"}), 1,
+      "no-such-device", {"bad.exr"});
+  expectError(ssao({"render", kBlenderExr.string(), "-o", p("bad.exr"), "--device", " "}), 2,
+              "--device", {"bad.exr"});
+}
+
 TEST_F(CliUsage, RenderWithoutOutputIsUsageError) {
   expectError(ssao({"render", kBlenderExr.string()}), 2, "-o");
 }

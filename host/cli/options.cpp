@@ -78,6 +78,10 @@ const std::string kUsage =
 
 namespace {
 
+bool isBlank(const std::string& text) {
+  return text.find_first_not_of(" \t\n\r\f\v") == std::string::npos;
+}
+
 float parseFloatOption(const std::string& name, const std::string& text) {
   char* end = nullptr;
   const float v = std::strtof(text.c_str(), &end);
@@ -91,7 +95,8 @@ float parseFloatOption(const std::string& name, const std::string& text) {
 RenderOptions parseRenderOptions(const std::vector<std::string>& args) {
   RenderOptions o;
   o.sky_depth = kDefaultSkyDepth;
-  if (const char* d = std::getenv("SSAO_DEVICE")) o.device = d;
+  // An empty (or blank) SSAO_DEVICE is as if unset, not a substring every device matches.
+  if (const char* d = std::getenv("SSAO_DEVICE"); d && !isBlank(d)) o.device = d;
   std::vector<std::pair<std::string, std::string>> sets;
 
   for (ArgCursor arg(args); arg.next();) {
@@ -139,6 +144,8 @@ RenderOptions parseRenderOptions(const std::vector<std::string>& args) {
       sets.emplace_back(v.substr(0, eq), v.substr(eq + 1));
     } else if (a == "--device") {
       o.device = arg.value();
+      if (isBlank(o.device))
+        throw UsageError("--device needs a device name (a substring) or 'reference'");
     } else if (a == "--sky-depth") {
       o.sky_depth = parseFloatOption(a, arg.value());
       if (!(o.sky_depth > 0.0f)) throw UsageError("--sky-depth must be > 0");

@@ -93,7 +93,9 @@ std::vector<DeviceInfo> listDevices() {
 
 Device::Device(const std::string& selector) {
   bool found = false;
-  const std::string want = lower(selector);
+  // A blank selector is no selector: it would match every device, whatever its type.
+  const bool blank = selector.find_first_not_of(" \t\n\r\f\v") == std::string::npos;
+  const std::string want = blank ? std::string() : lower(selector);
   for (cl_device_type pass :
        {cl_device_type(CL_DEVICE_TYPE_GPU), cl_device_type(CL_DEVICE_TYPE_CPU),
         cl_device_type(CL_DEVICE_TYPE_ALL)}) {
