@@ -834,16 +834,26 @@ TEST_F(CliUsage, UnknownCommandIsUsageError) {
   expectError(ssao({"paint"}), 2, "paint");
 }
 
-// No OpenCL platform at all (the ICD loader pointed at an empty vendor directory): a clear
-// message naming the package to install, and the reference path still renders.
+// No OpenCL platform at all (the ICD loader pointed at an empty vendor directory, or at one
+// that does not exist): `devices` says so, naming the package to install, still lists the
+// reference and succeeds; a render on OpenCL fails with that message, the reference path
+// still renders.
 TEST_F(CliUsage, WithoutOpenCLTheReferencePathStillWorks) {
   fs::create_directories(root_ / "no-vendors");
   const std::vector<std::string> env = {"OCL_ICD_VENDORS=" + (root_ / "no-vendors").string()};
-  RunResult r = ssao({"devices"}, env);
-  EXPECT_EQ(r.exit_code, 1) << r;
-  EXPECT_TRUE(IsOneLine(r.err));
-  EXPECT_TRUE(Contains(r.err, "pocl-opencl-icd")) << r;
-  r = ssao({"render", kBlenderExr.string(), "-o", p("out.exr")}, env);
+  for (const std::string& vendors :
+       {(root_ / "no-vendors").string(), std::string("/nonexistent")}) {
+    SCOPED_TRACE(vendors);
+    const RunResult r = ssao({"devices"}, {"OCL_ICD_VENDORS=" + vendors});
+    expectSuccess(r);
+    EXPECT_EQ(r.err, "");
+    const std::string out = capturedStdout();
+    EXPECT_TRUE(Contains(out, "no OpenCL platform found")) << out;
+    EXPECT_TRUE(Contains(out, "pocl-opencl-icd")) << out;
+    EXPECT_TRUE(Contains(out, "reference (scalar C++")) << out;
+    EXPECT_FALSE(Contains(out, "Portable Computing Language")) << out;
+  }
+  RunResult r = ssao({"render", kBlenderExr.string(), "-o", p("out.exr")}, env);
   expectError(r, 1, "pocl-opencl-icd");
   r = ssao({"render", kBlenderExr.string(), "-o", p("out.exr"), "--device", "reference"}, env);
   expectSuccess(r);

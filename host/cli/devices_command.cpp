@@ -1,9 +1,11 @@
 // `ssao devices`: the OpenCL platforms and devices, with the capabilities the effect uses.
 #include <iostream>
+#include <vector>
 
 #include "commands.hpp"
 #include "options.hpp"
 #include "ssao/device.hpp"
+#include "ssao/error.hpp"
 
 namespace ssao::cli {
 
@@ -13,7 +15,14 @@ int devicesCommand(const Args& args) {
     return 0;
   }
   if (!args.empty()) throw UsageError("devices takes no arguments");
-  for (const DeviceInfo& d : listDevices()) {
+  // No OpenCL platform at all is worth saying, not an error: the reference still runs.
+  std::vector<DeviceInfo> devices;
+  try {
+    devices = listDevices();
+  } catch (const Error& e) {
+    std::cout << e.what() << "\n";
+  }
+  for (const DeviceInfo& d : devices) {
     std::cout << d.platform << " / " << d.name << "\n"
               << "  type " << d.type << ", " << d.version << ", driver " << d.driver_version << ", "
               << d.c_version << "\n"
