@@ -4,11 +4,15 @@
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputFile.h>
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -19,6 +23,7 @@
 #include <random>
 #include <set>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "cli_runner.hpp"
@@ -68,6 +73,58 @@ void writeBytes(const fs::path& path, const std::string& bytes) {
 bool Contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
+
+// Reads everything written to a FIFO, on a thread, until the writer closes it.
+class FifoReader {
+ public:
+  explicit FifoReader(const fs::path& path) : path_(path) {
+    if (::mkfifo(path.c_str(), 0644) != 0) {
+      ADD_FAILURE() << "mkfifo " << path << ": " << std::strerror(errno);
+      return;
+    }
+    hold_ = ::open(path.c_str(), O_RDONLY | O_NONBLOCK);  // keeps the FIFO itself reachable
+    thread_ = std::thread([this] { bytes_ = readBytes(path_); });
+  }
+  // The bytes read. When nothing ever wrote to the FIFO (or it was replaced), a writer opened
+  // through the held descriptor unblocks the reader first.
+  const std::string& finish() {
+    if (thread_.joinable()) {
+      const std::string fifo = "/proc/self/fd/" + std::to_string(hold_);
+      const int fd = ::open(fifo.c_str(), O_WRONLY | O_NONBLOCK);
+      if (fd >= 0) ::close(fd);
+      thread_.join();
+    }
+    if (hold_ >= 0) ::close(hold_);
+    hold_ = -1;
+    return bytes_;
+  }
+  ~FifoReader() { finish(); }
+
+ private:
+  fs::path path_;
+  int hold_ = -1;
+  std::string bytes_;
+  std::thread thread_;
+};
+
+bool isFifo(const fs::path& path) {
+  struct stat st;
+  return ::lstat(path.c_str(), &st) == 0 && S_ISFIFO(st.st_mode);
+}
+
+bool isCharDevice(const fs::path& path) {
+  struct stat st;
+  return ::lstat(path.c_str(), &st) == 0 && S_ISCHR(st.st_mode);
+}
+
+// A private node of /dev/null's device (1, 3), so that a regression harms only the test's own
+// directory. False where devices cannot be made (not root).
+bool makeNullDevice(const fs::path& path) {
+  return ::mknod(path.c_str(), S_IFCHR | 0666, ::makedev(1, 3)) == 0;
+}
+
+const std::string kExrMagic = "\x76\x2f\x31\x01";
+const std::string kPngMagic = "\x89PNG\r\n\x1a\n";
 
 // --- reading results ----------------------------------------------------------------------
 
@@ -300,6 +357,31 @@ TEST_F(CliCamera, FovWithNoNormalsRenders) {
   EXPECT_TRUE(fs::exists(path("out.exr")));
 }
 
+// A number out of range in the camera JSON beside the input, given with --camera, or in the
+// EXR's Note, or in a scene: one line naming the file and the key, not the parser's own text.
+TEST_F(CliCamera, OutOfRangeNumbersNameTheFileAndTheKey) {
+  copyIn(kBlenderExr, "in.exr");
+  std::string camera = readBytes(kBlenderJson);
+  const size_t far = camera.find("\"far\": ");
+  ASSERT_NE(far, std::string::npos);
+  camera.replace(far, camera.find_first_of(",}", far) - far, "\"far\": 1e999");
+  writeBytes(path("in.json"), camera);
+  RunResult r = ssao({"render", p("in.exr"), "-o", p("out.exr")});
+  expectError(r, 1, "camera file '" + p("in.json") + "': \"far\" is out of range (1e999");
+  r = ssao({"render", kBlenderExr.string(), "--camera", p("in.json"), "-o", p("out.exr")});
+  expectError(r, 1, "camera file '" + p("in.json") + "': \"far\" is out of range (1e999");
+
+  writeSingleChannelExr(p("note.exr"), 4, 4, std::vector<float>(16, 2.0f), "Z", camera);
+  r = ssao({"render", p("note.exr"), "-o", p("out.exr")});
+  expectError(r, 1, "EXR Note attribute of '" + p("note.exr") + "': \"far\" is out of range");
+
+  writeBytes(path("scene.json"), R"({"camera": {"position": [0, 1, 5], "target": [0, 0, 0],
+      "fov_x_deg": 50}, "ao_distance": 1, "primitives": [{"type": "sphere", "center": [0, 0, 0],
+      "radius": 1e999}]})");
+  r = ssao({"scene", p("scene.json"), "-o", p("out.exr")});
+  expectError(r, 1, "scene '" + p("scene.json") + "': \"primitives[0].radius\" is out of range");
+}
+
 // --- channels -----------------------------------------------------------------------------
 
 TEST_F(CliChannels, MissingDepthChannelIsNamed) {
@@ -380,6 +462,47 @@ TEST_F(CliOutput, RefusesToWriteOverInput) {
   EXPECT_EQ(listing(), (std::set<std::string>{"in.exr", "in.json"}));
 }
 
+// The camera file a render reads is an input too: --camera FILE, IN.json or IN.camera.json.
+TEST_F(CliOutput, RefusesToWriteOverTheCameraFile) {
+  copyIn(kBlenderExr, "in.exr");
+  copyIn(kBlenderExr, "b.exr");
+  copyIn(kBlenderJson, "in.json");
+  copyIn(kBlenderJson, "b.camera.json");
+  copyIn(kBlenderJson, "cam.json");
+  const std::string camera = readBytes(kBlenderJson);
+  const std::set<std::string> before = listing();
+  struct Case {
+    std::vector<std::string> args;
+    std::string camera_file;
+  };
+  const std::vector<Case> cases = {
+      {{"render", p("in.exr"), "-o", p("in.json")}, "in.json"},
+      {{"render", p("in.exr"), "-o", p("out.exr"), "--png", p("in.json")}, "in.json"},
+      {{"render", p("in.exr"), "-o", p("out.exr"), "--report", (dir() / "." / "in.json").string()},
+       "in.json"},
+      {{"render", p("b.exr"), "-o", p("out.exr"), "--report", p("b.camera.json")}, "b.camera.json"},
+      {{"render", p("in.exr"), "--camera", p("cam.json"), "-o", p("out.exr"), "--report",
+        p("cam.json")},
+       "cam.json"},
+      {{"compare", p("in.exr"), p("b.exr"), "--cand-channel", "ViewLayer.AO.R", "--diff",
+        p("b.exr")},
+       "b.exr"},
+      {{"compare", p("in.exr"), p("b.exr"), "--cand-channel", "ViewLayer.AO.R", "--diff-png",
+        p("in.exr")},
+       "in.exr"},
+  };
+  const std::string exr = readBytes(path("in.exr"));
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.args.back());
+    expectError(ssao(c.args), 1, c.camera_file);
+    EXPECT_EQ(listing(), before);
+    for (const char* name : {"in.json", "b.camera.json", "cam.json"})
+      EXPECT_EQ(readBytes(path(name)), camera) << name;
+    EXPECT_EQ(readBytes(path("in.exr")), exr);
+    EXPECT_EQ(readBytes(path("b.exr")), exr);
+  }
+}
+
 // The report and the preview are written after the AO image: when one of them cannot be
 // written the render fails, and the AO image must not stay behind either.
 TEST_F(CliOutput, LateWriteFailureLeavesNoOutput) {
@@ -438,6 +561,89 @@ TEST_F(CliOutput, FailedRendersLeaveNoTemporaryFiles) {
   }
 }
 
+// A later output that cannot be put in place (a directory, a missing directory) fails the run
+// before anything is renamed: no new output appears and no old one is replaced.
+TEST_F(CliOutput, UnusableLaterOutputLeavesNothingNewAndNothingReplaced) {
+  writeBytes(path("out.exr"), "old output");
+  writeBytes(path("d.exr"), "old diff");
+  for (const char* name : {"dir.png", "dir.json", "s.json"}) fs::create_directories(path(name));
+  const std::set<std::string> before = listing();
+  const std::vector<std::vector<std::string>> cases = {
+      {"render", kBlenderExr.string(), "-o", p("out.exr"), "--png", p("dir.png")},
+      {"render", kBlenderExr.string(), "-o", p("out.exr"), "--report", p("dir.json")},
+      {"render", kBlenderExr.string(), "-o", p("out.exr"), "--png", p("new.png"), "--report",
+       p("missing/r.json")},
+      {"scene", (kDataDir / "scenes" / "contact.json").string(), "-o", p("s.exr"), "--width", "8",
+       "--height", "6", "--spp", "1"},
+      {"compare", kBlenderExr.string(), kBlenderExr.string(), "--cand-channel", "ViewLayer.AO.R",
+       "--diff", p("d.exr"), "--diff-png", p("dir.png")},
+  };
+  const std::vector<std::string> mentions = {"dir.png", "dir.json", "missing", "s.json", "dir.png"};
+  for (size_t i = 0; i < cases.size(); ++i) {
+    SCOPED_TRACE(cases[i].front() + " " + mentions[i]);
+    expectError(ssao(cases[i]), 1, mentions[i], {"new.png", "s.exr"});
+    EXPECT_EQ(listing(), before);
+    EXPECT_EQ(readBytes(path("out.exr")), "old output");
+    EXPECT_EQ(readBytes(path("d.exr")), "old diff");
+  }
+}
+
+// An output that exists and is not a regular file (a FIFO, a device) is written through, not
+// replaced by a regular file renamed over it.
+TEST_F(CliOutput, FifoAndDeviceOutputsAreWrittenThrough) {
+  const bool have_null = makeNullDevice(path("null"));
+  {
+    FifoReader exr(path("ao.fifo")), png(path("png.fifo"));
+    const RunResult r = ssao({"render", kBlenderExr.string(), "-o", p("ao.fifo"), "--png",
+                              p("png.fifo"), "--report", have_null ? p("null") : p("r.json")});
+    expectSuccess(r);
+    EXPECT_EQ(exr.finish().substr(0, 4), kExrMagic);
+    EXPECT_EQ(png.finish().substr(0, 8), kPngMagic);
+    EXPECT_TRUE(isFifo(path("ao.fifo")));
+    EXPECT_TRUE(isFifo(path("png.fifo")));
+    if (have_null) {
+      EXPECT_TRUE(isCharDevice(path("null")));
+    }
+  }
+  if (have_null) {  // two outputs may share a device
+    const RunResult r = ssao({"render", kBlenderExr.string(), "-o", p("null"), "--png", p("null"),
+                              "--report", p("null"), "--device", "reference"});
+    expectSuccess(r);
+    EXPECT_TRUE(isCharDevice(path("null")));
+  }
+  {
+    const std::string scene = (kDataDir / "scenes" / "contact.json").string();
+    FifoReader exr(path("scene.fifo"));
+    const RunResult r = ssao(
+        {"scene", scene, "-o", p("scene.fifo"), "--width", "8", "--height", "6", "--spp", "1"});
+    expectSuccess(r);
+    EXPECT_EQ(exr.finish().substr(0, 4), kExrMagic);
+    EXPECT_TRUE(isFifo(path("scene.fifo")));
+  }
+  expectSuccess(ssao({"render", kBlenderExr.string(), "-o", p("ao.exr")}));
+  {
+    FifoReader diff(path("diff.fifo")), diff_png(path("diff_png.fifo"));
+    const RunResult r =
+        ssao({"compare", p("ao.exr"), kBlenderExr.string(), "--ref-channel", "ViewLayer.AO.R",
+              "--diff", p("diff.fifo"), "--diff-png", p("diff_png.fifo")});
+    expectSuccess(r);
+    EXPECT_EQ(diff.finish().substr(0, 4), kExrMagic);
+    EXPECT_EQ(diff_png.finish().substr(0, 8), kPngMagic);
+    EXPECT_TRUE(isFifo(path("diff.fifo")));
+    EXPECT_TRUE(isFifo(path("diff_png.fifo")));
+  }
+  std::set<std::string> expected = {"ao.fifo", "png.fifo",  "scene.fifo",
+                                    "ao.exr",  "diff.fifo", "diff_png.fifo"};
+  expected.insert(have_null ? "null" : "r.json");
+  EXPECT_EQ(listing(), expected);  // no temporary files, no camera JSON beside the FIFO
+  // /dev/null itself, only once the private device survived the same run.
+  if (have_null && !HasFailure()) {
+    expectSuccess(ssao({"render", kBlenderExr.string(), "-o", "/dev/null", "--report", "/dev/null",
+                        "--device", "reference"}));
+    EXPECT_TRUE(isCharDevice("/dev/null"));
+  }
+}
+
 // --- bad inputs ---------------------------------------------------------------------------
 
 TEST_F(CliInput, RandomBytesAreAnInputError) {
@@ -456,6 +662,30 @@ TEST_F(CliInput, TruncatedExrIsAnInputError) {
   copyIn(kBlenderJson, "half.json");
   const RunResult r = ssao({"render", p("half.exr"), "-o", p("out.exr")});
   expectError(r, 1, "half.exr");
+}
+
+// A 9 KB EXR whose header declares 16384x16384: refused from the file's size at once, not
+// after allocating gigabytes and reading to an early end of file.
+TEST_F(CliInput, HugeDataWindowInASmallFileIsRefused) {
+  std::mt19937 random(9);
+  std::uniform_real_distribution<float> uniform(1.0f, 100.0f);
+  std::vector<float> depth(48 * 48);
+  for (float& d : depth) d = uniform(random);
+  writeSingleChannelExr(p("small.exr"), 48, 48, depth, "Z");
+  std::string bytes = readBytes(path("small.exr"));
+  ASSERT_GT(bytes.size(), 1024u * 8) << "the offset table of 16384 rows must fit";
+  const std::string tag("dataWindow\0box2i\0", 17);
+  const size_t at = bytes.find(tag);
+  ASSERT_NE(at, std::string::npos);
+  for (int corner : {2, 3})  // xMax, yMax after the size and xMin, yMin
+    for (int b = 0; b < 4; ++b)
+      bytes[at + tag.size() + 4 + 4 * corner + b] = char((16383u >> (8 * b)) & 0xff);
+  writeBytes(path("small.exr"), bytes);
+  const auto start = std::chrono::steady_clock::now();
+  const RunResult r = ssao({"render", p("small.exr"), "-o", p("out.exr"), "--fov-x", "60"});
+  expectError(r, 1, "small.exr");
+  EXPECT_TRUE(Contains(r.err, "16384x16384 data window")) << r;
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(3));
 }
 
 TEST_F(CliInput, NonFiniteAndNonPositiveDepthsAreSky) {
@@ -524,6 +754,73 @@ TEST_F(CliUsage, NoArgumentsIsUsageError) {
   EXPECT_TRUE(Contains(capturedStdout(), "usage"));
 }
 
+// `ssao COMMAND --help` prints that command's usage on stdout and exits 0; that usage, the
+// overall `ssao --help` and the README list every option the command takes.
+TEST_F(CliUsage, EveryCommandHasHelpListingEveryOption) {
+  const std::vector<std::pair<std::string, std::vector<std::string>>> commands = {
+      {"render",
+       {"-o", "--output", "--png", "--report", "--camera", "--fov-x", "--depth", "--normal",
+        "--terrain-depth", "--normal-space", "--no-normals", "--preset", "--set", "--device",
+        "--sky-depth", "--seed"}},
+      {"scene",
+       {"-o", "--output", "--width", "--height", "--spp", "--seed", "--threads", "--progress"}},
+      {"compare",
+       {"--cand-channel", "--ref-channel", "--depth-channel", "--sky-depth", "--diff", "--diff-png",
+        "--json"}},
+      {"devices", {}},
+  };
+  const RunResult all = ssao({"--help"});
+  expectSuccess(all);
+  const std::string usage = capturedStdout();
+  const std::string readme = readBytes(kDataDir.parent_path() / "README.md");
+  for (const auto& [command, options] : commands) {
+    SCOPED_TRACE(command);
+    for (const char* help : {"--help", "-h"}) {
+      const RunResult r = ssao({command, help});
+      expectSuccess(r);
+      EXPECT_EQ(r.err, "");
+      const std::string text = capturedStdout();
+      EXPECT_EQ(text.rfind("usage: ssao " + command, 0), 0u) << text;
+      for (const std::string& option : options) {
+        EXPECT_TRUE(Contains(text, " " + option + " ") || Contains(text, " " + option + ","))
+            << option << " is not in `ssao " << command << " --help`:\n"
+            << text;
+      }
+    }
+    EXPECT_TRUE(Contains(usage, "ssao " + command)) << usage;
+    for (const std::string& option : options) {
+      EXPECT_TRUE(Contains(usage, " " + option + " ") || Contains(usage, " " + option + ","))
+          << option << " is not in `ssao --help`";
+      EXPECT_TRUE(Contains(readme, option)) << option << " is not in README.md";
+    }
+  }
+}
+
+// An empty or blank SSAO_DEVICE is ignored, as if unset; a set one is used.
+TEST_F(CliUsage, EmptySsaoDeviceIsIgnored) {
+  const auto deviceOf = [&](const std::vector<std::string>& env,
+                            const std::vector<std::string>& extra = {}) {
+    std::vector<std::string> args = {"render",     kBlenderExr.string(), "-o",
+                                     p("out.exr"), "--report",           p("r.json")};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const RunResult r = ssao(args, env);
+    expectSuccess(r);
+    return fs::exists(path("r.json")) ? readJson(path("r.json"))["device"].get<std::string>()
+                                      : std::string("(no report)");
+  };
+  const std::string by_default = deviceOf({});
+  EXPECT_NE(by_default, "(no report)");
+  EXPECT_EQ(deviceOf({"SSAO_DEVICE="}), by_default);
+  EXPECT_EQ(deviceOf({"SSAO_DEVICE=  "}), by_default);
+  EXPECT_EQ(deviceOf({"SSAO_DEVICE="}, {"--device", "reference"}), "reference (scalar C++)");
+  EXPECT_EQ(deviceOf({"SSAO_DEVICE=reference"}), "reference (scalar C++)");
+  expectError(
+      ssao({"render", kBlenderExr.string(), "-o", p("bad.exr")}, {"SSAO_DEVICE=no-such-device"}), 1,
+      "no-such-device", {"bad.exr"});
+  expectError(ssao({"render", kBlenderExr.string(), "-o", p("bad.exr"), "--device", " "}), 2,
+              "--device", {"bad.exr"});
+}
+
 TEST_F(CliUsage, RenderWithoutOutputIsUsageError) {
   expectError(ssao({"render", kBlenderExr.string()}), 2, "-o");
 }
@@ -536,16 +833,26 @@ TEST_F(CliUsage, UnknownCommandIsUsageError) {
   expectError(ssao({"paint"}), 2, "paint");
 }
 
-// No OpenCL platform at all (the ICD loader pointed at an empty vendor directory): a clear
-// message naming the package to install, and the reference path still renders.
+// No OpenCL platform at all (the ICD loader pointed at an empty vendor directory, or at one
+// that does not exist): `devices` says so, naming the package to install, still lists the
+// reference and succeeds; a render on OpenCL fails with that message, the reference path
+// still renders.
 TEST_F(CliUsage, WithoutOpenCLTheReferencePathStillWorks) {
   fs::create_directories(root_ / "no-vendors");
   const std::vector<std::string> env = {"OCL_ICD_VENDORS=" + (root_ / "no-vendors").string()};
-  RunResult r = ssao({"devices"}, env);
-  EXPECT_EQ(r.exit_code, 1) << r;
-  EXPECT_TRUE(IsOneLine(r.err));
-  EXPECT_TRUE(Contains(r.err, "pocl-opencl-icd")) << r;
-  r = ssao({"render", kBlenderExr.string(), "-o", p("out.exr")}, env);
+  for (const std::string& vendors :
+       {(root_ / "no-vendors").string(), std::string("/nonexistent")}) {
+    SCOPED_TRACE(vendors);
+    const RunResult r = ssao({"devices"}, {"OCL_ICD_VENDORS=" + vendors});
+    expectSuccess(r);
+    EXPECT_EQ(r.err, "");
+    const std::string out = capturedStdout();
+    EXPECT_TRUE(Contains(out, "no OpenCL platform found")) << out;
+    EXPECT_TRUE(Contains(out, "pocl-opencl-icd")) << out;
+    EXPECT_TRUE(Contains(out, "reference (scalar C++")) << out;
+    EXPECT_FALSE(Contains(out, "Portable Computing Language")) << out;
+  }
+  RunResult r = ssao({"render", kBlenderExr.string(), "-o", p("out.exr")}, env);
   expectError(r, 1, "pocl-opencl-icd");
   r = ssao({"render", kBlenderExr.string(), "-o", p("out.exr"), "--device", "reference"}, env);
   expectSuccess(r);

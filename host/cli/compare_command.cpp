@@ -21,7 +21,7 @@
 namespace ssao::cli {
 namespace {
 
-constexpr char kCompareUsage[] =
+constexpr char kCompareSynopsis[] =
     "usage: ssao compare CAND.exr REF.exr [--cand-channel NAME] [--ref-channel NAME]"
     " [--depth-channel NAME] [--sky-depth D] [--diff FILE.exr] [--diff-png FILE.png] [--json]";
 
@@ -35,6 +35,7 @@ struct CompareArgs {
   std::string ref_channel, depth_channel;  // empty: detect
   std::string diff, diff_png;
   bool json = false;
+  bool help = false;
   CompareOptions options;
 };
 
@@ -43,6 +44,10 @@ CompareArgs parseCompareArgs(const Args& args) {
   std::vector<std::string> positional;
   for (ArgCursor arg(args); arg.next();) {
     const std::string& a = arg.current();
+    if (a == "-h" || a == "--help") {
+      o.help = true;
+      return o;
+    }
     // An empty name would silently mean "detect" for the reference and depth.
     auto channel = [&]() -> const std::string& {
       const std::string& v = arg.value();
@@ -66,14 +71,14 @@ CompareArgs parseCompareArgs(const Args& args) {
       if (!(d > 0.0)) throw UsageError("--sky-depth must be > 0");
       o.options.sky_depth = static_cast<float>(d);
     } else if (!a.empty() && a[0] == '-') {
-      throw UsageError("unknown option '" + a + "' (" + kCompareUsage + ")");
+      throw UsageError("unknown option '" + a + "' (" + kCompareSynopsis + ")");
     } else {
       positional.push_back(a);
     }
   }
   if (positional.size() != 2)
     throw UsageError("compare needs two EXRs, the candidate and the reference (" +
-                     std::string(kCompareUsage) + ")");
+                     std::string(kCompareSynopsis) + ")");
   o.candidate = positional[0];
   o.reference = positional[1];
   return o;
@@ -83,10 +88,12 @@ void checkOutputs(const CompareArgs& o) {
   const std::vector<const std::string*> outputs = {&o.diff, &o.diff_png};
   for (const std::string* out : outputs) {
     if (out->empty()) continue;
+    checkDestination(*out);
     for (const std::string* in : {&o.candidate, &o.reference})
       if (samePath(*out, *in)) throw Error("refusing to write over the input '" + *in + "'");
   }
-  if (!o.diff.empty() && !o.diff_png.empty() && samePath(o.diff, o.diff_png))
+  if (!o.diff.empty() && !o.diff_png.empty() && samePath(o.diff, o.diff_png) &&
+      !isDeviceOrFifo(o.diff))
     throw Error("--diff and --diff-png name the same file '" + o.diff + "'");
 }
 
@@ -200,6 +207,10 @@ std::string json(const CompareArgs& o, const std::string& ref_channel, const Dep
 
 int compareCommand(const Args& args) {
   const CompareArgs o = parseCompareArgs(args);
+  if (o.help) {
+    std::cout << kCompareUsage;
+    return 0;
+  }
   checkOutputs(o);
 
   const std::vector<std::string> cand_names = exrChannelNames(o.candidate);

@@ -26,12 +26,14 @@ struct RenderOptions {
   ConfigVars vars;
   SSAOSettings settings;
   std::string preset;  // the method (ssao/method.hpp) whose instance the settings started from
+  bool help = false;   // -h / --help: print kRenderUsage, nothing else parsed
 };
 
 // Parses the arguments after "render". Throws UsageError.
 RenderOptions parseRenderOptions(const std::vector<std::string>& args);
 
-extern const char* kUsage;
+// Usage texts: each subcommand's (its --help), and kUsage, all of them together.
+extern const std::string kRenderUsage, kSceneUsage, kCompareUsage, kDevicesUsage, kUsage;
 
 // Number options, parsed as all user input is (config/parse_number.hpp); errors are usage errors.
 double realOption(const std::string& option, const std::string& text);

@@ -20,16 +20,6 @@
 namespace ssao::cli {
 namespace {
 
-const char* kSceneUsage =
-    "usage: ssao scene SCENE.json -o OUT.exr [options]\n"
-    "Writes Z, N.X/N.Y/N.Z, id, terrain.Z, AO.Y (ground truth) and AO.stderr to OUT.exr and\n"
-    "the camera JSON to OUT.json.\n"
-    "  --width W, --height H   image size (default: the scene's; one alone keeps its aspect)\n"
-    "  --spp N                 AO rays per pixel (default 256)\n"
-    "  --seed S                seed of the AO rays (default 1)\n"
-    "  --threads T             worker threads (default: all)\n"
-    "  --progress              progress bar on stderr even when it is not a terminal\n";
-
 struct SceneOptions {
   std::string input, output;
   SceneRenderOptions render;
@@ -89,13 +79,16 @@ int sceneCommand(const Args& args) {
   if (samePath(camera_path, o.input))
     throw Error("the camera JSON '" + camera_path +
                 "' would overwrite the scene file: " + "choose another output name");
+  checkDestination(o.output);
+  if (!isDeviceOrFifo(o.output)) checkDestination(camera_path);
 
   const Scene scene = loadScene(o.input);
   const SceneRender render = renderScene(scene, o.render);
 
   StagedOutputs outputs;
   writeSceneExr(outputs.stage(o.output), render);
-  writeText(outputs.stage(camera_path), sceneCameraJson(render));
+  // A device or a FIFO has no "beside": the camera is in the EXR's Note attribute anyway.
+  if (!isDeviceOrFifo(o.output)) writeText(outputs.stage(camera_path), sceneCameraJson(render));
   outputs.commit();
 
   std::printf("%s: %dx%d, %d spp, %.2f s, %.1f Mrays/s -> %s\n", o.input.c_str(), render.width,
