@@ -60,7 +60,8 @@ target_compile_definitions(ssao PUBLIC CL_HPP_TARGET_OPENCL_VERSION=120
 # not ask its users for it.
 target_link_libraries(ssao PUBLIC OpenCL::OpenCL glm::glm
                            PRIVATE OpenEXR::OpenEXR PNG::PNG
-                                   $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> Threads::Threads)
+                                   $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> Threads::Threads
+                                   ${CMAKE_DL_LIBS})
 
 # Analytic scenes and their ray-traced ground truth (Embree): ssao scene, the accuracy tests.
 file(GLOB SSAO_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/host/src/scene/*.cpp)

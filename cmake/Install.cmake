@@ -34,7 +34,7 @@ file(RELATIVE_PATH SSAO_PC_PREFIX ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig ${CMAKE
 string(REGEX REPLACE "/$" "" SSAO_PC_PREFIX "${SSAO_PC_PREFIX}")
 if(SSAO_LIBRARY_TYPE STREQUAL "STATIC_LIBRARY")
   set(SSAO_PC_REQUIRES_PRIVATE "Requires.private: OpenEXR libpng")
-  set(SSAO_PC_LIBS_PRIVATE "Libs.private: -pthread")
+  set(SSAO_PC_LIBS_PRIVATE "Libs.private: -pthread -ldl")
 else()
   set(SSAO_PC_REQUIRES_PRIVATE "")
   set(SSAO_PC_LIBS_PRIVATE "")

@@ -48,6 +48,7 @@ class Device {
   cl::CommandQueue queue_;
   DeviceInfo info_;
   std::map<std::string, cl::Program> programs_;
+  std::string compiler_tag_;  // build options that key programs on the compiler's tuning
 };
 
 // Milliseconds between a finished event's START and END (profiling queue).

@@ -5,6 +5,7 @@
 #include <regex>
 #include <sstream>
 
+#include "opencl/compiler_tuning.hpp"
 #include "opencl/embedded_kernels.hpp"
 #include "opencl/program_cache.hpp"
 #include "ssao/error.hpp"
@@ -121,6 +122,7 @@ Device::Device(const std::string& selector) {
   try {
     context_ = cl::Context(device_);
     queue_ = cl::CommandQueue(context_, device_, CL_QUEUE_PROFILING_ENABLE);
+    compiler_tag_ = applyLLVMOptions(llvmOptionsFor(info_));
   } catch (const cl::Error& e) {
     throw Error("cannot open OpenCL device " + info_.name + ": " + e.what() + " (" +
                 std::to_string(e.err()) + ")");
@@ -128,7 +130,8 @@ Device::Device(const std::string& selector) {
 }
 
 const cl::Program& Device::program(const std::string& kernel_name, const std::string& defines) {
-  const std::string options = "-cl-std=CL1.2" + (defines.empty() ? "" : " " + defines);
+  const std::string options = "-cl-std=CL1.2" + (defines.empty() ? "" : " " + defines) +
+                              (compiler_tag_.empty() ? "" : " " + compiler_tag_);
   const std::string memo = kernel_name + "|" + options;
   if (auto it = programs_.find(memo); it != programs_.end()) return it->second;
 
