@@ -13,12 +13,12 @@
 #include <string>
 #include <vector>
 
+#include "scene/scene.hpp"
 #include "ssao/camera.hpp"
 #include "ssao/compare.hpp"
 #include "ssao/device.hpp"
 #include "ssao/effect.hpp"
 #include "ssao/exr_io.hpp"
-#include "ssao/scene.hpp"
 
 namespace {
 

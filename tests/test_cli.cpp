@@ -10,6 +10,7 @@
 #include <sys/sysmacros.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <chrono>
@@ -30,6 +31,7 @@
 #include "ssao/camera.hpp"
 #include "ssao/camera_source.hpp"
 #include "ssao/exr_io.hpp"
+#include "ssao/method.hpp"
 #include "ssao/settings.hpp"
 
 extern char** environ;
@@ -419,6 +421,32 @@ TEST_F(CliSettings, BadSetOrPresetIsUsageError) {
     expectError(ssao(args), 2, c.mention, {"out.exr", "r.json"});
   }
   EXPECT_TRUE(listing().empty());
+}
+
+// The method picks its settings instance and its sampling, as in the library and the bench:
+// every row of the method table through the CLI, and its report.
+TEST_F(CliSettings, EveryMethodRendersWithItsInstanceAndSampling) {
+  for (const Method& m : methods()) {
+    const std::string report_path = p(std::string("r_") + m.name + ".json");
+    const RunResult r = ssao({"render", kBlenderExr.string(), "-o", p("out.exr"), "--set",
+                              "r_ssao_method=" + std::to_string(m.id), "--report", report_path});
+    expectSuccess(r);
+    const json report = readJson(report_path);
+    EXPECT_EQ(report["preset"], m.name);
+    EXPECT_EQ(report["method"]["name"], m.spec_name);
+    EXPECT_EQ(report["settings"]["BlurTapCount"].get<double>(), m.settings->BlurTapCount);
+    std::vector<std::string> passes;
+    for (const auto& k : report["kernels"]) passes.push_back(k["name"]);
+    const bool horizon = m.algorithm == Algorithm::Horizon;
+    EXPECT_EQ(std::count(passes.begin(), passes.end(), horizon ? "gtao" : "raycast"), 1) << m.name;
+    if (horizon) {
+      EXPECT_EQ(report["horizon_search"]["slice_count"], kGtaoQualities[1].slice_count);
+      EXPECT_FALSE(report.contains("ray_march"));
+    } else {
+      EXPECT_EQ(report["ray_march"]["ray_count"], m.rays.ray_count);
+      EXPECT_EQ(report.contains("detail_ray_march"), m.detail.ray_count > 0) << m.name;
+    }
+  }
 }
 
 TEST_F(CliSettings, SetsApplyOnTopOfPreset) {

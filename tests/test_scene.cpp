@@ -17,9 +17,9 @@
 
 #include "analytic_scene.hpp"
 #include "cli_runner.hpp"
+#include "scene/scene.hpp"
 #include "ssao/error.hpp"
 #include "ssao/exr_io.hpp"
-#include "ssao/scene.hpp"
 
 extern char** environ;
 

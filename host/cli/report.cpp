@@ -30,9 +30,19 @@ std::string reportJson(const RenderRecord& r) {
                                   {"depth_epsilon", m.depth_epsilon},
                                   {"tiled", m.tiled}};
   };
-  j["ray_march"] = march(rayMarchFor(r.options.vars));
-  if (usesDetailPath(r.options.vars, r.options.settings))
-    j["detail_ray_march"] = march(detailRayMarchFor(r.options.vars));
+  if (method.algorithm == Algorithm::Horizon) {
+    const HorizonSearch h = horizonSearchFor(r.options.vars);
+    j["horizon_search"] = {{"slice_count", h.slice_count},
+                           {"step_count", h.step_count},
+                           {"falloff", h.falloff},
+                           {"thin_occluder", h.thin_occluder},
+                           {"depth_epsilon", h.depth_epsilon},
+                           {"tiled", r.options.vars.r_optimized_ssao != 0}};
+  } else {
+    j["ray_march"] = march(rayMarchFor(r.options.vars));
+    if (usesDetailPath(r.options.vars, r.options.settings))
+      j["detail_ray_march"] = march(detailRayMarchFor(r.options.vars));
+  }
   j["seed"] = r.options.seed;
   double total = 0.0;
   j["kernels"] = nlohmann::json::array();

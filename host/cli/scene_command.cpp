@@ -13,9 +13,9 @@
 #include "commands.hpp"
 #include "options.hpp"
 #include "output_files.hpp"
+#include "scene/scene.hpp"
 #include "ssao/effect.hpp"
 #include "ssao/error.hpp"
-#include "ssao/scene.hpp"
 
 namespace ssao::cli {
 namespace {

@@ -4,8 +4,8 @@
 #include <vector>
 
 #include "effect_runner.hpp"
+#include "scene/scene.hpp"
 #include "ssao/effect.hpp"
-#include "ssao/scene.hpp"
 
 namespace ssao::testing {
 

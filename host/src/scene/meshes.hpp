@@ -2,7 +2,7 @@
 #include <glm/glm.hpp>
 #include <vector>
 
-#include "ssao/scene.hpp"
+#include "scene/scene.hpp"
 
 // Triangle meshes for the primitives Embree does not hold exactly: finite planes, boxes and
 // terrain grids. (Infinite planes and spheres are exact: see ray_scene.cpp.)

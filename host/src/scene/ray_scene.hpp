@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "ssao/scene.hpp"
+#include "scene/scene.hpp"
 
 // Embree scenes built from an ssao::Scene, with the two queries the renderer needs.
 namespace ssao::scene {

@@ -4,8 +4,8 @@
 #include <nlohmann/json.hpp>
 
 #include "io/json_number.hpp"
+#include "scene/scene.hpp"
 #include "ssao/exr_io.hpp"
-#include "ssao/scene.hpp"
 
 namespace ssao {
 

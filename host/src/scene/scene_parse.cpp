@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "io/json_parse.hpp"
+#include "scene/scene.hpp"
 #include "ssao/effect.hpp"
 #include "ssao/error.hpp"
-#include "ssao/scene.hpp"
 
 namespace ssao {
 namespace {

@@ -13,9 +13,9 @@
 
 #include "ray_scene.hpp"
 #include "sampling.hpp"
+#include "scene/scene.hpp"
 #include "ssao/effect.hpp"
 #include "ssao/error.hpp"
-#include "ssao/scene.hpp"
 
 namespace ssao {
 namespace {
