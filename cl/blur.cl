@@ -17,10 +17,7 @@ __kernel void ssao_blur(__global const float* ao_in, __global const float* depth
                         __constant float* spatial, __global float* ao_out, BlurParams p) {
   const int width = p.screen.width, height = p.screen.height;
   const float sky_depth = p.screen.sky_depth;
-  const int gx = get_global_id(0);
-  const int gy = get_global_id(1);
-  const int x = SSAO_COLUMN(gx, width), y = min(gy, height - 1);
-  const int idx = y * width + x;
+  SSAO_PIXEL(width, height);
   const float a0 = ao_in[idx];
   const float d_raw = depth[idx];
   const int surface = ssao_is_surface(d_raw, sky_depth);

@@ -44,10 +44,7 @@ __kernel void ssao_gtao(__global const float* depth, __global const float* norma
   const int width = p.screen.width, height = p.screen.height, ortho = p.screen.ortho;
   const float scale_x = p.screen.scale_x, scale_y = p.screen.scale_y;
   const float sky_depth = p.screen.sky_depth;
-  const int gx = get_global_id(0);
-  const int gy = get_global_id(1);
-  const int x = SSAO_COLUMN(gx, width), y = min(gy, height - 1);
-  const int idx = y * width + x;
+  SSAO_PIXEL(width, height);
   const float d_raw = depth[idx];
   const int surface = ssao_is_surface(d_raw, sky_depth);
   const float d = surface ? d_raw : 1.0f;
@@ -69,14 +66,8 @@ __kernel void ssao_gtao(__global const float* depth, __global const float* norma
   const float falloff_mul = 1.0f / (p.falloff * r);
   const float inv_depth_range2 = 1.0f / (p.depth_range * p.depth_range);
 
-#ifdef TILED_RANDOMIZATION
-  const uint k = ssao_tile_rank((uint)x, (uint)y, p.seed);
-  const uint h = ssao_tile_rotation_hash(k);
-  const float jitter = ssao_tile_jitter(k);
-#else
-  const uint h = ssao_pixel_hash((uint)x, (uint)y, p.seed);
-  const float jitter = ((float)(ssao_hash(h) >> 8) + 0.5f) * (1.0f / 16777216.0f);
-#endif
+  const uint h = ssao_noise_rotation((uint)x, (uint)y, p.seed, SSAO_TILED);
+  const float jitter = ssao_noise_jitter((uint)x, (uint)y, p.seed, SSAO_TILED, h);
   const float c0 = ssao_rotation_cos(h), s0 = ssao_rotation_sin(h);
 
   // view.x of pixel column ix at depth 1 is ix * cx1 + cx0 (rows likewise).

@@ -17,10 +17,7 @@ __kernel void ssao_normals(__global const float* depth, __global const float* no
   const float sky_depth = p.screen.sky_depth;
   const int has_input = p.has_input;
   const float* rot = p.to_view;
-  const int gx = get_global_id(0);
-  const int gy = get_global_id(1);
-  const int x = SSAO_COLUMN(gx, width), y = min(gy, height - 1);
-  const int idx = y * width + x;
+  SSAO_PIXEL(width, height);
   const float d_raw = depth[idx];
   const int surface = ssao_is_surface(d_raw, sky_depth);
   const float d0 = surface ? d_raw : 1.0f;

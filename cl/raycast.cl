@@ -56,10 +56,7 @@ __kernel void ssao_raycast(__global const float* depth, __global const float* no
   const int width = p.screen.width, height = p.screen.height, ortho = p.screen.ortho;
   const float scale_x = p.screen.scale_x, scale_y = p.screen.scale_y;
   const float sky_depth = p.screen.sky_depth;
-  const int gx = get_global_id(0);
-  const int gy = get_global_id(1);
-  const int x = SSAO_COLUMN(gx, width), y = min(gy, height - 1);
-  const int idx = y * width + x;
+  SSAO_PIXEL(width, height);
   const float d_raw = depth[idx];
   const int surface = ssao_is_surface(d_raw, sky_depth);
   const float d = surface ? d_raw : 1.0f;
@@ -86,14 +83,8 @@ __kernel void ssao_raycast(__global const float* depth, __global const float* no
   const float oz = pz + nz * p.normal_bias * r;
 
   // Per-pixel rotation of the direction set and jitter of the step positions.
-#ifdef TILED_RANDOMIZATION
-  const uint k = ssao_tile_rank((uint)x, (uint)y, p.seed);
-  const uint h = ssao_tile_rotation_hash(k);
-  const float jitter = ssao_tile_jitter(k);
-#else
-  const uint h = ssao_pixel_hash((uint)x, (uint)y, p.seed);
-  const float jitter = ((float)(ssao_hash(h) >> 8) + 0.5f) * (1.0f / 16777216.0f);
-#endif
+  const uint h = ssao_noise_rotation((uint)x, (uint)y, p.seed, SSAO_TILED);
+  const float jitter = ssao_noise_jitter((uint)x, (uint)y, p.seed, SSAO_TILED, h);
   const float ca = ssao_rotation_cos(h), sa = ssao_rotation_sin(h);
 
   // Projection to pixels: pixel = offset + ndc * half_size, ndc = v.xy / (scale * w).

@@ -71,4 +71,24 @@ static inline float ssao_tile_jitter(unsigned int k) {
   return ((float)((k * 7u + 3u) & 15u) + 0.5f) * (1.0f / 16.0f);
 }
 
+// The pixel's rotation (an h for ssao_rotation_cos/sin) and its step jitter in (0, 1): from the
+// 4x4 tile when `tiled` (r_optimized_ssao), else from the pixel hash. Kernels pass SSAO_TILED,
+// a constant, so only one side is compiled.
+static inline unsigned int ssao_noise_rotation(unsigned int x, unsigned int y, unsigned int seed,
+                                               int tiled) {
+  return tiled ? ssao_tile_rotation_hash(ssao_tile_rank(x, y, seed)) : ssao_pixel_hash(x, y, seed);
+}
+
+static inline float ssao_noise_jitter(unsigned int x, unsigned int y, unsigned int seed, int tiled,
+                                      unsigned int rotation) {
+  return tiled ? ssao_tile_jitter(ssao_tile_rank(x, y, seed))
+               : ((float)(ssao_hash(rotation) >> 8) + 0.5f) * (1.0f / 16777216.0f);
+}
+
+#ifdef TILED_RANDOMIZATION
+#define SSAO_TILED 1
+#else
+#define SSAO_TILED 0
+#endif
+
 #endif

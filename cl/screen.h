@@ -26,4 +26,12 @@
 #define SSAO_COLUMN(gx, width) min((gx), (width)-1)
 #endif
 
+// The work-item's pixel: its ids gx, gy; x, y clamped into the screen, so that every load stays
+// in bounds and only the final store is masked (gx < width && gy < height); idx = y * width + x.
+#define SSAO_PIXEL(width, height)                                \
+  const int gx = get_global_id(0);                               \
+  const int gy = get_global_id(1);                               \
+  const int x = SSAO_COLUMN(gx, width), y = min(gy, height - 1); \
+  const int idx = y * width + x
+
 #endif

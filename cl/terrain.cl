@@ -11,10 +11,7 @@ __kernel void ssao_combine_terrain(__global const float* depth, __global const f
                                    __global float* normals, CombineTerrainParams p) {
   const int width = p.screen.width, height = p.screen.height;
   const float sky_depth = p.screen.sky_depth;
-  const int gx = get_global_id(0);
-  const int gy = get_global_id(1);
-  const int x = SSAO_COLUMN(gx, width), y = min(gy, height - 1);
-  const int idx = y * width + x;
+  SSAO_PIXEL(width, height);
   const float d = depth[idx], t = terrain[idx], ts = terrain_smooth[idx];
   // The pixel shows the terrain when the scene's depth is the terrain's (within epsilon); an
   // object in front of the terrain, or a pixel without terrain, keeps the scene's depth.
@@ -50,10 +47,7 @@ __kernel void ssao_terrain_blur(__global const float* terrain, __constant float*
   const int width = p.screen.width, height = p.screen.height;
   const float scale_x = p.screen.scale_x, sky_depth = p.screen.sky_depth;
   const int ortho = p.screen.ortho;
-  const int gx = get_global_id(0);
-  const int gy = get_global_id(1);
-  const int x = SSAO_COLUMN(gx, width), y = min(gy, height - 1);
-  const int idx = y * width + x;
+  SSAO_PIXEL(width, height);
   const float d_raw = terrain[idx];
   const int surface = ssao_is_surface(d_raw, sky_depth);
   const float d0 = surface ? d_raw : 1.0f;

@@ -125,16 +125,8 @@ int blockedRays(const RaycastParams& a, const std::vector<glm::vec4>& directions
   const glm::vec3 origin = p + n * a.normal_bias * r;
 
   // Per-pixel rotation of the direction set and jitter of the step positions.
-  unsigned h;
-  float jitter;
-  if (a.tiled) {  // r_optimized_ssao: from the 4x4 tile
-    const unsigned k = ssao_tile_rank(x, y, a.seed);
-    h = ssao_tile_rotation_hash(k);
-    jitter = ssao_tile_jitter(k);
-  } else {
-    h = ssao_pixel_hash(x, y, a.seed);
-    jitter = (static_cast<float>(ssao_hash(h) >> 8) + 0.5f) / 16777216.0f;
-  }
+  const unsigned h = ssao_noise_rotation(x, y, a.seed, a.tiled);
+  const float jitter = ssao_noise_jitter(x, y, a.seed, a.tiled, h);
   const float ca = ssao_rotation_cos(h), sa = ssao_rotation_sin(h);
 
   int blocked = 0;
@@ -214,16 +206,8 @@ void gtao(const GtaoParams& a, const float* depth, const glm::vec3* normals, flo
       const float r = a.radius * (1.0f + a.expand_coef * std::max(0.0f, d - a.expand_start));
       const float radius_px = r * 0.5f * s.width / (s.scale_x * (s.ortho ? 1.0f : d));
 
-      unsigned h;
-      float jitter;
-      if (a.tiled) {
-        const unsigned k = ssao_tile_rank(x, y, a.seed);
-        h = ssao_tile_rotation_hash(k);
-        jitter = ssao_tile_jitter(k);
-      } else {
-        h = ssao_pixel_hash(x, y, a.seed);
-        jitter = (static_cast<float>(ssao_hash(h) >> 8) + 0.5f) / 16777216.0f;
-      }
+      const unsigned h = ssao_noise_rotation(x, y, a.seed, a.tiled);
+      const float jitter = ssao_noise_jitter(x, y, a.seed, a.tiled, h);
       const float c0 = ssao_rotation_cos(h), s0 = ssao_rotation_sin(h);
 
       float visible = 0.0f, open = 0.0f;  // the slices' visible and unoccluded integrals
