@@ -45,7 +45,7 @@ TEST_P(GroundTruth, Accuracy) {
   const auto ao = runEffect(s.input(), neutralSSAOSettings(s.render.ao_distance), ConfigVars{});
   for (size_t i = 0; i < ao.size(); ++i) {
     ASSERT_TRUE(ao[i] >= 0.0f && ao[i] <= 1.0f) << i;  // also false for NaN
-    if (!(s.render.depth[i] > 0.0f && s.render.depth[i] < 1e9f)) {
+    if (isSky(s.render.depth[i])) {
       ASSERT_EQ(ao[i], 1.0f) << "sky pixel " << i;
     }
   }

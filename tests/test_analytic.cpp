@@ -26,7 +26,7 @@ float minInterior(const std::vector<float>& ao, const RenderedGBuffer& g) {
   float m = 1.0f;
   for (int y = 0; y < kH; ++y)
     for (int x = 0; x < kW; ++x)
-      if (interior(x, y) && g.depth[y * kW + x] < 1e9f) m = std::min(m, ao[y * kW + x]);
+      if (interior(x, y) && !isSky(g.depth[y * kW + x])) m = std::min(m, ao[y * kW + x]);
   return m;
 }
 
@@ -90,7 +90,7 @@ TEST(Analytic, CreaseMatchesTheAnalyticVisibility) {
   for (int y = 0; y < kH; ++y) {
     for (int x = 0; x < kW; ++x) {
       const int i = y * kW + x;
-      if (!interior(x, y) || g.depth[i] > 1e9f || g.normals[i].y < 0.5f) continue;  // floor only
+      if (!interior(x, y) || isSky(g.depth[i]) || g.normals[i].y < 0.5f) continue;  // floor only
       const glm::vec3 p = worldPosition(cam, kW, kH, x, y, g.depth[i]);
       const double a = p.x / kR;
       const int bin = static_cast<int>(a * 10.0);
@@ -126,7 +126,7 @@ TEST(Analytic, SphereOnAPlaneDarkensTheContact) {
   for (int y = 0; y < kH; ++y) {
     for (int x = 0; x < kW; ++x) {
       const int i = y * kW + x;
-      if (!interior(x, y) || g.depth[i] > 1e9f || g.normals[i].y < 0.99f) continue;  // floor
+      if (!interior(x, y) || isSky(g.depth[i]) || g.normals[i].y < 0.99f) continue;  // floor
       const glm::vec3 p = worldPosition(cam, kW, kH, x, y, g.depth[i]);
       const float r = std::hypot(p.x, p.z);  // distance from the contact point
       if (r > 0.9f && r < 1.1f) near_sum += ao[i], ++near_n;
@@ -177,7 +177,7 @@ TEST(AnalyticDetail, DetailShadowingFadesOutWithDistance) {
 
   double near_diff = 0, near_n = 0, far_max = 0, far_n = 0;
   for (int i = 0; i < kW * kH; ++i) {
-    if (g.depth[i] > 1e9f) continue;
+    if (isSky(g.depth[i])) continue;
     const glm::vec3 p = worldPosition(cam, kW, kH, i % kW, i / kW, g.depth[i]);
     if (p.x > 0.2f || g.normals[i].y < 0.5f) continue;  // floor within 0.2 of the crease
     const double diff = ao_without[i] - ao_with[i];

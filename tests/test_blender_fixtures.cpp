@@ -42,7 +42,7 @@ Errors compareWithCycles(const std::string& name, const ConfigVars& vars = {}) {
   size_t n = 0;
   for (size_t i = 0; i < ao.size(); ++i) {
     EXPECT_TRUE(ao[i] >= 0.0f && ao[i] <= 1.0f);
-    if (!(g.depth[i] > 0.0f && g.depth[i] < 1e9f)) {
+    if (isSky(g.depth[i])) {
       EXPECT_EQ(ao[i], 1.0f);  // sky (Cycles writes 0 there: not compared)
       continue;
     }

@@ -30,6 +30,7 @@
 #include "cli_runner.hpp"
 #include "ssao/camera.hpp"
 #include "ssao/camera_source.hpp"
+#include "ssao/effect.hpp"
 #include "ssao/exr_io.hpp"
 #include "ssao/method.hpp"
 #include "ssao/settings.hpp"
@@ -49,7 +50,7 @@ const fs::path kBlenderJson = kDataDir / "blender" / "sphere_on_floor.json";
 const fs::path kDepthOnlyExr = kDataDir / "depth_only" / "sphere_on_floor_depth.exr";
 constexpr int kBlenderWidth = 640;
 constexpr int kBlenderHeight = 360;
-constexpr float kSkyDepth = 1e9f;  // the CLI's default --sky-depth
+constexpr float kSkyDepth = ssao::kDefaultSkyDepth;  // the CLI's default --sky-depth
 
 // --- running the CLI ----------------------------------------------------------------------
 

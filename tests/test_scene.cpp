@@ -267,7 +267,7 @@ SceneRender render(const Scene& scene, int width, int height, int spp, unsigned 
 }
 
 bool isSky(float depth) {
-  return !(depth < 1e9f);
+  return ssao::isSky(depth);
 }
 
 TEST(SceneRender, OpenFloorIsUnoccluded) {
