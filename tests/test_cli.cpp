@@ -30,6 +30,7 @@
 #include "ssao/camera.hpp"
 #include "ssao/camera_source.hpp"
 #include "ssao/exr_io.hpp"
+#include "ssao/method.hpp"
 #include "ssao/settings.hpp"
 
 extern char** environ;
@@ -419,6 +420,32 @@ TEST_F(CliSettings, BadSetOrPresetIsUsageError) {
     expectError(ssao(args), 2, c.mention, {"out.exr", "r.json"});
   }
   EXPECT_TRUE(listing().empty());
+}
+
+// r_ssao_ray_count / r_ssao_step_count (beyond the specification) override the method's
+// counts in the report's ray_march; 0 keeps them.
+TEST_F(CliSettings, RayAndStepCountOverridesShowInTheReport) {
+  auto rayMarch = [&](const std::vector<std::string>& sets) {
+    std::vector<std::string> args = {"render",     kBlenderExr.string(), "-o",
+                                     p("out.exr"), "--report",           p("r.json")};
+    args.insert(args.end(), sets.begin(), sets.end());
+    expectSuccess(ssao(args));
+    return readJson(path("r.json"));
+  };
+  const RayMarch& method = methodFor(ConfigVars{}.r_ssao_method).rays;
+  const json own = rayMarch({});
+  EXPECT_EQ(own["ray_march"]["ray_count"], method.ray_count);
+  EXPECT_EQ(own["config_vars"]["r_ssao_ray_count"], 0);
+  const json four = rayMarch({"--set", "r_ssao_ray_count=4"});
+  EXPECT_EQ(four["ray_march"]["ray_count"], 4);
+  EXPECT_EQ(four["ray_march"]["step_count"], own["ray_march"]["step_count"]);
+  EXPECT_EQ(four["config_vars"]["r_ssao_ray_count"], 4);
+  const json steps = rayMarch({"--set", "r_ssao_step_count=12", "--set", "r_ssao_ray_count=0"});
+  EXPECT_EQ(steps["ray_march"]["ray_count"], method.ray_count);
+  EXPECT_EQ(steps["ray_march"]["step_count"], 12);
+  expectError(ssao({"render", kBlenderExr.string(), "-o", p("bad.exr"), "--set",
+                    "r_ssao_ray_count=" + std::to_string(kMaxRayCount + 1)}),
+              2, "r_ssao_ray_count", {"bad.exr"});
 }
 
 TEST_F(CliSettings, SetsApplyOnTopOfPreset) {

@@ -288,5 +288,34 @@ TEST(Optimized, NoiseIsStrongerAndPeriodicBeforeTheBlur) {
   EXPECT_GT(opt.autocorrelation_lag4, full.autocorrelation_lag4 + 0.1);
 }
 
+// r_ssao_ray_count and r_ssao_step_count (beyond the specification) reach the kernels: with
+// neutral settings and no blur a pixel's AO is its open fraction of the rays, so 4 rays give
+// multiples of 1/4 only, and more steps find occluders the coarse march steps over.
+TEST(RayStepOverrides, ReachTheRayCasting) {
+  const SceneFrame& s = sceneFrame("crease", 160, 90, 4);
+  const SSAOSettings neutral = neutralSSAOSettings(s.render.ao_distance);
+  ConfigVars four_rays;
+  four_rays.r_ssao_ray_count = 4;
+  const auto ao4 = runEffect(s.input(), neutral, four_rays);
+  const auto ao8 = runEffect(s.input(), neutral, ConfigVars{});
+  size_t quarters = 0, differ = 0;
+  for (size_t i = 0; i < ao4.size(); ++i) {
+    const float q = ao4[i] * 4.0f;
+    quarters += std::fabs(q - std::round(q)) < 1e-4f;
+    differ += ao4[i] != ao8[i];
+  }
+  EXPECT_EQ(quarters, ao4.size());
+  EXPECT_GT(differ, ao4.size() / 20);
+
+  ConfigVars many_steps;
+  many_steps.r_ssao_step_count = 16;
+  const auto ao16 = runEffect(s.input(), neutral, many_steps);
+  EXPECT_NE(ao16, ao8);
+  const auto want = runEffect(s.input(), neutral, many_steps, /*reference=*/true);
+  double mean_abs = 0;
+  for (size_t i = 0; i < ao16.size(); ++i) mean_abs += std::fabs(ao16[i] - want[i]) / ao16.size();
+  EXPECT_LT(mean_abs, 5e-3);  // the reference follows the override too
+}
+
 }  // namespace
 }  // namespace ssao::testing

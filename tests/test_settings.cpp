@@ -101,9 +101,14 @@ TEST(ConfigVars, DefaultsAndNames) {
   const ConfigVars v;
   EXPECT_EQ(v.r_ssao_method, SSM_DEFAULT);
   const auto values = configVarValues(v);
-  ASSERT_EQ(values.size(), 6u);  // the specification's five and r_gtao_quality
+  // The specification's five, r_gtao_quality and the ray and step count overrides.
+  ASSERT_EQ(values.size(), 8u);
   EXPECT_EQ(values[0].name, "r_ssao_method");
   EXPECT_EQ(values[5].name, "r_gtao_quality");
+  EXPECT_EQ(values[6].name, "r_ssao_ray_count");
+  EXPECT_EQ(values[7].name, "r_ssao_step_count");
+  EXPECT_EQ(v.r_ssao_ray_count, 0);
+  EXPECT_EQ(v.r_ssao_step_count, 0);
   EXPECT_EQ(SSM_DEFAULT, 1);
   EXPECT_EQ(SSM_HQ, 2);
   EXPECT_EQ(SSM_GTAO, 3);
@@ -192,6 +197,29 @@ TEST(Method, OptimizedHalvesTheRaysAndTilesTheRandomization) {
   EXPECT_EQ(opt.ray_count, full.ray_count / 2);
   EXPECT_TRUE(opt.tiled);
   EXPECT_FALSE(full.tiled);
+}
+
+TEST(Method, RayAndStepCountOverridesReplaceTheMethodsCounts) {
+  ConfigVars v;
+  const RayMarch own = rayMarchFor(v);
+  ASSERT_TRUE(setConfigVar(v, "r_ssao_ray_count", "4"));
+  ASSERT_TRUE(setConfigVar(v, "r_ssao_step_count", "12"));
+  EXPECT_EQ(rayMarchFor(v).ray_count, 4);
+  EXPECT_EQ(rayMarchFor(v).step_count, 12);
+  EXPECT_EQ(rayMarchFor(v).thickness_scale, own.thickness_scale);
+  v.r_optimized_ssao = 1;  // still halves the rays
+  EXPECT_EQ(rayMarchFor(v).ray_count, 2);
+  v.r_ssao_method = SSM_HQ;  // the detail path keeps its own counts
+  EXPECT_EQ(detailRayMarchFor(v).ray_count, methodFor(SSM_HQ).detail.ray_count / 2);
+  v.r_ssao_method = SSM_GTAO;  // no rays to override
+  v.r_optimized_ssao = 0;
+  EXPECT_EQ(rayMarchFor(v).ray_count, 0);
+
+  EXPECT_THROW(setConfigVar(v, "r_ssao_ray_count", std::to_string(kMaxRayCount + 1)), Error);
+  EXPECT_THROW(setConfigVar(v, "r_ssao_step_count", "-1"), Error);
+  ConfigVars direct;  // set without setConfigVar: rayMarchFor checks the range itself
+  direct.r_ssao_step_count = kMaxStepCount + 1;
+  EXPECT_THROW(rayMarchFor(direct), Error);
 }
 
 TEST(Method, CosineDirectionsAreUnitAndCosineDistributed) {

@@ -76,8 +76,10 @@ std::string presetNames();
 // The settings instance of the frame's method (r_ssao_method).
 const SSAOSettings& settingsFor(const ConfigVars& vars);
 
-// The sampling the frame's variables select: the method's rays, with r_optimized_ssao's
-// halving and tiling applied; the detail path's likewise (ray_count 0 when it has none).
+// The sampling the frame's variables select: the method's rays, with the counts of
+// r_ssao_ray_count and r_ssao_step_count where they are non-zero (ray-casting methods only) and
+// r_optimized_ssao's halving and tiling applied; the detail path's likewise, without the count
+// overrides (ray_count 0 when it has none). Throws ssao::Error for an override out of range.
 RayMarch rayMarchFor(const ConfigVars& vars);
 RayMarch detailRayMarchFor(const ConfigVars& vars);
 // Whether the frame runs the detail path: the method has one and DetailPathEnable is set.

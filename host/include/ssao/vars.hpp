@@ -19,6 +19,11 @@ struct ConfigVars {
   // Beyond the specification: the slices x steps of SSM_GTAO, 0..3 = low, medium, high, ultra
   // (kGtaoQualities in ssao/method.hpp).
   int r_gtao_quality = 1;
+  // Beyond the specification: the rays per pixel and the steps per ray of the ray-casting
+  // methods' base pass, 0 = the method's own (r_optimized_ssao still halves the rays; the
+  // detail path and SSM_GTAO keep theirs). For sweeps of speed against accuracy.
+  int r_ssao_ray_count = 0;
+  int r_ssao_step_count = 0;
 };
 
 // r_ssao_quality: what each level of an options menu sets among the other variables. Setting

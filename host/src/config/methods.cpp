@@ -48,6 +48,14 @@ RayMarch optimized(RayMarch m) {
   return m;
 }
 
+// r_ssao_ray_count, r_ssao_step_count: a value of 0 keeps the method's count.
+int countOverride(int value, int method_count, int max, const char* name) {
+  if (value < 0 || value > max)
+    throw Error(std::string(name) + " = " + std::to_string(value) + " is outside [0, " +
+                std::to_string(max) + "]");
+  return value > 0 ? value : method_count;
+}
+
 }  // namespace
 
 const std::vector<Method>& methods() {
@@ -78,7 +86,14 @@ const SSAOSettings& settingsFor(const ConfigVars& vars) {
 }
 
 RayMarch rayMarchFor(const ConfigVars& vars) {
-  const RayMarch& m = methodFor(vars.r_ssao_method).rays;
+  const Method& method = methodFor(vars.r_ssao_method);
+  RayMarch m = method.rays;
+  if (method.algorithm == Algorithm::RayCast) {
+    m.ray_count =
+        countOverride(vars.r_ssao_ray_count, m.ray_count, kMaxRayCount, "r_ssao_ray_count");
+    m.step_count =
+        countOverride(vars.r_ssao_step_count, m.step_count, kMaxStepCount, "r_ssao_step_count");
+  }
   return vars.r_optimized_ssao ? optimized(m) : m;
 }
 

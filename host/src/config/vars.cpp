@@ -22,6 +22,8 @@ const std::vector<VarSpec>& varSpecs() {
       {"r_ssao_quality", &ConfigVars::r_ssao_quality, 0, kQualityLevelCount - 1},
       {"r_double_depth_ssao", &ConfigVars::r_double_depth_ssao, 0, 1},
       {"r_gtao_quality", &ConfigVars::r_gtao_quality, 0, kGtaoQualityCount - 1},
+      {"r_ssao_ray_count", &ConfigVars::r_ssao_ray_count, 0, kMaxRayCount},
+      {"r_ssao_step_count", &ConfigVars::r_ssao_step_count, 0, kMaxStepCount},
   };
   return specs;
 }
