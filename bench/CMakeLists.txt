@@ -1,7 +1,37 @@
 # Speed: per-kernel device time of the effect (median after warm-up, OpenCL profiling events).
 add_executable(ssao_bench bench_effect.cpp)
-target_link_libraries(ssao_bench PRIVATE ssao ssao_internal ssao_analytic_scene)
+target_link_libraries(ssao_bench PRIVATE ssao ssao_bench_frame)
 
 # Accuracy: error against ground truth per scene and mode, as Markdown tables.
 add_executable(ssao_accuracy accuracy.cpp)
 target_link_libraries(ssao_accuracy PRIVATE ssao ssao_scene nlohmann_json::nlohmann_json)
+
+# The bench's analytic frame and its timing, shared by ssao_bench and ssao_sweep.
+add_library(ssao_bench_frame STATIC bench_frame.cpp)
+target_include_directories(ssao_bench_frame PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ssao_bench_frame PUBLIC ssao ssao_analytic_scene)
+
+# Speed against accuracy of every configuration, with the roofline and the charts (gnuplot).
+# bench/roofline.cl is embedded as a string and built at run time.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/roofline.cl SSAO_ROOFLINE_CL)
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/roofline_cl.hpp
+     CONTENT "#pragma once\n// bench/roofline.cl\nconstexpr const char* kRooflineSource = R\"CL(${SSAO_ROOFLINE_CL})CL\";\n"
+     @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/roofline.cl)
+add_executable(ssao_sweep sweep.cpp sweep_configs.cpp sweep_timing.cpp sweep_accuracy.cpp
+                          ground_truth.cpp roofline.cpp sweep_result.cpp sweep_output.cpp
+                          sweep_charts.cpp progress.cpp)
+target_include_directories(ssao_sweep PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(ssao_sweep PRIVATE ssao_bench_frame ssao ssao_scene
+                                         nlohmann_json::nlohmann_json)
+target_compile_definitions(ssao_sweep PRIVATE SSAO_DATA_DIR="${CMAKE_SOURCE_DIR}/data"
+                           SSAO_BENCH_OUT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/out"
+                           SSAO_GNUPLOT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/gnuplot")
+
+# The sweep in --quick mode, its outputs checked (label "bench"), so that it keeps working.
+if(SSAO_BUILD_TESTS)
+  add_test(NAME bench.sweep_quick
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_sweep.sh $<TARGET_FILE:ssao_sweep>)
+  set_tests_properties(bench.sweep_quick PROPERTIES LABELS bench TIMEOUT 300 ENVIRONMENT
+                       "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache;SSAO_KERNEL_CACHE=${CMAKE_BINARY_DIR}/kernel-cache")
+endif()

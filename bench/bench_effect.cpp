@@ -17,53 +17,17 @@
 #include <string>
 #include <vector>
 
-#include "analytic_scene.hpp"
+#include "bench_frame.hpp"
 #include "ssao/device.hpp"
 #include "ssao/effect.hpp"
 #include "ssao/error.hpp"
 
 namespace {
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const size_t m = v.size() / 2;
-  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
-}
-
-// A floor with two walls and two spheres; with floor_only, the floor alone (as "terrain").
-ssao::testing::AnalyticScene benchScene(bool floor_only) {
-  using namespace ssao::testing;
-  AnalyticScene scene;
-  scene.planes.push_back({{0, 0, 0}, {0, 1, 0}});  // floor
-  if (floor_only) return scene;
-  scene.planes.push_back({{0, 0, -4}, {0, 0, 1}, {0, 0, 0, 0}});  // back wall
-  scene.planes.push_back({{-3, 0, 0}, {1, 0, 0}, {0, 0, 0, 0}});  // side wall
-  scene.spheres.push_back({{0, 1, 0}, 1.0f});
-  scene.spheres.push_back({{2, 0.5f, 1}, 0.5f});
-  return scene;
-}
-
-// Per-kernel medians (kernels with the same name in one frame are summed first).
-std::map<std::string, double> timeEffect(ssao::SSAOEffect& effect, const ssao::FrameInput& frame,
-                                         const ssao::SSAOSettings& settings,
-                                         const ssao::ConfigVars& vars, int warmup, int repeat,
-                                         std::vector<double>* totals) {
-  std::map<std::string, std::vector<double>> samples;
-  for (int i = 0; i < warmup + repeat; ++i) {
-    effect.RenderSSAOEffect(frame, settings, vars);
-    effect.BlurSSAO(settings);
-    std::map<std::string, double> frame_ms;
-    double total = 0.0;
-    for (const auto& t : effect.timings()) {
-      frame_ms[t.name] += t.device_ms;
-      total += t.device_ms;
-    }
-    if (i < warmup) continue;
-    for (const auto& [name, ms] : frame_ms) samples[name].push_back(ms);
-    totals->push_back(total);
-  }
+// Per-pass medians.
+std::map<std::string, double> passMedians(const ssao::bench::FrameSamples& samples) {
   std::map<std::string, double> out;
-  for (auto& [name, v] : samples) out[name] = median(v);
+  for (const auto& [name, v] : samples.passes) out[name] = ssao::bench::median(v);
   return out;
 }
 
@@ -120,22 +84,14 @@ int main(int argc, char** argv) {
   const ssao::SSAOSettings& settings = config.settings;
   const ssao::ConfigVars& vars = config.vars;
   try {
-    const ssao::Camera camera = ssao::testing::lookAt({2.5f, 2.5f, 6.0f}, {0, 0.8f, 0}, 70.0f);
-    const auto g = ssao::testing::renderGBuffer(benchScene(false), camera, width, height);
-    const auto terrain = ssao::testing::renderGBuffer(benchScene(true), camera, width, height);
-    ssao::FrameInput frame;
-    frame.width = width;
-    frame.height = height;
-    frame.depth = g.depth.data();
-    frame.normals = g.normals.data();
-    frame.camera = camera;
-    frame.terrain_depth = terrain.depth.data();
+    const ssao::bench::BenchFrame bench = ssao::bench::benchFrame(width, height);
+    const ssao::FrameInput frame = bench.input();
 
     ssao::Device device(device_selector);
     auto effect = ssao::makeOpenCLEffect(device, width, height);
-    std::vector<double> totals;
-    const auto per_kernel = timeEffect(*effect, frame, settings, vars, warmup, repeat, &totals);
-    const double total = median(totals);
+    const auto samples = ssao::bench::timeEffect(*effect, frame, settings, vars, warmup, repeat);
+    const auto per_kernel = passMedians(samples);
+    const double total = ssao::bench::median(samples.totals);
     std::cout << "device: " << effect->deviceName() << "\n"
               << "frame: " << width << "x" << height << ", preset " << config.preset
               << ", median of " << repeat << " after " << warmup
@@ -150,9 +106,8 @@ int main(int argc, char** argv) {
 
     if (with_reference) {
       auto reference = ssao::makeReferenceEffect(width, height);
-      std::vector<double> ref_totals;
-      timeEffect(*reference, frame, settings, vars, 0, 3, &ref_totals);
-      const double ref = median(ref_totals);
+      const double ref = ssao::bench::median(
+          ssao::bench::timeEffect(*reference, frame, settings, vars, 0, 3).totals);
       std::cout << "reference (scalar C++, host wall clock, median of 3): " << ref << " ms, "
                 << std::setprecision(1) << ref / total << "x the OpenCL device time\n";
     }

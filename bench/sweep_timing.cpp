@@ -1,0 +1,27 @@
+#include "sweep_timing.hpp"
+
+#include <algorithm>
+
+namespace ssao::bench {
+
+ConfigResult timeConfig(SSAOEffect& effect, const BenchFrame& frame, const SweepConfig& config,
+                        int warmup, int repeat, const Roofline& roofline) {
+  const FrameSamples s =
+      timeEffect(effect, frame.input(), config.settings, config.vars, warmup, repeat);
+  ConfigResult r;
+  r.config = config;
+  for (const std::string& name : s.pass_order) {
+    const std::vector<double>& v = s.passes.at(name);
+    PassTime t{name, median(v), *std::min_element(v.begin(), v.end()),
+               *std::max_element(v.begin(), v.end()),
+               passBound(name, config, frame.width, frame.height, roofline)};
+    r.bound_ms += t.bound.ms;
+    r.passes.push_back(t);
+  }
+  r.total_ms = median(s.totals);
+  r.total_min_ms = *std::min_element(s.totals.begin(), s.totals.end());
+  r.total_max_ms = *std::max_element(s.totals.begin(), s.totals.end());
+  return r;
+}
+
+}  // namespace ssao::bench
