@@ -18,6 +18,7 @@
 #include "analytic_scene.hpp"
 #include "cli_runner.hpp"
 #include "scene/scene.hpp"
+#include "ssao/effect.hpp"
 #include "ssao/error.hpp"
 #include "ssao/exr_io.hpp"
 
@@ -266,9 +267,6 @@ SceneRender render(const Scene& scene, int width, int height, int spp, unsigned 
   return renderScene(scene, options);
 }
 
-bool isSky(float depth) {
-  return ssao::isSky(depth);
-}
 
 TEST(SceneRender, OpenFloorIsUnoccluded) {
   const Scene scene = loadScene((kScenes / "open_floor.json").string());
