@@ -14,6 +14,7 @@ add_executable(ssao_tests ${SSAO_TEST_SOURCES})
 target_link_libraries(ssao_tests PRIVATE ssao_test_support ssao_scene GTest::gtest_main OpenEXR::OpenEXR
                                          PNG::PNG nlohmann_json::nlohmann_json)
 target_compile_definitions(ssao_tests PRIVATE SSAO_DATA_DIR="${CMAKE_SOURCE_DIR}/data"
+                                              SSAO_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                               SSAO_CLI="$<TARGET_FILE:ssao_cli>")
 add_dependencies(ssao_tests ssao_cli)
 

@@ -22,6 +22,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ssao/error.hpp"
@@ -382,6 +383,28 @@ TEST_F(ExrIo, RandomBytes) {
   bytes[4] = 2, bytes[5] = bytes[6] = bytes[7] = 0;
   writeBytes(path("noise.exr"), bytes);
   expectReadFails(path("noise.exr"));
+}
+
+// Headers found by fuzz/ that OpenEXR's C++ reader would walk into an attribute of 1.6 to
+// 1.9 GB, in files of 2 KB, and allocate it: refused from the header alone.
+TEST_F(ExrIo, CorruptHeaderIsRefusedBeforeAllocatingItsAttributes) {
+  const std::pair<const char*, const char*> cases[] = {
+      // The channel list runs past its attribute's size: what follows it reads as a new one.
+      {"exr_chlist_overruns_size.exr", "claims 1634231040 bytes, but the file has 1653"},
+      // A mangled name runs "lineOrder" into "neOrder", of a type the reader does not know.
+      {"exr_bad_channel_type.exr", "'neOrder' claims 1879048192 bytes, but the file has 1792"},
+      // Required attributes twice, the second list ending in a garbled attribute.
+      {"exr_duplicate_attributes.exr", "claims 1852140610 bytes, but the file has 2141"},
+  };
+  for (const auto& [name, reason] : cases) {
+    const std::string file = std::string(SSAO_TEST_DATA_DIR) + "/fuzz/" + name;
+    expectReadFails(file);
+    try {
+      readGBuffer(file, {});
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(reason), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST_F(ExrIo, TruncatedFiles) {

@@ -19,6 +19,8 @@
 #include <cstring>
 #include <exception>
 #include <filesystem>
+#include <fstream>
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
@@ -252,6 +254,87 @@ void checkFileSize(const std::string& path, const Imf::Header& header) {
   }
 }
 
+// Bytes OpenEXR's C++ reader takes for a value of a fixed-size type, whatever size the file
+// gives it; 0 for the others.
+int64_t fixedValueSize(const std::string& type) {
+  static const std::map<std::string, int64_t> sizes = {
+      {"box2f", 16},      {"box2i", 16},    {"chromaticities", 32},
+      {"compression", 1}, {"double", 8},    {"deepImageState", 1},
+      {"envmap", 1},      {"float", 4},     {"int", 4},
+      {"keycode", 28},    {"lineOrder", 1}, {"m33d", 72},
+      {"m33f", 36},       {"m44d", 128},    {"m44f", 64},
+      {"rational", 8},    {"tiledesc", 9},  {"timecode", 8},
+      {"v2d", 16},        {"v2f", 8},       {"v2i", 8},
+      {"v3d", 24},        {"v3f", 12},      {"v3i", 12}};
+  const auto it = sizes.find(type);
+  return it == sizes.end() ? 0 : it->second;
+}
+
+// OpenEXR 3.1's C++ reader allocates a header attribute at the size the file gives it (a
+// string, a preview image, an unknown type's bytes) before reading it, so a corrupt header in
+// a small file can ask for gigabytes. The headers are walked first the way that reader walks
+// them (channel lists and fixed-size values by their content, the rest by their size) and a
+// value that would run past the end of the file is refused. Anything else malformed is left
+// to OpenEXR, which reports it.
+void checkAttributeSizes(const std::string& path) {
+  std::error_code ec;
+  const uintmax_t file_size = std::filesystem::file_size(path, ec);
+  std::ifstream in(path, std::ios::binary);
+  if (ec || !in) return;
+  unsigned char start[8];
+  if (!in.read(reinterpret_cast<char*>(start), sizeof(start))) return;
+  if (start[0] != 0x76 || start[1] != 0x2f || start[2] != 0x31 || start[3] != 0x01) return;
+  const bool multipart = (start[5] & 0x10) != 0;  // version flag 0x1000: one header per part
+
+  // A null-terminated name of at most 255 characters; false where the reader would fail.
+  const auto readName = [&](std::string& name) {
+    name.clear();
+    for (char c; in.get(c);) {
+      if (c == '\0') return true;
+      if (name.size() == 255) return false;
+      name += c;
+    }
+    return false;
+  };
+  const auto readUint32 = [&](uint32_t& value) {
+    unsigned char b[4];
+    if (!in.read(reinterpret_cast<char*>(b), 4)) return false;
+    value = uint32_t{b[0]} | uint32_t{b[1]} << 8 | uint32_t{b[2]} << 16 | uint32_t{b[3]} << 24;
+    return true;
+  };
+  const auto checkFits = [&](const std::string& name, uint64_t bytes) {
+    const auto at = static_cast<uintmax_t>(in.tellg());
+    if (bytes <= file_size - std::min(at, file_size)) return;
+    throw Error("cannot read EXR '" + path + "': its header attribute '" + name + "' claims " +
+                std::to_string(bytes) + " bytes, but the file has " + std::to_string(file_size) +
+                ": truncated, or a corrupt header");
+  };
+
+  // Each header is a list of attributes (name, type, size, value) ended by an empty name; a
+  // multi-part file ends its list of headers with one more.
+  std::string name, type, channel;
+  while (readName(name) && !name.empty()) {
+    do {
+      uint32_t size = 0;
+      if (!readName(type) || !readUint32(size) || size > INT32_MAX) return;
+      if (type == "chlist") {  // channels up to an empty name, 16 bytes each after it
+        while (readName(channel) && !channel.empty()) in.seekg(16, std::ios::cur);
+      } else if (const int64_t fixed = fixedValueSize(type)) {
+        in.seekg(fixed, std::ios::cur);
+      } else if (type == "preview") {  // width, height, then 4 bytes a pixel
+        uint32_t width = 0, height = 0;
+        if (!readUint32(width) || !readUint32(height)) return;
+        checkFits(name, uint64_t{4} * width * height);
+        in.seekg(std::streamoff{4} * width * height, std::ios::cur);
+      } else {
+        checkFits(name, size);
+        in.seekg(size, std::ios::cur);
+      }
+    } while (in && readName(name) && !name.empty());
+    if (!multipart) return;
+  }
+}
+
 // Slice::Make offsets the base pointer so the data window's top-left corner lands on
 // element 0, whatever the window's origin.
 void addSlice(Imf::FrameBuffer& frame, const std::string& channel, float* first,
@@ -260,6 +343,7 @@ void addSlice(Imf::FrameBuffer& frame, const std::string& channel, float* first,
 }
 
 void readInto(const std::string& path, const ChannelRequest& request, GBuffer& gbuffer) {
+  checkAttributeSizes(path);
   Imf::InputFile file(path.c_str());
   const Imf::Header& header = file.header();
   const Imath::Box2i window = header.dataWindow();
@@ -357,6 +441,7 @@ const std::vector<float>& ExrChannels::operator[](const std::string& name) const
 
 std::vector<std::string> exrChannelNames(const std::string& path) {
   return withReadErrors(path, [&] {
+    checkAttributeSizes(path);
     Imf::InputFile file(path.c_str());
     const ChannelSet set = channelNames(file.header().channels());
     return std::vector<std::string>(set.begin(), set.end());
@@ -365,6 +450,7 @@ std::vector<std::string> exrChannelNames(const std::string& path) {
 
 ExrChannels readExrChannels(const std::string& path, const std::vector<std::string>& names) {
   return withReadErrors(path, [&] {
+    checkAttributeSizes(path);
     Imf::InputFile file(path.c_str());
     const Imath::Box2i window = file.header().dataWindow();
     GBuffer size;
