@@ -155,6 +155,14 @@ TEST(CameraJson, ErrorsNameTheField) {
       {R"({"fov_x_deg": 60, "extra": {"deep": [0, 1e999]}, "cam_to_world": )" + id + "}",
        R"("extra.deep[1]" is out of range)"},
       {R"({"fov_x_deg": 60, "cam_to_world": [[1,0,0,0],[0,1,0,0] x)", R"(at "cam_to_world[2]")"},
+      // In range as doubles, not as the floats kept (180, 0, 0 and far = near).
+      {R"({"fov_x_deg": 179.99999999, "cam_to_world": )" + id + "}",
+       R"("fov_x_deg" must be a number in (0, 180))"},
+      {R"({"projection": "orthographic", "ortho_width": 1e-50, "cam_to_world": )" + id + "}",
+       R"("ortho_width" must be a number > 0)"},
+      {R"({"fov_x_deg": 60, "near": 1e-50, "cam_to_world": )" + id + "}", R"("near" must be)"},
+      {R"({"fov_x_deg": 60, "near": 1, "far": 1.00000001, "cam_to_world": )" + id + "}",
+       R"("far" must be a number greater than "near")"},
   };
   for (const auto& [json, expected] : cases) {
     SCOPED_TRACE(json);

@@ -168,6 +168,15 @@ TEST(SceneParse, ErrorsNameTheKey) {
       {sceneJson(R"({"type": "terrain", "origin": [0, 0, 0], "size": [10, 10],
                      "height": {"sines": [{"amplitude": 1, "wavelength": 3, "phase_deg": 1e300}]}})"),
        "height.sines[0]: \"phase_deg\" must be a number in [-1e6, 1e6]"},
+      // Positive as doubles, 0 as the floats kept: no empty sphere, no division by zero.
+      {sceneJson(R"({"type": "sphere", "center": [0, 0, 0], "radius": 1e-50})"),
+       "primitives[0] (sphere): \"radius\" must be a number in (0, 1e6]"},
+      {sceneJson(R"({"type": "terrain", "origin": [0, 0, 0], "size": [10, 10],
+                     "height": {"sines": [{"amplitude": 1, "wavelength": 1e-50}]}})"),
+       "height.sines[0]: \"wavelength\" must be a number in (0, 1e6]"},
+      {sceneJson(floor, "\"position\": [0, 3, 5], \"target\": [0, 0, 0], \"fov_x_deg\": 60",
+                 "\"ao_distance\": 1e-50"),
+       "\"ao_distance\" must be a number in (0, 1e6]"},
   };
   for (const Case& c : cases) {
     const std::string message = parseError(c.text);

@@ -75,6 +75,9 @@ TEST(Settings, RejectsNonsenseNamingTheField) {
   expectRejected("BlurStrength", "1.5");
   expectRejected("DetailPathEnable", "2");
   expectRejected("Contrast", "0");
+  // Positive as doubles, 0 as the floats kept.
+  expectRejected("Radius", "1e-50");
+  expectRejected("Contrast", "1e-50");
 }
 
 TEST(Settings, ValidateNamesTheBadField) {

@@ -131,9 +131,10 @@ bool setSettingsField(SSAOSettings& settings, const std::string& name, const std
     if (name != f.name) continue;
     const std::string what = std::string("SSAOSettings.") + f.name;
     if (f.real) {
-      const double v = parseReal(value, what);
+      // The range holds for the float kept: 1e-50 is 0 as a float.
+      const float v = static_cast<float>(parseReal(value, what));
       checkRange(f, v);
-      settings.*f.real = static_cast<float>(v);
+      settings.*f.real = v;
     } else {
       const long v = parseInteger(value, what);
       checkRange(f, static_cast<double>(v));

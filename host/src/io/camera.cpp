@@ -117,25 +117,30 @@ Camera cameraFromJson(const std::string& text) {
   Camera camera;
   camera.projection = projectionField(object);
   const bool perspective = camera.projection == Camera::Projection::Perspective;
-  const double fov =
-      numberField(object, "fov_x_deg", perspective, camera.fov_x_deg, "a number in (0, 180)");
-  if (!(fov > 0.0 && fov < 180.0)) fail("\"fov_x_deg\" must be a number in (0, 180)");
-  camera.fov_x_deg = static_cast<float>(fov);
+  // Ranges are checked on the floats the camera keeps: 179.999999999 is 180 as a float, 1e-50
+  // is 0.
+  const auto floatField = [&](const char* key, bool required, float fallback,
+                              const char* expectation) {
+    return static_cast<float>(numberField(object, key, required, fallback, expectation));
+  };
+  const float fov = floatField("fov_x_deg", perspective, camera.fov_x_deg, "a number in (0, 180)");
+  if (!(fov > 0.0f && fov < 180.0f)) fail("\"fov_x_deg\" must be a number in (0, 180)");
+  camera.fov_x_deg = fov;
   if (!perspective) {
-    const double width = numberField(object, "ortho_width", true, 0.0, "a number > 0");
-    if (!(width > 0.0)) fail("\"ortho_width\" must be a number > 0");
-    camera.ortho_width = static_cast<float>(width);
+    const float width = floatField("ortho_width", true, 0.0f, "a number > 0");
+    if (!(width > 0.0f)) fail("\"ortho_width\" must be a number > 0");
+    camera.ortho_width = width;
   }
   camera.cam_to_world = matrixField(object);
   checkRigid(camera.cam_to_world);
 
-  const double near_clip = numberField(object, "near", false, camera.near_clip, "a number > 0");
-  if (!(near_clip > 0.0)) fail("\"near\" must be a number > 0");
-  const double far_clip =
-      numberField(object, "far", false, camera.far_clip, "a number greater than \"near\"");
+  const float near_clip = floatField("near", false, camera.near_clip, "a number > 0");
+  if (!(near_clip > 0.0f)) fail("\"near\" must be a number > 0");
+  const float far_clip =
+      floatField("far", false, camera.far_clip, "a number greater than \"near\"");
   if (!(far_clip > near_clip)) fail("\"far\" must be a number greater than \"near\"");
-  camera.near_clip = static_cast<float>(near_clip);
-  camera.far_clip = static_cast<float>(far_clip);
+  camera.near_clip = near_clip;
+  camera.far_clip = far_clip;
   return camera;
 }
 

@@ -58,8 +58,9 @@ constexpr double kMaxMagnitude = 1e6;
 bool bounded(double v) {
   return std::fabs(v) <= kMaxMagnitude;
 }
+// Positive as the float it becomes: 1e-50 is 0 as a float.
 bool positive(double v) {
-  return v > 0.0 && v <= kMaxMagnitude;
+  return static_cast<float>(v) > 0.0f && v <= kMaxMagnitude;
 }
 
 // A finite number satisfying `ok`; `fallback` when absent and not required (no fallback).
