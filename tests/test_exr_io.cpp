@@ -385,8 +385,8 @@ TEST_F(ExrIo, RandomBytes) {
   expectReadFails(path("noise.exr"));
 }
 
-// Headers found by fuzz/ that OpenEXR's C++ reader would walk into an attribute of 1.6 to
-// 1.9 GB, in files of 2 KB, and allocate it: refused from the header alone.
+// Headers found by fuzz/ from which OpenEXR's C++ reader would allocate 1.6 to 2.1 GB, in files
+// of 2 KB: refused from the header alone.
 TEST_F(ExrIo, CorruptHeaderIsRefusedBeforeAllocatingItsAttributes) {
   const std::pair<const char*, const char*> cases[] = {
       // The channel list runs past its attribute's size: what follows it reads as a new one.
@@ -395,6 +395,9 @@ TEST_F(ExrIo, CorruptHeaderIsRefusedBeforeAllocatingItsAttributes) {
       {"exr_bad_channel_type.exr", "'neOrder' claims 1879048192 bytes, but the file has 1792"},
       // Required attributes twice, the second list ending in a garbled attribute.
       {"exr_duplicate_attributes.exr", "claims 1852140610 bytes, but the file has 2141"},
+      // A data window 16449542 pixels wide, 1 high, in PIZ's chunks of 32 lines: 2.1 GB of
+      // decompression buffer in a 616-byte file.
+      {"exr_huge_chunk.exr", "its chunks of 16449542x32 pixels, 4 bytes each, are too large"},
   };
   for (const auto& [name, reason] : cases) {
     const std::string file = std::string(SSAO_TEST_DATA_DIR) + "/fuzz/" + name;

@@ -6,6 +6,7 @@
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfMatrixAttribute.h>
 #include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfStdIO.h>
 #include <OpenEXR/ImfStringAttribute.h>
 #include <OpenEXR/ImfTileDescription.h>
 #include <unistd.h>
@@ -335,6 +336,51 @@ void checkAttributeSizes(const std::string& path) {
   }
 }
 
+// OpenEXR buffers a whole chunk (a tile, or a compression's scan lines) uncompressed when it
+// opens a file, at the size its header gives. 16384 pixels wide, 32 FLOAT channels and DWAB's
+// 256 lines make 512 MiB; a header claiming more is refused as corrupt.
+constexpr double kMaxChunkBytes = double(int64_t{1} << 29);
+
+void checkChunkSize(const std::string& path, const Imf::Header& header) {
+  const Imath::Box2i window = header.dataWindow();
+  double pixel_bytes = 0.0;  // every channel, as if none were subsampled: an upper bound
+  for (auto it = header.channels().begin(); it != header.channels().end(); ++it)
+    pixel_bytes += it.channel().type == Imf::HALF ? 2.0 : 4.0;
+  double columns = double(int64_t{window.max.x} - window.min.x + 1);
+  double rows = double(linesPerChunk(header.compression()));
+  if (header.hasTileDescription()) {
+    columns = header.tileDescription().xSize;
+    rows = header.tileDescription().ySize;
+  }
+  const double bytes = pixel_bytes * columns * rows;
+  if (bytes > kMaxChunkBytes) {
+    throw Error("cannot read EXR '" + path + "': its chunks of " +
+                std::to_string(int64_t(columns)) + "x" + std::to_string(int64_t(rows)) +
+                " pixels, " + std::to_string(int64_t(pixel_bytes)) +
+                " bytes each, are too large: a corrupt header");
+  }
+}
+
+// Opening a file allocates from its header (line buffers, chunk offsets, decompression
+// buffers), so the first part's header is read and checked on its own first. Not for devices
+// and FIFOs, which cannot be read twice; OpenEXR refuses those itself.
+void checkBeforeOpening(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return;
+  checkAttributeSizes(path);
+  Imf::StdIFStream stream(path.c_str());
+  char start[8];
+  stream.read(start, sizeof(start));
+  int version = 0;
+  for (int i = 7; i >= 4; --i) version = version << 8 | static_cast<unsigned char>(start[i]);
+  Imf::Header header;
+  header.readFrom(stream, version);
+  GBuffer size;
+  sizeFromDataWindow(path, header.dataWindow(), size);
+  checkFileSize(path, header);
+  checkChunkSize(path, header);
+}
+
 // Slice::Make offsets the base pointer so the data window's top-left corner lands on
 // element 0, whatever the window's origin.
 void addSlice(Imf::FrameBuffer& frame, const std::string& channel, float* first,
@@ -343,12 +389,11 @@ void addSlice(Imf::FrameBuffer& frame, const std::string& channel, float* first,
 }
 
 void readInto(const std::string& path, const ChannelRequest& request, GBuffer& gbuffer) {
-  checkAttributeSizes(path);
+  checkBeforeOpening(path);
   Imf::InputFile file(path.c_str());
   const Imf::Header& header = file.header();
   const Imath::Box2i window = header.dataWindow();
   sizeFromDataWindow(path, window, gbuffer);
-  checkFileSize(path, header);
   const ChannelSet channels = channelNames(header.channels());
   const size_t pixels = size_t(gbuffer.width) * size_t(gbuffer.height);
 
@@ -441,7 +486,7 @@ const std::vector<float>& ExrChannels::operator[](const std::string& name) const
 
 std::vector<std::string> exrChannelNames(const std::string& path) {
   return withReadErrors(path, [&] {
-    checkAttributeSizes(path);
+    checkBeforeOpening(path);
     Imf::InputFile file(path.c_str());
     const ChannelSet set = channelNames(file.header().channels());
     return std::vector<std::string>(set.begin(), set.end());
@@ -450,12 +495,11 @@ std::vector<std::string> exrChannelNames(const std::string& path) {
 
 ExrChannels readExrChannels(const std::string& path, const std::vector<std::string>& names) {
   return withReadErrors(path, [&] {
-    checkAttributeSizes(path);
+    checkBeforeOpening(path);
     Imf::InputFile file(path.c_str());
     const Imath::Box2i window = file.header().dataWindow();
     GBuffer size;
     sizeFromDataWindow(path, window, size);
-    checkFileSize(path, file.header());
     const ChannelSet channels = channelNames(file.header().channels());
     ExrChannels image;
     image.width = size.width;
