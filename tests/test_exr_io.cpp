@@ -398,6 +398,9 @@ TEST_F(ExrIo, CorruptHeaderIsRefusedBeforeAllocatingItsAttributes) {
       // A data window 16449542 pixels wide, 1 high, in PIZ's chunks of 32 lines: 2.1 GB of
       // decompression buffer in a 616-byte file.
       {"exr_huge_chunk.exr", "its chunks of 16449542x32 pixels, 4 bytes each, are too large"},
+      // Not an EXR (one byte of the magic number is off), a 1.1 GB attribute after it: the
+      // header is not read on its own then, OpenEXR refuses the magic number.
+      {"exr_bad_magic.exr", ""},
   };
   for (const auto& [name, reason] : cases) {
     const std::string file = std::string(SSAO_TEST_DATA_DIR) + "/fuzz/" + name;

@@ -284,7 +284,7 @@ void checkAttributeSizes(const std::string& path) {
   if (ec || !in) return;
   unsigned char start[8];
   if (!in.read(reinterpret_cast<char*>(start), sizeof(start))) return;
-  if (start[0] != 0x76 || start[1] != 0x2f || start[2] != 0x31 || start[3] != 0x01) return;
+  if (std::memcmp(start, "\x76\x2f\x31\x01", 4) != 0) return;
   const bool multipart = (start[5] & 0x10) != 0;  // version flag 0x1000: one header per part
 
   // A null-terminated name of at most 255 characters; false where the reader would fail.
@@ -371,6 +371,7 @@ void checkBeforeOpening(const std::string& path) {
   Imf::StdIFStream stream(path.c_str());
   char start[8];
   stream.read(start, sizeof(start));
+  if (std::memcmp(start, "\x76\x2f\x31\x01", 4) != 0) return;  // not an EXR: OpenEXR says so
   int version = 0;
   for (int i = 7; i >= 4; --i) version = version << 8 | static_cast<unsigned char>(start[i]);
   Imf::Header header;
