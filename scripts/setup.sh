@@ -8,6 +8,7 @@ packages=(
   build-essential cmake pkg-config
   ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers pocl-opencl-icd clinfo
   libopenexr-dev libpng-dev libglm-dev nlohmann-json3-dev libgtest-dev libembree-dev oclgrind
+  clang libclang-rt-14-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -13,3 +13,8 @@ cmake -S . -B build-variant -DCMAKE_BUILD_TYPE=Release -DBUILD_SHARED_LIBS=ON \
   -DSSAO_BUILD_TESTS=OFF -DSSAO_BUILD_BENCH=ON
 cmake --build build-variant -j "$(nproc)"
 tests/install_check.sh build-variant
+
+# The suite again with AddressSanitizer and UndefinedBehaviorSanitizer (tests/sanitize.sh), then
+# each fuzz target for 10 s (fuzz/run.sh).
+tests/sanitize.sh
+fuzz/run.sh 10

@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# The test suite built with AddressSanitizer and UndefinedBehaviorSanitizer (-DSSAO_SANITIZE=ON)
+# into build-asan/ and run through ctest: a memory error, a leak or undefined behaviour fails
+# the test it happens in. Extra arguments go to ctest.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=build-asan
+# -O1 keeps the build and the run short; no bench.
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
+  -DSSAO_SANITIZE=ON -DSSAO_BUILD_BENCH=OFF >/dev/null
+cmake --build "$build" -j "$(nproc)"
+
+export POCL_CACHE_DIR="$PWD/$build/pocl-cache"
+export ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=1:abort_on_error=1"
+export LSAN_OPTIONS="${LSAN_OPTIONS:-}:suppressions=$PWD/tests/lsan.supp:print_suppressions=0"
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:-}:print_stacktrace=1"
+# Not under the sanitizers: the Oclgrind test (it runs the suite inside Oclgrind's own binary)
+# and the installed-package test (programs built against the instrumented libssao.a would need
+# the sanitizer runtimes, which the package does not ask for; scripts/test.sh checks the
+# package in build/ and build-variant/).
+ctest --test-dir "$build" --output-on-failure -j "$(nproc)" -LE 'oclgrind|install' "$@"
