@@ -22,6 +22,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ssao/error.hpp"
@@ -382,6 +383,34 @@ TEST_F(ExrIo, RandomBytes) {
   bytes[4] = 2, bytes[5] = bytes[6] = bytes[7] = 0;
   writeBytes(path("noise.exr"), bytes);
   expectReadFails(path("noise.exr"));
+}
+
+// Headers found by fuzz/ from which OpenEXR's C++ reader would allocate 1.6 to 2.1 GB, in files
+// of 2 KB: refused from the header alone.
+TEST_F(ExrIo, CorruptHeaderIsRefusedBeforeAllocatingItsAttributes) {
+  const std::pair<const char*, const char*> cases[] = {
+      // The channel list runs past its attribute's size: what follows it reads as a new one.
+      {"exr_chlist_overruns_size.exr", "claims 1634231040 bytes, but the file has 1653"},
+      // A mangled name runs "lineOrder" into "neOrder", of a type the reader does not know.
+      {"exr_bad_channel_type.exr", "'neOrder' claims 1879048192 bytes, but the file has 1792"},
+      // Required attributes twice, the second list ending in a garbled attribute.
+      {"exr_duplicate_attributes.exr", "claims 1852140610 bytes, but the file has 2141"},
+      // A data window 16449542 pixels wide, 1 high, in PIZ's chunks of 32 lines: 2.1 GB of
+      // decompression buffer in a 616-byte file.
+      {"exr_huge_chunk.exr", "its chunks of 16449542x32 pixels, 4 bytes each, are too large"},
+      // Not an EXR (one byte of the magic number is off), a 1.1 GB attribute after it: the
+      // header is not read on its own then, OpenEXR refuses the magic number.
+      {"exr_bad_magic.exr", ""},
+  };
+  for (const auto& [name, reason] : cases) {
+    const std::string file = std::string(SSAO_TEST_DATA_DIR) + "/fuzz/" + name;
+    expectReadFails(file);
+    try {
+      readGBuffer(file, {});
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(reason), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST_F(ExrIo, TruncatedFiles) {
