@@ -96,8 +96,9 @@ void normals(const NormalsParams& p, const float* depth, const glm::vec3* normal
       if (!have) {
         glm::vec3 tx, ty;
         // Rows grow downwards and view +Y upwards: the vertical "high" neighbour is row y - 1.
-        const bool ok =
-            pickTangent(s, depth, x, y, 1, 0, &tx) & pickTangent(s, depth, x, y, 0, -1, &ty);
+        const bool ok_x = pickTangent(s, depth, x, y, 1, 0, &tx);
+        const bool ok_y = pickTangent(s, depth, x, y, 0, -1, &ty);  // both tangents, always
+        const bool ok = ok_x && ok_y;
         const glm::vec3 c = glm::cross(tx, ty);
         n = ok && glm::dot(c, c) > 0.0f ? glm::normalize(c) : to_eye;
       }
