@@ -12,12 +12,17 @@ target_include_directories(ssao_bench_frame PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ssao_bench_frame PUBLIC ssao ssao_analytic_scene)
 
 # Speed against accuracy of every configuration, with the roofline and the charts (gnuplot).
-# bench/roofline.cl is embedded as a string and built at run time.
-file(READ ${CMAKE_CURRENT_SOURCE_DIR}/roofline.cl SSAO_ROOFLINE_CL)
+# bench/roofline.cl is embedded as a string, after the kernels' own hash and sky predicate
+# (cl/hash.h, cl/sky.h), and built at run time.
+file(READ ${CMAKE_SOURCE_DIR}/cl/hash.h SSAO_ROOFLINE_HASH)
+file(READ ${CMAKE_SOURCE_DIR}/cl/sky.h SSAO_ROOFLINE_SKY)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/roofline.cl SSAO_ROOFLINE_BODY)
+set(SSAO_ROOFLINE_CL "${SSAO_ROOFLINE_HASH}${SSAO_ROOFLINE_SKY}${SSAO_ROOFLINE_BODY}")
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/roofline_cl.hpp
      CONTENT "#pragma once\n// bench/roofline.cl\nconstexpr const char* kRooflineSource = R\"CL(${SSAO_ROOFLINE_CL})CL\";\n"
      @ONLY)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/roofline.cl)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/roofline.cl
+             ${CMAKE_SOURCE_DIR}/cl/hash.h ${CMAKE_SOURCE_DIR}/cl/sky.h)
 add_executable(ssao_sweep sweep.cpp sweep_configs.cpp sweep_timing.cpp sweep_accuracy.cpp
                           ground_truth.cpp roofline.cpp sweep_result.cpp sweep_output.cpp
                           sweep_charts.cpp progress.cpp)

@@ -4,19 +4,11 @@
 //    pattern of cl/raycast.cl: per pixel, RAY_COUNT directions of a disk rotated by a per-pixel
 //    hash, each read at STEP_COUNT jittered steps out to the radius projected at the pixel's
 //    depth. No occlusion tests: only the reads and their addresses.
+// cl/hash.h and cl/sky.h come first (bench/CMakeLists.txt embeds them ahead of this file).
 
 __kernel void copy(__global const float4* in, __global float4* out) {
   const size_t i = get_global_id(0);
   out[i] = in[i];
-}
-
-uint gather_hash(uint x) {
-  x ^= x >> 16;
-  x *= 0x7feb352dU;
-  x ^= x >> 15;
-  x *= 0x846ca68bU;
-  x ^= x >> 16;
-  return x;
 }
 
 // directions: RAY_COUNT unit-disk points (x, y); kx: pixels per world unit at depth 1.
@@ -26,13 +18,13 @@ __kernel void depth_gathers(__global const float* depth, __constant float* direc
   const int x = get_global_id(0), y = get_global_id(1);
   const int idx = min(y, height - 1) * width + min(x, width - 1);
   const float d_raw = depth[idx];
-  const float d = d_raw > 0.0f && d_raw < sky_depth ? d_raw : 1.0f;
-  const uint h = gather_hash((uint)x * 73856093U ^ (uint)y * 19349663U);
+  const float d = ssao_is_surface(d_raw, sky_depth) ? d_raw : 1.0f;
+  const uint h = ssao_hash((uint)x * 73856093U ^ (uint)y * 19349663U);
   // A rotation without builtins: the stereographic point of t in [-1, 1], both half circles.
   const float t = (float)(h >> 9) * (2.0f / 8388608.0f) - 1.0f;
   const float flip = (h & 1U) ? -1.0f : 1.0f;
   const float ca = flip * (1.0f - t * t) / (1.0f + t * t), sa = flip * 2.0f * t / (1.0f + t * t);
-  const float jitter = (float)(gather_hash(h) >> 8) * (1.0f / 16777216.0f);
+  const float jitter = (float)(ssao_hash(h) >> 8) * (1.0f / 16777216.0f);
   const float r = radius * kx / d;
   float sum = 0.0f;
 #pragma unroll
