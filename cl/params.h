@@ -79,9 +79,9 @@ typedef struct {
 typedef struct {
   ScreenParams screen;
   int horizontal;
-  float radius;       // world units the blur spans at each pixel's depth
-  float sensitivity;  // pairs more than 1 / sensitivity (relative) off the centre are left out
-  int taps;           // build option TAPS
+  float span;        // world units the taps reach each side, measured along the surface
+  float continuity;  // a tap farther from the centre than this times its span lies elsewhere
+  int taps;          // build option TAPS
 } TerrainBlurParams;
 
 // terrain.cl, ssao_combine_terrain: the scene laid over the smoothed terrain.

@@ -1,6 +1,6 @@
 // Double-depth SSAO (r_double_depth_ssao): the terrain, rendered into its own depth buffer, is
-// blurred (blur.cl run on the terrain depth itself, which rounds off the facets of a coarse
-// mesh) and the rest of the geometry is laid over it where it is in front of the terrain. The
+// blurred (ssao_terrain_blur, which rounds off the facets of a coarse mesh) and the rest of the
+// geometry is laid over it where it is in front of the terrain. The
 // combined buffer feeds the SSAO passes. On terrain pixels the renderer's normals belong to the
 // facets too, so they are marked unusable (NaN) and the normals pass reconstructs them from the
 // smoothed depth.
@@ -32,54 +32,101 @@ __kernel void ssao_combine_terrain(__global const float* depth, __global const f
 #define TAPS 8
 #endif
 
+// The value the blur averages: inverse depth under a perspective camera, depth under an
+// orthographic one. Either is affine in screen coordinates on any plane.
+inline float terrain_value(float d, int ortho) {
+  return ortho ? d : 1.0f / d;
+}
+
 // One 1-D pass of the terrain blur. The facets of a coarse terrain are as wide on screen as the
-// mesh is coarse, so the blur works in world units: its taps are spaced so that they span the
-// AO radius at the pixel's depth (radius_px / TAPS pixels apart, between pixels: linear
-// interpolation), Gaussian weights of sigma = TAPS / 2 taps (half the radius).
-// It averages inverse depth, which is affine in screen coordinates on any plane, in symmetric
-// pairs of taps (+k, -k): the mean of a pair is exactly the centre's value on a plane, so slopes
-// stay flat however wide the blur and only the kinks between facets are rounded off. A pair
-// whose mean is more than 1 / sensitivity (relative) off the centre straddles a discontinuity
-// (a hill before the terrain behind it) and is left out, as is a pair with a tap off the image
-// or on the sky: the blur never tilts a surface.
+// mesh is coarse, so the blur works in world units measured along the surface: the pixel's
+// footprint g (world distance to its neighbour along the pass, the one nearer in depth) spaces
+// the taps so that they reach `span` each side whatever the viewing angle (between pixels:
+// linear interpolation), Gaussian weights of sigma = TAPS / 2 taps.
+// Taps go in symmetric pairs (+k, -k): on a plane the mean of a pair is exactly the centre's
+// value, so slopes stay flat however wide the blur and only the kinks between facets are
+// rounded off. (A least-squares fit of a + b k^2 instead of the mean, meant to keep curvature,
+// overshoots next to the kinks and darkens open terrain more than the mean: not used.)
+// A pair with a tap off the image, on the sky, or farther from the centre (in 3-D) than
+// `continuity` times its span along the surface (another surface: a hill before the terrain
+// behind it) is left out: the blur never mixes surfaces and never tilts one.
 __kernel void ssao_terrain_blur(__global const float* terrain, __constant float* spatial,
                                 __global float* out, TerrainBlurParams p) {
   const int width = p.screen.width, height = p.screen.height;
-  const float scale_x = p.screen.scale_x, sky_depth = p.screen.sky_depth;
-  const int ortho = p.screen.ortho;
+  const float scale_x = p.screen.scale_x, scale_y = p.screen.scale_y;
+  const float sky_depth = p.screen.sky_depth;
+  const int ortho = p.screen.ortho, horizontal = p.horizontal;
   SSAO_PIXEL(width, height);
   const float d_raw = terrain[idx];
   const int surface = ssao_is_surface(d_raw, sky_depth);
   const float d0 = surface ? d_raw : 1.0f;
-  const float w0 = 1.0f / d0;
-  const int extent = p.horizontal ? width : height;
-  const int pos = p.horizontal ? x : y;
-  const int stride = p.horizontal ? 1 : width;
-  // Pixels per world unit at this depth, along x (square pixels: the same along y).
-  const float pixels_per_unit = 0.5f * width / (scale_x * (ortho ? 1.0f : d0));
-  const float spacing = fmin(fmax(p.radius * pixels_per_unit / TAPS, 1.0f), 64.0f);
+  const float w0 = terrain_value(d0, ortho);
+  const int extent = horizontal ? width : height;
+  const int pos = horizontal ? x : y;
+  const int stride = horizontal ? 1 : width;
+  // View-space position as (along the pass, across it, depth): along = ndc(t) * m(d) with
+  // ndc(t) = along_a * t + along_b, across = across_ndc * m(d), m(d) = ortho ? 1 : d.
+  const float along_a = horizontal ? 2.0f * scale_x / width : -2.0f * scale_y / height;
+  const float along_b =
+      horizontal ? scale_x * (1.0f / width - 1.0f) : scale_y * (1.0f - 1.0f / height);
+  const float across_ndc = horizontal ? scale_y * (1.0f - 2.0f * (y + 0.5f) / height)
+                                      : scale_x * (2.0f * (x + 0.5f) / width - 1.0f);
+  const float m0 = ortho ? 1.0f : d0;
+  const float a0 = (along_a * pos + along_b) * m0, c0 = across_ndc * m0;
 
-  float sum = w0 * spatial[0], weight_sum = spatial[0];
+  // The footprint g: world units per pixel along the surface, from the chord to the pixel the
+  // span reaches (at g_min, the footprint of a surface facing the camera) on either side, the
+  // shorter (across a silhouette the other chord spans two surfaces). Over that baseline it
+  // varies smoothly from pixel to pixel even across the kinks between facets.
+  const float g_min = (horizontal ? 2.0f * scale_x / width : 2.0f * scale_y / height) * m0;
+  const int reach = (int)fmin(p.span / g_min + 1.0f, (float)(64 * TAPS));
+  const int lo = max(pos - reach, 0), hi = min(pos + reach, extent - 1);
+  const float d_lo = terrain[idx + (lo - pos) * stride], d_hi = terrain[idx + (hi - pos) * stride];
+  const int ok_lo = lo < pos && ssao_is_surface(d_lo, sky_depth);
+  const int ok_hi = hi > pos && ssao_is_surface(d_hi, sky_depth);
+  const float m_lo = ortho ? 1.0f : d_lo, m_hi = ortho ? 1.0f : d_hi;
+  const float la = (along_a * lo + along_b) * m_lo - a0, lc = across_ndc * m_lo - c0;
+  const float ha = (along_a * hi + along_b) * m_hi - a0, hc = across_ndc * m_hi - c0;
+  const float lz = d_lo - d0, hz = d_hi - d0;
+  const float n_lo = (float)max(pos - lo, 1), n_hi = (float)max(hi - pos, 1);
+  const float g2_lo = ok_lo ? (la * la + lc * lc + lz * lz) / (n_lo * n_lo) : 1e30f;
+  const float g2_hi = ok_hi ? (ha * ha + hc * hc + hz * hz) / (n_hi * n_hi) : 1e30f;
+  const float g2 = fmin(g2_lo, g2_hi);
+  const float g = g2 < 1e30f ? fmax(sqrt(g2), g_min) : g_min;
+  const float spacing = fmin(fmax(p.span / (g * TAPS), 0.25f), 64.0f);
+  const float reach2 = p.continuity * p.continuity * g * g * spacing * spacing;
+
+  float sum = spatial[0] * w0, weight_sum = spatial[0];
 #pragma unroll
   for (int k = 1; k <= TAPS; ++k) {
     // The pair at -k and +k tap spacings, each linearly interpolated between two pixels.
     const float p_lo = (float)pos - (float)k * spacing, p_hi = (float)pos + (float)k * spacing;
     const int valid = p_lo >= 0.0f && p_hi <= (float)(extent - 1);
-    const int a0 = valid ? (int)p_lo : pos, b0 = valid ? (int)p_hi : pos;
-    const int a1 = min(a0 + 1, extent - 1), b1 = min(b0 + 1, extent - 1);
-    const float ta = p_lo - (float)a0, tb = p_hi - (float)b0;
-    const float da0 = terrain[idx + (a0 - pos) * stride], da1 = terrain[idx + (a1 - pos) * stride];
-    const float db0 = terrain[idx + (b0 - pos) * stride], db1 = terrain[idx + (b1 - pos) * stride];
+    const int a_0 = valid ? (int)p_lo : pos, b_0 = valid ? (int)p_hi : pos;
+    const int a_1 = min(a_0 + 1, extent - 1), b_1 = min(b_0 + 1, extent - 1);
+    const float ta = p_lo - (float)a_0, tb = p_hi - (float)b_0;
+    const float da0 = terrain[idx + (a_0 - pos) * stride],
+                da1 = terrain[idx + (a_1 - pos) * stride];
+    const float db0 = terrain[idx + (b_0 - pos) * stride],
+                db1 = terrain[idx + (b_1 - pos) * stride];
     const int ok = valid && ssao_is_surface(da0, sky_depth) && ssao_is_surface(da1, sky_depth) &&
                    ssao_is_surface(db0, sky_depth) && ssao_is_surface(db1, sky_depth);
-    const float pair =
-        0.5f * ((1.0f - ta) / da0 + ta / da1) + 0.5f * ((1.0f - tb) / db0 + tb / db1);
-    const float off = pair - w0;
-    const int keep = ok && p.sensitivity * fmax(off, -off) <= w0;
-    const float w = keep ? 2.0f * spatial[k] : 0.0f;
-    sum += keep ? w * pair : 0.0f;
+    const float va = (1.0f - ta) * terrain_value(da0, ortho) + ta * terrain_value(da1, ortho);
+    const float vb = (1.0f - tb) * terrain_value(db0, ortho) + tb * terrain_value(db1, ortho);
+    // Both taps' distances from the centre, against k spans of one tap spacing.
+    const float dza = terrain_value(va, ortho), dzb = terrain_value(vb, ortho);
+    const float ma = ortho ? 1.0f : dza, mb = ortho ? 1.0f : dzb;
+    const float ea = (along_a * p_lo + along_b) * ma - a0,
+                eb = (along_a * p_hi + along_b) * mb - a0;
+    const float fa = across_ndc * ma - c0, fb = across_ndc * mb - c0;
+    const float za = dza - d0, zb = dzb - d0;
+    const float limit = reach2 * (float)(k * k);
+    const int near = ea * ea + fa * fa + za * za <= limit && eb * eb + fb * fb + zb * zb <= limit;
+    const float w = ok && near ? 2.0f * spatial[k] : 0.0f;
+    sum += ok && near ? w * 0.5f * (va + vb) : 0.0f;
     weight_sum += w;
   }
-  const float result = surface ? weight_sum / sum : d_raw;
+  const float v = sum / weight_sum;
+  const float result = surface && v > 0.0f ? terrain_value(v, ortho) : d_raw;
   if (gx < width && gy < height) out[idx] = result;
 }

@@ -10,13 +10,17 @@ namespace {
 // Upsample: half-resolution samples within this relative depth of the pixel's are blended.
 constexpr float kUpsampleDepthTolerance = 0.05f;
 
-// Double depth: the terrain blur (cl/terrain.cl) spans the AO radius in world units with
-// kTerrainBlurTaps taps each side, kTerrainBlurPasses times (h then v); a pair of taps whose
-// mean inverse depth is more than 1 / kTerrainBlurSensitivity off the centre's is left out. An
-// object must be in front of the terrain by kTerrainEpsilon (relative) to keep its own depth.
+// Double depth: the terrain blur (cl/terrain.cl) reaches kTerrainBlurSpan AO radii each side
+// along the surface with kTerrainBlurTaps taps, kTerrainBlurPasses times (h then v); a tap
+// farther from the centre than kTerrainBlurContinuity times its span lies on another surface.
+// The span was chosen on the terrain scenes (tests/test_double_depth.cpp): wider spans round
+// off more of a coarse mesh's facets but flatten valleys and contact with it, and darken the
+// terrain next to silhouettes (README, known limitations). An object must be in front of the
+// terrain by kTerrainEpsilon (relative) to keep its own depth.
 constexpr int kTerrainBlurTaps = 8;
 constexpr int kTerrainBlurPasses = 1;
-constexpr float kTerrainBlurSensitivity = 2.0f;
+constexpr float kTerrainBlurSpan = 0.25f;
+constexpr float kTerrainBlurContinuity = 2.5f;
 constexpr float kTerrainEpsilon = 1e-3f;
 
 struct Planner {
@@ -226,7 +230,8 @@ ResampleParams resampleParams(const ScreenParams& full, bool has_normals) {
 }
 
 TerrainBlurParams terrainBlurParams(const ScreenParams& screen, float radius, bool horizontal) {
-  return {screen, horizontal ? 1 : 0, radius, kTerrainBlurSensitivity, kTerrainBlurTaps};
+  return {screen, horizontal ? 1 : 0, radius * kTerrainBlurSpan, kTerrainBlurContinuity,
+          kTerrainBlurTaps};
 }
 
 CombineTerrainParams combineTerrainParams(const ScreenParams& screen, bool has_normals) {

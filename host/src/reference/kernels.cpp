@@ -328,9 +328,14 @@ void upsample(const ResampleParams& p, const float* half_ao, const float* half_d
 
 void terrainBlur(const TerrainBlurParams& p, const float* in, float* out) {
   const ScreenParams& s = p.screen;
-  const int step_x = p.horizontal;
+  const bool horizontal = p.horizontal != 0, ortho = s.ortho != 0;
   const std::vector<float> spatial = blurSpatialWeights(p.taps);
-  const int extent = step_x ? s.width : s.height;
+  const int extent = horizontal ? s.width : s.height;
+  auto value = [&](float d) { return ortho ? d : 1.0f / d; };  // affine on planes
+  // View-space position of coordinate t along the pass at depth d, as (along, across, depth).
+  const float along_a = horizontal ? 2.0f * s.scale_x / s.width : -2.0f * s.scale_y / s.height;
+  const float along_b =
+      horizontal ? s.scale_x * (1.0f / s.width - 1.0f) : s.scale_y * (1.0f - 1.0f / s.height);
   for (int y = 0; y < s.height; ++y) {
     for (int x = 0; x < s.width; ++x) {
       const int idx = y * s.width + x;
@@ -339,33 +344,52 @@ void terrainBlur(const TerrainBlurParams& p, const float* in, float* out) {
         out[idx] = d0;
         continue;
       }
-      // Taps spaced to span the radius at this depth (between pixels: linear interpolation),
-      // inverse depth averaged in symmetric pairs.
-      const float w0 = 1.0f / d0;
-      const float pixels_per_unit = 0.5f * s.width / (s.scale_x * (s.ortho ? 1.0f : d0));
-      const float spacing = std::clamp(p.radius * pixels_per_unit / p.taps, 1.0f, 64.0f);
-      const int pos = step_x ? x : y;
-      // Inverse depth at position p along the pass; false off the image or on the sky.
-      auto inverseAt = [&](float p, float* w) {
-        if (!(p >= 0.0f && p <= static_cast<float>(extent - 1))) return false;
-        const int p0 = static_cast<int>(p), p1 = std::min(p0 + 1, extent - 1);
-        const float t = p - static_cast<float>(p0);
-        const float da = in[step_x ? y * s.width + p0 : p0 * s.width + x];
-        const float db = in[step_x ? y * s.width + p1 : p1 * s.width + x];
-        if (!isSurface(da, s.sky_depth) || !isSurface(db, s.sky_depth)) return false;
-        *w = (1.0f - t) / da + t / db;
-        return true;
+      const int pos = horizontal ? x : y;
+      auto depthAt = [&](int q) { return in[horizontal ? y * s.width + q : q * s.width + x]; };
+      const float across_ndc = horizontal ? s.scale_y * (1.0f - 2.0f * (y + 0.5f) / s.height)
+                                          : s.scale_x * (2.0f * (x + 0.5f) / s.width - 1.0f);
+      auto position = [&](float t, float d) {
+        const float m = ortho ? 1.0f : d;
+        return glm::vec3((along_a * t + along_b) * m, across_ndc * m, d);
       };
-      float sum = w0 * spatial[0], weight_sum = spatial[0];
+      const glm::vec3 p0 = position(static_cast<float>(pos), d0);
+      // The footprint: world units per pixel along the surface, from the shorter chord to the
+      // pixels the span reaches (at the footprint of a surface facing the camera) either side.
+      const float g_min = (horizontal ? 2.0f * s.scale_x / s.width : 2.0f * s.scale_y / s.height) *
+                          (ortho ? 1.0f : d0);
+      const int reach = static_cast<int>(std::min(p.span / g_min + 1.0f, 64.0f * p.taps));
+      float g2 = 1e30f;
+      for (const int end : {std::max(pos - reach, 0), std::min(pos + reach, extent - 1)}) {
+        if (end == pos || !isSurface(depthAt(end), s.sky_depth)) continue;
+        const glm::vec3 chord = position(static_cast<float>(end), depthAt(end)) - p0;
+        const float pixels = static_cast<float>(std::abs(end - pos));
+        g2 = std::min(g2, glm::dot(chord, chord) / (pixels * pixels));
+      }
+      const float g = g2 < 1e30f ? std::max(std::sqrt(g2), g_min) : g_min;
+      const float spacing = std::clamp(p.span / (g * p.taps), 0.25f, 64.0f);
+      const float reach2 = p.continuity * p.continuity * g * g * spacing * spacing;
+      // The tap at coordinate t: its value, or false off the image, on the sky or too far.
+      auto tap = [&](float t, float limit2, float* v) {
+        if (!(t >= 0.0f && t <= static_cast<float>(extent - 1))) return false;
+        const int t0 = static_cast<int>(t), t1 = std::min(t0 + 1, extent - 1);
+        const float f = t - static_cast<float>(t0);
+        const float da = depthAt(t0), db = depthAt(t1);
+        if (!isSurface(da, s.sky_depth) || !isSurface(db, s.sky_depth)) return false;
+        *v = (1.0f - f) * value(da) + f * value(db);
+        const glm::vec3 e = position(t, value(*v)) - p0;
+        return glm::dot(e, e) <= limit2;
+      };
+      const float w0 = value(d0);
+      float sum = spatial[0] * w0, weight_sum = spatial[0];
       for (int k = 1; k <= p.taps; ++k) {
+        const float limit2 = reach2 * static_cast<float>(k * k);
         float lo = 0, hi = 0;
-        if (!inverseAt(pos - k * spacing, &lo) || !inverseAt(pos + k * spacing, &hi)) continue;
-        const float pair = 0.5f * lo + 0.5f * hi;
-        if (p.sensitivity * std::fabs(pair - w0) > w0) continue;  // a discontinuity
-        sum += 2.0f * spatial[k] * pair;
+        if (!tap(pos - k * spacing, limit2, &lo) || !tap(pos + k * spacing, limit2, &hi)) continue;
+        sum += 2.0f * spatial[k] * 0.5f * (lo + hi);
         weight_sum += 2.0f * spatial[k];
       }
-      out[idx] = weight_sum / sum;
+      const float v = sum / weight_sum;
+      out[idx] = v > 0.0f ? value(v) : d0;
     }
   }
 }

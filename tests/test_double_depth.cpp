@@ -1,0 +1,114 @@
+// r_double_depth_ssao on the terrain scenes (data/scenes/terrain_*.json, coarse_terrain.json),
+// against the ground truth of the smooth terrain the coarse mesh stands for. Each scene pins one
+// failure of a smoothing that removes more than the facets: contact with objects resting on the
+// terrain, valleys, silhouettes against the sky, a grazing view.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "scene_frame.hpp"
+#include "ssao/compare.hpp"
+
+namespace ssao::testing {
+namespace {
+
+// The tests' size: small enough to keep the suite quick, large enough that each scene's
+// terrain spans thousands of pixels.
+constexpr int kWidth = 320, kHeight = 180, kSpp = 256;
+
+// Error against the ground truth over a set of pixels; open: the truth above
+// CompareOptions::open_above, where any darkening is false occlusion.
+struct Errors {
+  double rmse = 0, mae_open = 0, bias = 0;
+  size_t n = 0, n_open = 0;
+};
+
+Errors errors(const SceneRender& r, const std::vector<float>& ao,
+              const std::vector<uint8_t>& mask) {
+  const float open_above = CompareOptions{}.open_above;
+  Errors e;
+  double se = 0, open = 0;
+  for (size_t i = 0; i < mask.size(); ++i) {
+    if (!mask[i]) continue;
+    const double d = ao[i] - r.ao[i];
+    se += d * d, e.bias += d, ++e.n;
+    if (r.ao[i] > open_above) open += std::fabs(d), ++e.n_open;
+  }
+  e.rmse = std::sqrt(se / std::max<size_t>(e.n, 1));
+  e.bias /= std::max<size_t>(e.n, 1);
+  e.mae_open = open / std::max<size_t>(e.n_open, 1);
+  return e;
+}
+
+// The interior pixels (CompareOptions' silhouettes apart) that show the terrain, and the rest
+// (objects laid over it).
+struct Masks {
+  std::vector<uint8_t> terrain, objects;
+};
+
+Masks masks(const SceneRender& r) {
+  const auto sil = silhouetteMask(r.width, r.height, r.depth);
+  Masks m{std::vector<uint8_t>(r.depth.size()), std::vector<uint8_t>(r.depth.size())};
+  for (size_t i = 0; i < r.depth.size(); ++i) {
+    if (isSky(r.depth[i]) || sil[i]) continue;
+    const bool on_terrain = !isSky(r.terrain_depth[i]) && r.depth[i] >= r.terrain_depth[i] * 0.999f;
+    (on_terrain ? m.terrain : m.objects)[i] = 1;
+  }
+  return m;
+}
+
+// Neutral settings with Radius = the scene's AO distance and one blur pass (ray noise down, so
+// what remains is the geometry's error), double depth off and on, and no AO at all.
+struct SceneFigures {
+  Errors terrain_off, terrain_on, terrain_none, objects_off, objects_on;
+};
+
+SceneFigures sceneFigures(const std::string& name) {
+  const SceneFrame& s = sceneFrame(name, kWidth, kHeight, kSpp);
+  const SceneRender& r = s.render;
+  const Masks m = masks(r);
+  SSAOSettings settings = neutralSSAOSettings(r.ao_distance);
+  settings.BlurPassCount = 1;
+  ConfigVars dd;
+  dd.r_double_depth_ssao = 1;
+  const auto off = runEffect(s.input(true), settings, ConfigVars{});
+  const auto on = runEffect(s.input(true), settings, dd);
+  const std::vector<float> none(r.depth.size(), 1.0f);
+  const SceneFigures f = {errors(r, off, m.terrain), errors(r, on, m.terrain),
+                          errors(r, none, m.terrain), errors(r, off, m.objects),
+                          errors(r, on, m.objects)};
+  std::printf(
+      "%-18s terrain (n=%zu, open %zu): RMSE off %.4f on %.4f none %.4f | MAE_open off %.4f on "
+      "%.4f | bias off %+.4f on %+.4f | objects (n=%zu): RMSE off %.4f on %.4f\n",
+      name.c_str(), f.terrain_on.n, f.terrain_on.n_open, f.terrain_off.rmse, f.terrain_on.rmse,
+      f.terrain_none.rmse, f.terrain_off.mae_open, f.terrain_on.mae_open, f.terrain_off.bias,
+      f.terrain_on.bias, f.objects_on.n, f.objects_off.rmse, f.objects_on.rmse);
+  return f;
+}
+
+class TerrainScene : public ::testing::TestWithParam<const char*> {};
+
+// Done when: on terrain pixels, double depth beats double depth off and no AO clearly, and
+// removes at least a fifth of the false occlusion on open terrain; objects do not get worse.
+TEST_P(TerrainScene, DoubleDepthStandsForTheSmoothTerrain) {
+  const SceneFigures f = sceneFigures(GetParam());
+  ASSERT_GT(f.terrain_on.n, 5000u);
+  ASSERT_GT(f.terrain_on.n_open, 500u);
+  EXPECT_LT(f.terrain_on.rmse, f.terrain_off.rmse);
+  EXPECT_LE(f.terrain_on.rmse, 0.8 * f.terrain_none.rmse);
+  EXPECT_LE(f.terrain_on.mae_open, 0.8 * f.terrain_off.mae_open);
+  if (f.objects_on.n > 0) {
+    EXPECT_LE(f.objects_on.rmse, f.objects_off.rmse);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(DoubleDepth, TerrainScene,
+                         ::testing::Values("coarse_terrain", "terrain_rocks", "terrain_resting",
+                                           "terrain_valley", "terrain_silhouette",
+                                           "terrain_grazing"),
+                         [](const auto& info) { return std::string(info.param); });
+
+}  // namespace
+}  // namespace ssao::testing
