@@ -41,8 +41,8 @@ inline float terrain_value(float d, int ortho) {
 // One 1-D pass of the terrain blur. The facets of a coarse terrain are as wide on screen as the
 // mesh is coarse, so the blur works in world units measured along the surface: the pixel's
 // footprint g (world distance to its neighbour along the pass, the one nearer in depth) spaces
-// the taps so that they reach `span` each side whatever the viewing angle (between pixels:
-// linear interpolation), Gaussian weights of sigma = TAPS / 2 taps.
+// the taps so that they reach `span` each side whatever the viewing angle (rounded to whole
+// pixels), Gaussian weights of sigma = TAPS / 2 taps.
 // Taps go in symmetric pairs (+k, -k): on a plane the mean of a pair is exactly the centre's
 // value, so slopes stay flat however wide the blur and only the kinks between facets are
 // rounded off. (A least-squares fit of a + b k^2 instead of the mean, meant to keep curvature,
@@ -99,31 +99,25 @@ __kernel void ssao_terrain_blur(__global const float* terrain, __constant float*
   float sum = spatial[0] * w0, weight_sum = spatial[0];
 #pragma unroll
   for (int k = 1; k <= TAPS; ++k) {
-    // The pair at -k and +k tap spacings, each linearly interpolated between two pixels.
-    const float p_lo = (float)pos - (float)k * spacing, p_hi = (float)pos + (float)k * spacing;
-    const int valid = p_lo >= 0.0f && p_hi <= (float)(extent - 1);
-    const int a_0 = valid ? (int)p_lo : pos, b_0 = valid ? (int)p_hi : pos;
-    const int a_1 = min(a_0 + 1, extent - 1), b_1 = min(b_0 + 1, extent - 1);
-    const float ta = p_lo - (float)a_0, tb = p_hi - (float)b_0;
-    const float da0 = terrain[idx + (a_0 - pos) * stride],
-                da1 = terrain[idx + (a_1 - pos) * stride];
-    const float db0 = terrain[idx + (b_0 - pos) * stride],
-                db1 = terrain[idx + (b_1 - pos) * stride];
-    const int ok = valid && ssao_is_surface(da0, sky_depth) && ssao_is_surface(da1, sky_depth) &&
-                   ssao_is_surface(db0, sky_depth) && ssao_is_surface(db1, sky_depth);
-    const float va = (1.0f - ta) * terrain_value(da0, ortho) + ta * terrain_value(da1, ortho);
-    const float vb = (1.0f - tb) * terrain_value(db0, ortho) + tb * terrain_value(db1, ortho);
-    // Both taps' distances from the centre, against k spans of one tap spacing.
-    const float dza = terrain_value(va, ortho), dzb = terrain_value(vb, ortho);
-    const float ma = ortho ? 1.0f : dza, mb = ortho ? 1.0f : dzb;
-    const float ea = (along_a * p_lo + along_b) * ma - a0,
-                eb = (along_a * p_hi + along_b) * mb - a0;
+    // The pair at -k and +k tap spacings, rounded to pixels: pos is a whole pixel, so the two
+    // stay symmetric about it (one load each, no interpolation).
+    const int offset = (int)((float)k * spacing + 0.5f);
+    const int valid = pos - offset >= 0 && pos + offset <= extent - 1;
+    const int step = valid ? offset * stride : 0;
+    const float da = terrain[idx - step], db = terrain[idx + step];
+    const int ok = valid && ssao_is_surface(da, sky_depth) && ssao_is_surface(db, sky_depth);
+    // Both taps' distances from the centre, against k tap spacings of the footprint.
+    const float ma = ortho ? 1.0f : da, mb = ortho ? 1.0f : db;
+    const float ea = (along_a * (pos - offset) + along_b) * ma - a0;
+    const float eb = (along_a * (pos + offset) + along_b) * mb - a0;
     const float fa = across_ndc * ma - c0, fb = across_ndc * mb - c0;
-    const float za = dza - d0, zb = dzb - d0;
+    const float za = da - d0, zb = db - d0;
     const float limit = reach2 * (float)(k * k);
     const int near = ea * ea + fa * fa + za * za <= limit && eb * eb + fb * fb + zb * zb <= limit;
     const float w = ok && near ? 2.0f * spatial[k] : 0.0f;
-    sum += ok && near ? w * 0.5f * (va + vb) : 0.0f;
+    const float pair =
+        0.5f * (terrain_value(ok ? da : 1.0f, ortho) + terrain_value(ok ? db : 1.0f, ortho));
+    sum += w * pair;
     weight_sum += w;
   }
   const float v = sum / weight_sum;

@@ -1,6 +1,7 @@
 // The spec's modes through the whole effect: every combination of method, half scale,
 // optimized randomization and double depth against the C++ reference, and each mode on the
-// ground-truth scene it is for (data/scenes, ray traced by the scene renderer).
+// ground-truth scene it is for (data/scenes, ray traced by the scene renderer; double depth on
+// the terrain scenes: test_double_depth.cpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,7 +14,6 @@
 
 namespace ssao::testing {
 namespace {
-
 
 struct Mode {
   int method, half, optimized, double_depth;
@@ -137,107 +137,6 @@ TEST(HalfScale, NoRimsAtSilhouettesAndNoLines) {
     EXPECT_LT(mae / n, 0.08) << name;
     EXPECT_LT(worst_column, 0.05) << name;
   }
-}
-
-// Error of a candidate against the scene's ground truth over the pixels `mask` selects.
-struct MaskedError {
-  double rmse = 0, roughness = 0;
-  size_t n = 0;
-};
-
-MaskedError maskedError(const SceneRender& r, const std::vector<float>& ao,
-                        const std::vector<uint8_t>& mask) {
-  MaskedError m;
-  double se = 0, rough = 0;
-  size_t rough_n = 0;
-  for (int y = 0; y < r.height; ++y)
-    for (int x = 0; x < r.width; ++x) {
-      const int i = y * r.width + x;
-      if (!mask[i]) continue;
-      const double e = ao[i] - r.ao[i];
-      se += e * e, ++m.n;
-      if (x + 1 < r.width && mask[i + 1]) {  // high-frequency error: facets, noise
-        rough += std::fabs((ao[i + 1] - r.ao[i + 1]) - e), ++rough_n;
-      }
-    }
-  m.rmse = std::sqrt(se / std::max<size_t>(m.n, 1));
-  m.roughness = rough / std::max<size_t>(rough_n, 1);
-  return m;
-}
-
-// Double depth on coarse terrain, against the ground truth of the smooth terrain it stands for.
-// Terrain pixels are split into those near an edge of the coarse mesh (within 0.25 of a grid
-// line or a triangle diagonal: where faceting shows) and the rest, all away from the rocks (their
-// contact shadows are another matter); the non-terrain pixels are checked not to get worse.
-struct DoubleDepthErrors {
-  MaskedError edges_off, edges_on, faces_off, faces_on, other_off, other_on;
-};
-
-DoubleDepthErrors doubleDepthErrors(const std::string& name) {
-  const SceneFrame& s = sceneFrame(name, 320, 180, 64);
-  const SceneRender& r = s.render;
-  const Scene scene = loadScene(std::string(SSAO_DATA_DIR) + "/scenes/" + name + ".json");
-  const SceneTerrain& t = scene.terrains.at(0);
-  const float cell = t.size.x / t.tessellation;
-  std::vector<uint8_t> edges(r.depth.size()), faces(r.depth.size()), other(r.depth.size());
-  const auto sil = silhouetteMask(r.width, r.height, r.depth);
-  for (size_t i = 0; i < r.depth.size(); ++i) {
-    if (isSky(r.depth[i]) || sil[i]) continue;
-    const bool on_terrain = !isSky(r.terrain_depth[i]) && r.depth[i] >= r.terrain_depth[i] * 0.999f;
-    if (!on_terrain) {
-      other[i] = 1;
-      continue;
-    }
-    const glm::vec3 p =
-        worldPosition(r.camera, r.width, r.height, i % r.width, i / r.width, r.depth[i]);
-    bool near_rock = false;
-    for (const auto& sp : scene.spheres)
-      near_rock |= glm::distance(p, sp.center) < sp.radius + 1.0f;
-    for (const auto& b : scene.boxes)
-      near_rock |= glm::distance(p, b.center) < glm::length(b.size) / 2 + 1.0f;
-    if (near_rock) continue;
-    const float u = (p.x - t.origin.x) / cell + 0.5f * t.tessellation;
-    const float v = (p.z - t.origin.z) / cell + 0.5f * t.tessellation;
-    const float du = std::fabs(u - std::round(u)), dv = std::fabs(v - std::round(v));
-    const float fu = u - std::floor(u), fv = v - std::floor(v);
-    const float diagonal =
-        std::min(std::fabs(fu - fv), std::fabs(fu + fv - 1.0f)) / std::sqrt(2.0f);
-    const bool edge = std::min({du, dv, diagonal}) * cell < 0.25f;
-    (edge ? edges : faces)[i] = 1;
-  }
-  SSAOSettings settings = neutralSSAOSettings(r.ao_distance);
-  settings.BlurPassCount = 1;  // ray noise down, so what remains is the facets' error
-  ConfigVars dd;
-  dd.r_double_depth_ssao = 1;
-  const auto off = runEffect(s.input(true), settings, ConfigVars{});
-  const auto on = runEffect(s.input(true), settings, dd);
-  const DoubleDepthErrors e = {maskedError(r, off, edges), maskedError(r, on, edges),
-                               maskedError(r, off, faces), maskedError(r, on, faces),
-                               maskedError(r, off, other), maskedError(r, on, other)};
-  std::printf(
-      "%s double depth off -> on: terrain at mesh edges RMSE %.4f -> %.4f (n=%zu); "
-      "terrain faces %.4f -> %.4f (n=%zu); non-terrain %.4f -> %.4f (n=%zu)\n",
-      name.c_str(), e.edges_off.rmse, e.edges_on.rmse, e.edges_on.n, e.faces_off.rmse,
-      e.faces_on.rmse, e.faces_on.n, e.other_off.rmse, e.other_on.rmse, e.other_on.n);
-  return e;
-}
-
-// coarse_terrain: a 10 x 10 mesh whose facets show plainly in the AO.
-TEST(DoubleDepth, RemovesTheFacetsOfCoarseTerrain) {
-  const DoubleDepthErrors e = doubleDepthErrors("coarse_terrain");
-  ASSERT_GT(e.edges_on.n, 2000u);
-  ASSERT_GT(e.faces_on.n, 2000u);
-  EXPECT_LT(e.edges_on.rmse, 0.5 * e.edges_off.rmse);  // measured 0.0362 -> 0.0087
-  EXPECT_LT(e.faces_on.rmse, e.faces_off.rmse + 0.005);
-}
-
-// terrain_rocks: the rocks (non-terrain pixels) must not get worse.
-TEST(DoubleDepth, KeepsTheRocks) {
-  const DoubleDepthErrors e = doubleDepthErrors("terrain_rocks");
-  ASSERT_GT(e.other_on.n, 1000u);
-  EXPECT_LT(e.other_on.rmse, e.other_off.rmse + 0.005);  // measured 0.1994 -> 0.1870
-  EXPECT_LT(e.edges_on.rmse, e.edges_off.rmse + 0.005);
-  EXPECT_LT(e.faces_on.rmse, e.faces_off.rmse + 0.005);
 }
 
 // r_optimized_ssao trades noise uniformity for speed: before the blur, on the floor next to a

@@ -368,23 +368,24 @@ void terrainBlur(const TerrainBlurParams& p, const float* in, float* out) {
       const float g = g2 < 1e30f ? std::max(std::sqrt(g2), g_min) : g_min;
       const float spacing = std::clamp(p.span / (g * p.taps), 0.25f, 64.0f);
       const float reach2 = p.continuity * p.continuity * g * g * spacing * spacing;
-      // The tap at coordinate t: its value, or false off the image, on the sky or too far.
-      auto tap = [&](float t, float limit2, float* v) {
-        if (!(t >= 0.0f && t <= static_cast<float>(extent - 1))) return false;
-        const int t0 = static_cast<int>(t), t1 = std::min(t0 + 1, extent - 1);
-        const float f = t - static_cast<float>(t0);
-        const float da = depthAt(t0), db = depthAt(t1);
-        if (!isSurface(da, s.sky_depth) || !isSurface(db, s.sky_depth)) return false;
-        *v = (1.0f - f) * value(da) + f * value(db);
-        const glm::vec3 e = position(t, value(*v)) - p0;
+      // The tap at pixel t: its value, or false off the image, on the sky or too far.
+      auto tap = [&](int t, float limit2, float* v) {
+        if (t < 0 || t > extent - 1) return false;
+        const float d = depthAt(t);
+        if (!isSurface(d, s.sky_depth)) return false;
+        const glm::vec3 e = position(static_cast<float>(t), d) - p0;
+        *v = value(d);
         return glm::dot(e, e) <= limit2;
       };
       const float w0 = value(d0);
       float sum = spatial[0] * w0, weight_sum = spatial[0];
       for (int k = 1; k <= p.taps; ++k) {
+        // Rounded to whole pixels: symmetric about the centre.
+        const int offset = static_cast<int>(static_cast<float>(k) * spacing + 0.5f);
         const float limit2 = reach2 * static_cast<float>(k * k);
         float lo = 0, hi = 0;
-        if (!tap(pos - k * spacing, limit2, &lo) || !tap(pos + k * spacing, limit2, &hi)) continue;
+        if (pos - offset < 0 || pos + offset > extent - 1) continue;
+        if (!tap(pos - offset, limit2, &lo) || !tap(pos + offset, limit2, &hi)) continue;
         sum += 2.0f * spatial[k] * 0.5f * (lo + hi);
         weight_sum += 2.0f * spatial[k];
       }
