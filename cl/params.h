@@ -75,7 +75,8 @@ typedef struct {
   float tolerance;  // upsample: relative depth within which half-resolution samples blend
 } ResampleParams;
 
-// terrain.cl, ssao_terrain_blur: one 1-D pass of the double-depth terrain blur.
+// terrain.cl, ssao_terrain_blur: one 1-D pass of the double-depth terrain blur (at half
+// resolution; ssao_terrain_downsample takes ResampleParams).
 typedef struct {
   ScreenParams screen;
   int horizontal;
@@ -84,9 +85,11 @@ typedef struct {
   int taps;          // build option TAPS
 } TerrainBlurParams;
 
-// terrain.cl, ssao_combine_terrain: the scene laid over the smoothed terrain.
+// terrain.cl, ssao_combine_terrain: the scene laid over the smoothed terrain (given at
+// half_width x half_height).
 typedef struct {
   ScreenParams screen;
+  int half_width, half_height;
   float epsilon;    // relative: an object this far in front of the terrain keeps its depth
   int has_normals;  // mark the input normals of terrain pixels unusable
 } CombineTerrainParams;

@@ -1,22 +1,62 @@
 // Double-depth SSAO (r_double_depth_ssao): the terrain, rendered into its own depth buffer, is
-// blurred (ssao_terrain_blur, which rounds off the facets of a coarse mesh) and the rest of the
-// geometry is laid over it where it is in front of the terrain. The
+// blurred (ssao_terrain_blur, which rounds off the facets of a coarse mesh) at half resolution,
+// and the rest of the geometry is laid over it where it is in front of the terrain
+// (ssao_combine_terrain, which brings the smoothed terrain back to full resolution). The
 // combined buffer feeds the SSAO passes. On terrain pixels the renderer's normals belong to the
 // facets too, so they are marked unusable (NaN) and the normals pass reconstructs them from the
 // smoothed depth.
 #include "screen.h"
 
+#ifndef TAPS
+#define TAPS 8
+#endif
+
+// The value the blur averages and the upsample interpolates: inverse depth under a perspective
+// camera, depth under an orthographic one. Either is affine in screen coordinates on any plane.
+inline float terrain_value(float d, int ortho) {
+  return ortho ? d : 1.0f / d;
+}
+
+// The smoothed terrain comes at half resolution: half pixel (hx, hy) is full pixel (2 hx, 2 hy).
+// A full pixel interpolates its (up to) 2 x 2 half-resolution neighbours bilinearly in
+// terrain_value, those on the sky left out; without them it keeps its own terrain depth.
+// (Leaving out neighbours far in depth as well, against silhouettes, measured worse: near the
+// horizon neighbouring rows of the same terrain lie far apart in depth.)
 __kernel void ssao_combine_terrain(__global const float* depth, __global const float* terrain,
                                    __global const float* terrain_smooth, __global float* combined,
                                    __global float* normals, CombineTerrainParams p) {
   const int width = p.screen.width, height = p.screen.height;
+  const int half_width = p.half_width, half_height = p.half_height, ortho = p.screen.ortho;
   const float sky_depth = p.screen.sky_depth;
   SSAO_PIXEL(width, height);
-  const float d = depth[idx], t = terrain[idx], ts = terrain_smooth[idx];
+  const float d = depth[idx], t = terrain[idx];
   // The pixel shows the terrain when the scene's depth is the terrain's (within epsilon); an
   // object in front of the terrain, or a pixel without terrain, keeps the scene's depth.
   const int on_terrain = ssao_is_surface(t, sky_depth) && !(d < t * (1.0f - p.epsilon));
-  const float out = on_terrain ? ts : d;
+  // An odd pixel lies halfway to the next half pixel; past the last one (even sizes) it is
+  // extrapolated from the one before, so the edge row and column keep their slope.
+  const int hx0 = x >> 1, hy0 = y >> 1;
+  const int next_x = hx0 + 1 < half_width, next_y = hy0 + 1 < half_height;
+  const int hx1 = (x & 1) ? (next_x ? hx0 + 1 : max(hx0 - 1, 0)) : hx0;
+  const int hy1 = (y & 1) ? (next_y ? hy0 + 1 : max(hy0 - 1, 0)) : hy0;
+  const float fx = (x & 1) && hx1 != hx0 ? (next_x ? 0.5f : -0.5f) : 0.0f;
+  const float fy = (y & 1) && hy1 != hy0 ? (next_y ? 0.5f : -0.5f) : 0.0f;
+  const float s00 = terrain_smooth[hy0 * half_width + hx0];
+  const float s10 = terrain_smooth[hy0 * half_width + hx1];
+  const float s01 = terrain_smooth[hy1 * half_width + hx0];
+  const float s11 = terrain_smooth[hy1 * half_width + hx1];
+  const int ok00 = ssao_is_surface(s00, sky_depth), ok10 = ssao_is_surface(s10, sky_depth);
+  const int ok01 = ssao_is_surface(s01, sky_depth), ok11 = ssao_is_surface(s11, sky_depth);
+  const float w00 = ok00 ? (1.0f - fx) * (1.0f - fy) : 0.0f, w10 = ok10 ? fx * (1.0f - fy) : 0.0f;
+  const float w01 = ok01 ? (1.0f - fx) * fy : 0.0f, w11 = ok11 ? fx * fy : 0.0f;
+  const float weight = w00 + w10 + w01 + w11;
+  const float v = (w00 * terrain_value(ok00 ? s00 : 1.0f, ortho) +
+                   w10 * terrain_value(ok10 ? s10 : 1.0f, ortho) +
+                   w01 * terrain_value(ok01 ? s01 : 1.0f, ortho) +
+                   w11 * terrain_value(ok11 ? s11 : 1.0f, ortho)) /
+                  fmax(weight, 1e-30f);
+  const float smooth = weight > 0.0f && v > 0.0f ? terrain_value(v, ortho) : t;
+  const float out = on_terrain ? smooth : d;
   const int plane = width * height;
   if (gx < width && gy < height) {
     combined[idx] = out;
@@ -28,14 +68,16 @@ __kernel void ssao_combine_terrain(__global const float* depth, __global const f
   }
 }
 
-#ifndef TAPS
-#define TAPS 8
-#endif
-
-// The value the blur averages: inverse depth under a perspective camera, depth under an
-// orthographic one. Either is affine in screen coordinates on any plane.
-inline float terrain_value(float d, int ortho) {
-  return ortho ? d : 1.0f / d;
+// The terrain at half resolution for the blur: half pixel (hx, hy) is full pixel (2 hx, 2 hy),
+// taken whole (a surface sample, never an average across a silhouette).
+__kernel void ssao_terrain_downsample(__global const float* terrain, __global float* half_terrain,
+                                      ResampleParams p) {
+  const int width = p.full.width, half_width = p.half_width, half_height = p.half_height;
+  const int gx = get_global_id(0);
+  const int gy = get_global_id(1);
+  const int hx = SSAO_COLUMN(gx, half_width), hy = min(gy, half_height - 1);
+  const float d = terrain[2 * hy * width + 2 * hx];
+  if (gx < half_width && gy < half_height) half_terrain[hy * half_width + hx] = d;
 }
 
 // One 1-D pass of the terrain blur. The facets of a coarse terrain are as wide on screen as the
@@ -50,8 +92,8 @@ inline float terrain_value(float d, int ortho) {
 // A pair with a tap off the image, on the sky, or farther from the centre (in 3-D) than
 // `continuity` times its span along the surface (another surface: a hill before the terrain
 // behind it) is left out: the blur never mixes surfaces and never tilts one.
-__kernel void ssao_terrain_blur(__global const float* terrain, __constant float* spatial,
-                                __global float* out, TerrainBlurParams p) {
+__kernel void ssao_terrain_blur(__global const float* terrain, __global float* out,
+                                TerrainBlurParams p) {
   const int width = p.screen.width, height = p.screen.height;
   const float scale_x = p.screen.scale_x, scale_y = p.screen.scale_y;
   const float sky_depth = p.screen.sky_depth;
@@ -93,10 +135,14 @@ __kernel void ssao_terrain_blur(__global const float* terrain, __constant float*
   const float g2_hi = ok_hi ? (ha * ha + hc * hc + hz * hz) / (n_hi * n_hi) : 1e30f;
   const float g2 = fmin(g2_lo, g2_hi);
   const float g = g2 < 1e30f ? fmax(sqrt(g2), g_min) : g_min;
-  const float spacing = fmin(fmax(p.span / (g * TAPS), 0.25f), 64.0f);
+  const float spacing = fmin(p.span / (g * TAPS), 64.0f);
   const float reach2 = p.continuity * p.continuity * g * g * spacing * spacing;
 
-  float sum = spatial[0] * w0, weight_sum = spatial[0];
+  // Biweight of the pixel offset actually sampled, over the reach in pixels (+ 1, so that every
+  // tap weighs): as the spacing drifts from pixel to pixel, a rounded offset that jumps moves
+  // with its own weight, and the blur changes smoothly instead of in steps.
+  const float inv_reach = 1.0f / (spacing * TAPS + 1.0f);
+  float sum = w0, weight_sum = 1.0f;
 #pragma unroll
   for (int k = 1; k <= TAPS; ++k) {
     // The pair at -k and +k tap spacings, rounded to pixels: pos is a whole pixel, so the two
@@ -114,7 +160,8 @@ __kernel void ssao_terrain_blur(__global const float* terrain, __constant float*
     const float za = da - d0, zb = db - d0;
     const float limit = reach2 * (float)(k * k);
     const int near = ea * ea + fa * fa + za * za <= limit && eb * eb + fb * fb + zb * zb <= limit;
-    const float w = ok && near ? 2.0f * spatial[k] : 0.0f;
+    const float u = (float)offset * inv_reach;
+    const float w = ok && near ? 2.0f * (1.0f - u * u) * (1.0f - u * u) : 0.0f;
     const float pair =
         0.5f * (terrain_value(ok ? da : 1.0f, ortho) + terrain_value(ok ? db : 1.0f, ortho));
     sum += w * pair;

@@ -14,9 +14,10 @@
 namespace ssao::testing {
 namespace {
 
-// The tests' size: small enough to keep the suite quick, large enough that each scene's
-// terrain spans thousands of pixels.
-constexpr int kWidth = 320, kHeight = 180, kSpp = 256;
+// The tests' size: the scenes' own, so that the half-resolution terrain blur sees the terrain
+// at 320 x 180; 128 samples per pixel keep the ground truth's noise (common to every
+// candidate) below the differences measured. About 20 s for the six scenes.
+constexpr int kWidth = 640, kHeight = 360, kSpp = 128;
 
 // Error against the ground truth over a set of pixels; open: the truth above
 // CompareOptions::open_above, where any darkening is false occlusion.
@@ -80,8 +81,8 @@ SceneFigures sceneFigures(const std::string& name) {
                           errors(r, none, m.terrain), errors(r, off, m.objects),
                           errors(r, on, m.objects)};
   std::printf(
-      "%-18s terrain (n=%zu, open %zu): RMSE off %.4f on %.4f none %.4f | MAE_open off %.4f on "
-      "%.4f | bias off %+.4f on %+.4f | objects (n=%zu): RMSE off %.4f on %.4f\n",
+      "%-18s terrain (n=%zu, open %zu): RMSE off %.4f on %.4f none %.4f | MAE_open off %.5f on "
+      "%.5f | bias off %+.4f on %+.4f | objects (n=%zu): RMSE off %.5f on %.5f\n",
       name.c_str(), f.terrain_on.n, f.terrain_on.n_open, f.terrain_off.rmse, f.terrain_on.rmse,
       f.terrain_none.rmse, f.terrain_off.mae_open, f.terrain_on.mae_open, f.terrain_off.bias,
       f.terrain_on.bias, f.objects_on.n, f.objects_off.rmse, f.objects_on.rmse);
@@ -120,18 +121,18 @@ TEST_P(TerrainScene, DoubleDepthStandsForTheSmoothTerrain) {
   }
 }
 
-// Measured (320 x 180, 256 spp), terrain RMSE off -> on (no AO), MAE_open off -> on:
-//   coarse_terrain     0.0270 -> 0.0192 (0.0138), 0.0095 -> 0.0069
-//   terrain_rocks      0.0270 -> 0.0261 (0.0399), 0.0042 -> 0.0035
-//   terrain_resting    0.0335 -> 0.0337 (0.0659), 0.0035 -> 0.0028
-//   terrain_valley     0.0267 -> 0.0274 (0.0204), 0.0035 -> 0.0026
-//   terrain_silhouette 0.0172 -> 0.0146 (0.0123), 0.0044 -> 0.0043
-//   terrain_grazing    0.0077 -> 0.0093 (0.0042), 0.0034 -> 0.0031
+// Measured (640 x 360, 128 spp), terrain RMSE off -> on (no AO), MAE_open off -> on:
+//   coarse_terrain     0.0285 -> 0.0212 (0.0139), 0.00951 -> 0.00738
+//   terrain_rocks      0.0292 -> 0.0293 (0.0395), 0.00413 -> 0.00390
+//   terrain_resting    0.0392 -> 0.0390 (0.0677), 0.00355 -> 0.00296
+//   terrain_valley     0.0273 -> 0.0280 (0.0204), 0.00323 -> 0.00260
+//   terrain_silhouette 0.0181 -> 0.0155 (0.0123), 0.00425 -> 0.00422
+//   terrain_grazing    0.0080 -> 0.0101 (0.0048), 0.00326 -> 0.00315
 INSTANTIATE_TEST_SUITE_P(DoubleDepth, TerrainScene,
                          ::testing::Values(TerrainCase{"coarse_terrain", true, false, true},
-                                           TerrainCase{"terrain_rocks", true, true, false},
-                                           TerrainCase{"terrain_resting", false, true, false},
-                                           TerrainCase{"terrain_valley", false, false, true},
+                                           TerrainCase{"terrain_rocks", false, true, false},
+                                           TerrainCase{"terrain_resting", true, true, false},
+                                           TerrainCase{"terrain_valley", false, false, false},
                                            TerrainCase{"terrain_silhouette", true, false, false},
                                            TerrainCase{"terrain_grazing", false, false, false}),
                          [](const auto& info) { return std::string(info.param.scene); });

@@ -317,16 +317,24 @@ TEST_P(ResampleVsReference, CombineTerrain) {
   Device& dev = testDevice();
   Kernels kernels(dev);
   const ScreenParams s = testScreen(w, h);
+  const ScreenParams half = halfScreen(s);
+  const size_t half_n = static_cast<size_t>(half.width) * half.height;
   const auto terrain = structuredRandomDepth(w, h, 31);
-  std::vector<float> depth = terrain, smooth(n);
-  for (size_t i = 0; i < n; ++i) {
-    if (i % 5 == 0) depth[i] = terrain[i] * 0.5f;  // an object in front of the terrain
-    smooth[i] = terrain[i] * 1.01f;
-  }
+  std::vector<float> depth = terrain;
+  for (size_t i = 0; i < n; i += 5) depth[i] = terrain[i] * 0.5f;  // an object in front
+  // The smoothed terrain at half resolution: a little off the full pixel it stands for, some
+  // samples on the sky (left out).
+  std::vector<float> smooth(half_n);
+  for (int y = 0; y < half.height; ++y)
+    for (int x = 0; x < half.width; ++x) {
+      const size_t i = static_cast<size_t>(y) * half.width + x;
+      smooth[i] = terrain[static_cast<size_t>(2 * y) * w + 2 * x] * (i % 7 == 3 ? 1.05f : 1.01f);
+      if (i % 11 == 5) smooth[i] = kDefaultSkyDepth;
+    }
   const auto normals = randomNormals(w, h, 32);
   const auto normals_planar = planarNormals(normals.data(), n);
   GuardedBuffer<float> d_depth(dev, n, depth.data()), d_terrain(dev, n, terrain.data());
-  GuardedBuffer<float> d_smooth(dev, n, smooth.data()), d_out(dev, n);
+  GuardedBuffer<float> d_smooth(dev, half_n, smooth.data()), d_out(dev, n);
   GuardedBuffer<float> d_normals(dev, 3 * n, normals_planar.data());
   const CombineTerrainParams args = combineTerrainParams(s, true);
   kernels.combineTerrain(args, d_depth.buffer(), d_terrain.buffer(), d_smooth.buffer(),
@@ -337,32 +345,59 @@ TEST_P(ResampleVsReference, CombineTerrain) {
                             want_normals.data());
   const auto got = d_out.read();
   const auto got_normals = interleavedNormals(d_normals.read());
-  EXPECT_TRUE(d_out.intact() && d_normals.intact());
+  EXPECT_TRUE(d_out.intact() && d_normals.intact() && d_smooth.intact());
   for (size_t i = 0; i < n; ++i) {
-    ASSERT_EQ(std::memcmp(&got[i], &want[i], sizeof(float)), 0) << i;
+    // Up to four reciprocals blended and inverted: OpenCL C divisions may be off by 2.5 ulp.
+    if (std::memcmp(&got[i], &want[i], sizeof(float)) != 0) {
+      ASSERT_NEAR(got[i], want[i], 1e-5f * std::fabs(want[i])) << i;
+    }
     ASSERT_EQ(std::isnan(got_normals[i].x), std::isnan(want_normals[i].x)) << i;
   }
 }
 
+TEST_P(ResampleVsReference, TerrainDownsample) {
+  const auto [w, h] = GetParam();
+  Device& dev = testDevice();
+  Kernels kernels(dev);
+  const ResampleParams args = resampleParams(testScreen(w, h), false);
+  const size_t n = static_cast<size_t>(w) * h;
+  const size_t half_n = static_cast<size_t>(args.half_width) * args.half_height;
+  const auto terrain = structuredRandomDepth(w, h, 43);
+  GuardedBuffer<float> d_in(dev, n, terrain.data()), d_out(dev, half_n);
+  kernels.terrainDownsample(args, d_in.buffer(), d_out.buffer());
+  std::vector<float> want(half_n);
+  reference::terrainDownsample(args, terrain.data(), want.data());
+  const auto got = d_out.read();
+  EXPECT_TRUE(d_out.intact());
+  for (size_t i = 0; i < half_n; ++i)
+    ASSERT_EQ(std::memcmp(&got[i], &want[i], sizeof(float)), 0) << i;
+  // Half pixel (x, y) is full pixel (2x, 2y).
+  EXPECT_EQ(
+      want.back(),
+      terrain[static_cast<size_t>(2 * (args.half_height - 1)) * w + 2 * (args.half_width - 1)]);
+}
+
 TEST_P(ResampleVsReference, TerrainBlurBothDirections) {
   const auto [w, h] = GetParam();
-  const size_t n = static_cast<size_t>(w) * h;
   Device& dev = testDevice();
   Kernels kernels(dev);
   const ScreenParams s = testScreen(w, h);
-  const auto terrain = structuredRandomDepth(w, h, 41);
+  // Both passes work at half resolution.
+  const ScreenParams half = halfScreen(s);
+  const size_t half_n = static_cast<size_t>(half.width) * half.height;
+  const auto terrain = structuredRandomDepth(half.width, half.height, 41);
   // Radii that clamp the tap spacing to one pixel, and that spread it over many pixels.
   for (const float radius : {0.01f, 2.0f}) {
     for (const bool horizontal : {true, false}) {
       const TerrainBlurParams args = terrainBlurParams(s, radius, horizontal);
-      GuardedBuffer<float> d_in(dev, n, terrain.data()), d_out(dev, n);
+      GuardedBuffer<float> d_in(dev, half_n, terrain.data()), d_out(dev, half_n);
       kernels.terrainBlur(args, d_in.buffer(), d_out.buffer());
-      std::vector<float> want(n);
+      std::vector<float> want(half_n);
       reference::terrainBlur(args, terrain.data(), want.data());
       const auto got = d_out.read();
       EXPECT_TRUE(d_out.intact());
       size_t bad = 0;
-      for (size_t i = 0; i < n; ++i) {
+      for (size_t i = 0; i < half_n; ++i) {
         const bool same_bits = std::memcmp(&got[i], &want[i], sizeof(float)) == 0;
         // A weighted mean of 17 reciprocals, inverted: OpenCL C divisions may be off by 2.5 ulp
         // and contracted into fused operations; the worst seen is 4e-5 relative. Beyond that,
@@ -370,8 +405,8 @@ TEST_P(ResampleVsReference, TerrainBlurBothDirections) {
         // seen, bounded below at 1 in 10000.
         if (!same_bits && !(std::fabs(got[i] - want[i]) <= 1e-4f * std::fabs(want[i]))) ++bad;
       }
-      EXPECT_LE(bad, n / 10000) << "radius " << radius
-                                << (horizontal ? " horizontal" : " vertical");
+      EXPECT_LE(bad, half_n / 10000)
+          << "radius " << radius << (horizontal ? " horizontal" : " vertical");
     }
   }
 }

@@ -10,15 +10,14 @@ namespace {
 // Upsample: half-resolution samples within this relative depth of the pixel's are blended.
 constexpr float kUpsampleDepthTolerance = 0.05f;
 
-// Double depth: the terrain blur (cl/terrain.cl) reaches kTerrainBlurSpan AO radii each side
-// along the surface with kTerrainBlurTaps taps, kTerrainBlurPasses times (h then v); a tap
+// Double depth: the terrain blur (cl/terrain.cl), at half resolution, reaches kTerrainBlurSpan
+// AO radii each side along the surface with kTerrainBlurTaps taps (h then v); a tap
 // farther from the centre than kTerrainBlurContinuity times its span lies on another surface.
 // The span was chosen on the terrain scenes (tests/test_double_depth.cpp): wider spans round
 // off more of a coarse mesh's facets but flatten valleys and contact with it, and darken the
 // terrain next to silhouettes (README, known limitations). An object must be in front of the
 // terrain by kTerrainEpsilon (relative) to keep its own depth.
 constexpr int kTerrainBlurTaps = 8;
-constexpr int kTerrainBlurPasses = 1;
 constexpr float kTerrainBlurSpan = 0.25f;
 constexpr float kTerrainBlurContinuity = 2.5f;
 constexpr float kTerrainEpsilon = 1e-3f;
@@ -35,6 +34,9 @@ ImageShape imageShape(Image image) {
     case Image::NormalsIn:
     case Image::Normals:
       return {false, 3};
+    case Image::HalfTerrain:
+    case Image::TerrainSmooth:
+    case Image::TerrainScratch:
     case Image::HalfDepth:
     case Image::HalfAo:
     case Image::HalfAoScratch:
@@ -80,17 +82,15 @@ FramePlan planFrame(const FrameInput& frame, const SSAOSettings& settings, const
   plan.upload_normals = has_normals;
   const Image normals_in = has_normals ? Image::NormalsIn : Image::None;
 
-  // r_double_depth_ssao: the terrain blurred over the AO radius, the rest laid over it.
+  // r_double_depth_ssao: the terrain blurred at half resolution, the rest laid over it.
   if (vars.r_double_depth_ssao) {
     plan.upload_terrain = true;
-    Image source = Image::Terrain;
-    for (int pass = 0; pass < kTerrainBlurPasses; ++pass) {
-      p.add("terrain_blur_h", TerrainBlurOp{terrainBlurParams(plan.full, settings.Radius, true),
-                                            source, Image::TerrainScratch});
-      p.add("terrain_blur_v", TerrainBlurOp{terrainBlurParams(plan.full, settings.Radius, false),
-                                            Image::TerrainScratch, Image::TerrainSmooth});
-      source = Image::TerrainSmooth;
-    }
+    p.add("terrain_downsample", TerrainDownsampleOp{resampleParams(plan.full, false),
+                                                    Image::Terrain, Image::HalfTerrain});
+    p.add("terrain_blur_h", TerrainBlurOp{terrainBlurParams(plan.full, settings.Radius, true),
+                                          Image::HalfTerrain, Image::TerrainScratch});
+    p.add("terrain_blur_v", TerrainBlurOp{terrainBlurParams(plan.full, settings.Radius, false),
+                                          Image::TerrainScratch, Image::TerrainSmooth});
     p.add("terrain_combine",
           CombineTerrainOp{combineTerrainParams(plan.full, has_normals), Image::Depth,
                            Image::Terrain, Image::TerrainSmooth, Image::Combined, normals_in});
@@ -229,13 +229,14 @@ ResampleParams resampleParams(const ScreenParams& full, bool has_normals) {
   return {full, half.width, half.height, has_normals ? 1 : 0, kUpsampleDepthTolerance};
 }
 
-TerrainBlurParams terrainBlurParams(const ScreenParams& screen, float radius, bool horizontal) {
-  return {screen, horizontal ? 1 : 0, radius * kTerrainBlurSpan, kTerrainBlurContinuity,
+TerrainBlurParams terrainBlurParams(const ScreenParams& full, float radius, bool horizontal) {
+  return {halfScreen(full), horizontal ? 1 : 0, radius * kTerrainBlurSpan, kTerrainBlurContinuity,
           kTerrainBlurTaps};
 }
 
-CombineTerrainParams combineTerrainParams(const ScreenParams& screen, bool has_normals) {
-  return {screen, kTerrainEpsilon, has_normals ? 1 : 0};
+CombineTerrainParams combineTerrainParams(const ScreenParams& full, bool has_normals) {
+  const ScreenParams half = halfScreen(full);
+  return {full, half.width, half.height, kTerrainEpsilon, has_normals ? 1 : 0};
 }
 
 glm::mat3 normalsToView(const FrameInput& frame) {

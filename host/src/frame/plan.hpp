@@ -17,7 +17,8 @@ enum class Image {
   None,  // an optional input that is absent
   Depth,
   NormalsIn,
-  Terrain,  // r_double_depth_ssao: the terrain alone, then blurred (TerrainSmooth)
+  Terrain,  // r_double_depth_ssao: the terrain alone, then at half resolution, blurred
+  HalfTerrain,
   TerrainSmooth,
   TerrainScratch,
   Combined,  // the scene laid over the smoothed terrain
@@ -67,6 +68,10 @@ struct UpsampleOp {
   ResampleParams params;
   Image half_ao, half_depth, depth, ao;
 };
+struct TerrainDownsampleOp {
+  ResampleParams params;
+  Image terrain, half_terrain;
+};
 struct TerrainBlurOp {
   TerrainBlurParams params;
   Image in, out;
@@ -76,7 +81,7 @@ struct CombineTerrainOp {  // also marks the terrain pixels' input normals unusa
   Image depth, terrain, terrain_smooth, combined, normals;  // normals may be None
 };
 using Operation = std::variant<NormalsOp, RaycastOp, GtaoOp, DetailOp, BlurOp, DownsampleOp,
-                               UpsampleOp, TerrainBlurOp, CombineTerrainOp>;
+                               UpsampleOp, TerrainDownsampleOp, TerrainBlurOp, CombineTerrainOp>;
 
 struct Pass {
   const char* name;  // its name in timings and reports
@@ -118,8 +123,9 @@ GtaoParams gtaoParams(const ScreenParams& screen, const SSAOSettings& settings,
                       const HorizonSearch& search, bool tiled, unsigned int seed);
 BlurParams blurParams(const ScreenParams& screen, const SSAOSettings& settings, bool horizontal);
 ResampleParams resampleParams(const ScreenParams& full, bool has_normals);
-TerrainBlurParams terrainBlurParams(const ScreenParams& screen, float radius, bool horizontal);
-CombineTerrainParams combineTerrainParams(const ScreenParams& screen, bool has_normals);
+// Double depth at the full screen: the passes work at halfScreen(full).
+TerrainBlurParams terrainBlurParams(const ScreenParams& full, float radius, bool horizontal);
+CombineTerrainParams combineTerrainParams(const ScreenParams& full, bool has_normals);
 
 // The rotation that takes the frame's normals into view space.
 glm::mat3 normalsToView(const FrameInput& frame);

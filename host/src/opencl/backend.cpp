@@ -77,6 +77,9 @@ class OpenCLBackend final : public Backend {
     return kernels_.upsample(op.params, buffer(op.half_ao), buffer(op.half_depth), buffer(op.depth),
                              buffer(op.ao));
   }
+  cl::Event launch(const TerrainDownsampleOp& op) {
+    return kernels_.terrainDownsample(op.params, buffer(op.terrain), buffer(op.half_terrain));
+  }
   cl::Event launch(const TerrainBlurOp& op) {
     return kernels_.terrainBlur(op.params, buffer(op.in), buffer(op.out));
   }

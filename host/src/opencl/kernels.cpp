@@ -156,9 +156,16 @@ cl::Event Kernels::upsample(const ResampleParams& p, const cl::Buffer& half_ao,
   return launch(k, p.full.width, p.full.height);
 }
 
+cl::Event Kernels::terrainDownsample(const ResampleParams& p, const cl::Buffer& terrain,
+                                     cl::Buffer& half_terrain) {
+  cl::Kernel& k = kernel("terrain", "ssao_terrain_downsample", "", p.half_width);
+  setArgs(k, terrain, half_terrain, p);
+  return launch(k, p.half_width, p.half_height);
+}
+
 cl::Event Kernels::terrainBlur(const TerrainBlurParams& p, const cl::Buffer& in, cl::Buffer& out) {
   cl::Kernel& k = kernel("terrain", "ssao_terrain_blur", define("TAPS", p.taps), p.screen.width);
-  setArgs(k, in, table("terrain_spatial", blurSpatialWeights(p.taps)), out, p);
+  setArgs(k, in, out, p);
   return launch(k, p.screen.width, p.screen.height);
 }
 

@@ -43,6 +43,9 @@ class Kernels {
   // Half AO + half depth + full depth -> full AO.
   cl::Event upsample(const ResampleParams& p, const cl::Buffer& half_ao,
                      const cl::Buffer& half_depth, const cl::Buffer& depth, cl::Buffer& ao);
+  // The terrain at half resolution, every other pixel of every other row.
+  cl::Event terrainDownsample(const ResampleParams& p, const cl::Buffer& terrain,
+                              cl::Buffer& half_terrain);
   // One 1-D pass of the terrain blur; in and out must differ.
   cl::Event terrainBlur(const TerrainBlurParams& p, const cl::Buffer& in, cl::Buffer& out);
   // combined = terrain_smooth where the pixel shows the terrain, else depth; normals (planar,

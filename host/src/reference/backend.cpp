@@ -61,6 +61,9 @@ class ReferenceBackend final : public Backend {
   void compute(const UpsampleOp& op) {
     reference::upsample(op.params, f(op.half_ao), f(op.half_depth), f(op.depth), f(op.ao));
   }
+  void compute(const TerrainDownsampleOp& op) {
+    reference::terrainDownsample(op.params, f(op.terrain), f(op.half_terrain));
+  }
   void compute(const TerrainBlurOp& op) { reference::terrainBlur(op.params, f(op.in), f(op.out)); }
   void compute(const CombineTerrainOp& op) {
     reference::combineTerrain(op.params, f(op.depth), f(op.terrain), f(op.terrain_smooth),

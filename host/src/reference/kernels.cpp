@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 #include <vector>
 
 namespace ssao::reference {
@@ -326,10 +327,15 @@ void upsample(const ResampleParams& p, const float* half_ao, const float* half_d
   }
 }
 
+void terrainDownsample(const ResampleParams& p, const float* terrain, float* half_terrain) {
+  for (int y = 0; y < p.half_height; ++y)
+    for (int x = 0; x < p.half_width; ++x)
+      half_terrain[y * p.half_width + x] = terrain[2 * y * p.full.width + 2 * x];
+}
+
 void terrainBlur(const TerrainBlurParams& p, const float* in, float* out) {
   const ScreenParams& s = p.screen;
   const bool horizontal = p.horizontal != 0, ortho = s.ortho != 0;
-  const std::vector<float> spatial = blurSpatialWeights(p.taps);
   const int extent = horizontal ? s.width : s.height;
   auto value = [&](float d) { return ortho ? d : 1.0f / d; };  // affine on planes
   // View-space position of coordinate t along the pass at depth d, as (along, across, depth).
@@ -339,13 +345,13 @@ void terrainBlur(const TerrainBlurParams& p, const float* in, float* out) {
   for (int y = 0; y < s.height; ++y) {
     for (int x = 0; x < s.width; ++x) {
       const int idx = y * s.width + x;
-      const float d0 = in[idx];
+      auto depthAt = [&](int q) { return in[horizontal ? y * s.width + q : q * s.width + x]; };
+      const int pos = horizontal ? x : y;
+      const float d0 = depthAt(pos);
       if (!isSurface(d0, s.sky_depth)) {
         out[idx] = d0;
         continue;
       }
-      const int pos = horizontal ? x : y;
-      auto depthAt = [&](int q) { return in[horizontal ? y * s.width + q : q * s.width + x]; };
       const float across_ndc = horizontal ? s.scale_y * (1.0f - 2.0f * (y + 0.5f) / s.height)
                                           : s.scale_x * (2.0f * (x + 0.5f) / s.width - 1.0f);
       auto position = [&](float t, float d) {
@@ -366,7 +372,7 @@ void terrainBlur(const TerrainBlurParams& p, const float* in, float* out) {
         g2 = std::min(g2, glm::dot(chord, chord) / (pixels * pixels));
       }
       const float g = g2 < 1e30f ? std::max(std::sqrt(g2), g_min) : g_min;
-      const float spacing = std::clamp(p.span / (g * p.taps), 0.25f, 64.0f);
+      const float spacing = std::min(p.span / (g * p.taps), 64.0f);
       const float reach2 = p.continuity * p.continuity * g * g * spacing * spacing;
       // The tap at pixel t: its value, or false off the image, on the sky or too far.
       auto tap = [&](int t, float limit2, float* v) {
@@ -378,7 +384,9 @@ void terrainBlur(const TerrainBlurParams& p, const float* in, float* out) {
         return glm::dot(e, e) <= limit2;
       };
       const float w0 = value(d0);
-      float sum = spatial[0] * w0, weight_sum = spatial[0];
+      // Biweight of the offset sampled, over the reach in pixels + 1.
+      const float inv_reach = 1.0f / (spacing * p.taps + 1.0f);
+      float sum = w0, weight_sum = 1.0f;
       for (int k = 1; k <= p.taps; ++k) {
         // Rounded to whole pixels: symmetric about the centre.
         const int offset = static_cast<int>(static_cast<float>(k) * spacing + 0.5f);
@@ -386,8 +394,10 @@ void terrainBlur(const TerrainBlurParams& p, const float* in, float* out) {
         float lo = 0, hi = 0;
         if (pos - offset < 0 || pos + offset > extent - 1) continue;
         if (!tap(pos - offset, limit2, &lo) || !tap(pos + offset, limit2, &hi)) continue;
-        sum += 2.0f * spatial[k] * 0.5f * (lo + hi);
-        weight_sum += 2.0f * spatial[k];
+        const float u = static_cast<float>(offset) * inv_reach;
+        const float w = 2.0f * (1.0f - u * u) * (1.0f - u * u);
+        sum += w * 0.5f * (lo + hi);
+        weight_sum += w;
       }
       const float v = sum / weight_sum;
       out[idx] = v > 0.0f ? value(v) : d0;
@@ -399,11 +409,41 @@ void combineTerrain(const CombineTerrainParams& p, const float* depth, const flo
                     const float* terrain_smooth, float* combined, glm::vec3* normals) {
   const ScreenParams& s = p.screen;
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  for (int i = 0; i < s.width * s.height; ++i) {
-    const bool on_terrain =
-        isSurface(terrain[i], s.sky_depth) && !(depth[i] < terrain[i] * (1.0f - p.epsilon));
-    combined[i] = on_terrain ? terrain_smooth[i] : depth[i];
-    if (normals && p.has_normals && on_terrain) normals[i] = glm::vec3(nan);
+  const bool ortho = s.ortho != 0;
+  auto value = [&](float d) { return ortho ? d : 1.0f / d; };
+  for (int y = 0; y < s.height; ++y) {
+    for (int x = 0; x < s.width; ++x) {
+      const int i = y * s.width + x;
+      const float t = terrain[i];
+      const bool on_terrain = isSurface(t, s.sky_depth) && !(depth[i] < t * (1.0f - p.epsilon));
+      // The smoothed terrain at half resolution (half pixel (hx, hy) = full pixel (2hx, 2hy)),
+      // bilinear in value over the neighbours not on the sky, else the pixel's own terrain.
+      // Odd pixels halfway to the next half pixel, or past the last one extrapolated.
+      auto between = [](int full, int half_extent, int* h1, float* f) {
+        const int h0 = full / 2;
+        const bool next = h0 + 1 < half_extent;
+        *h1 = full % 2 ? (next ? h0 + 1 : std::max(h0 - 1, 0)) : h0;
+        *f = full % 2 && *h1 != h0 ? (next ? 0.5f : -0.5f) : 0.0f;
+        return h0;
+      };
+      int hx1 = 0, hy1 = 0;
+      float fx = 0, fy = 0;
+      const int hx0 = between(x, p.half_width, &hx1, &fx);
+      const int hy0 = between(y, p.half_height, &hy1, &fy);
+      float sum = 0.0f, weight = 0.0f;
+      for (const auto& [hx, hy, w] :
+           {std::tuple{hx0, hy0, (1 - fx) * (1 - fy)}, std::tuple{hx1, hy0, fx * (1 - fy)},
+            std::tuple{hx0, hy1, (1 - fx) * fy}, std::tuple{hx1, hy1, fx * fy}}) {
+        const float sm = terrain_smooth[hy * p.half_width + hx];
+        if (!isSurface(sm, s.sky_depth)) continue;
+        sum += w * value(sm);
+        weight += w;
+      }
+      const float v = sum / std::max(weight, 1e-30f);
+      const float smooth = weight > 0.0f && v > 0.0f ? value(v) : t;
+      combined[i] = on_terrain ? smooth : depth[i];
+      if (normals && p.has_normals && on_terrain) normals[i] = glm::vec3(nan);
+    }
   }
 }
 

@@ -31,6 +31,9 @@ void downsample(const ResampleParams& p, const float* depth, const glm::vec3* no
 void upsample(const ResampleParams& p, const float* half_ao, const float* half_depth,
               const float* depth, float* ao);
 
+// cl/terrain.cl: the terrain at half resolution (point samples).
+void terrainDownsample(const ResampleParams& p, const float* terrain, float* half_terrain);
+
 // cl/terrain.cl: one 1-D pass of the terrain blur.
 void terrainBlur(const TerrainBlurParams& p, const float* in, float* out);
 
