@@ -2,14 +2,17 @@
 // blurred (ssao_terrain_blur, which rounds off the facets of a coarse mesh) at half resolution,
 // and the rest of the geometry is laid over it where it is in front of the terrain
 // (ssao_combine_terrain, which brings the smoothed terrain back to full resolution). The
-// combined buffer feeds the SSAO passes. On terrain pixels the renderer's normals belong to the
-// facets too, so they are marked unusable (NaN) and the normals pass reconstructs them from the
-// smoothed depth.
+// combined buffer feeds the SSAO passes. On terrain pixels the blur moved, the renderer's
+// normals belong to the facets, so they are marked unusable (NaN) and the normals pass
+// reconstructs them from the smoothed depth.
 #include "screen.h"
 
 #ifndef TAPS
 #define TAPS 8
 #endif
+
+// Relative depth change beyond which the combine counts a terrain pixel as moved by the blur.
+#define MOVED 1e-4f
 
 // The value the blur averages and the upsample interpolates: inverse depth under a perspective
 // camera, depth under an orthographic one. Either is affine in screen coordinates on any plane.
@@ -57,10 +60,13 @@ __kernel void ssao_combine_terrain(__global const float* depth, __global const f
                   fmax(weight, 1e-30f);
   const float smooth = weight > 0.0f && v > 0.0f ? terrain_value(v, ortho) : t;
   const float out = on_terrain ? smooth : d;
+  // Only where the blur moved the terrain are the facets' normals wrong; elsewhere (a facet's
+  // plane, a pixel wider than the blur) the renderer's stay, better than any reconstruction.
+  const int moved = (smooth - t) * (smooth - t) > MOVED * MOVED * t * t;
   const int plane = width * height;
   if (gx < width && gy < height) {
     combined[idx] = out;
-    if (p.has_normals && on_terrain) {
+    if (p.has_normals && on_terrain && moved) {
       normals[idx] = NAN;
       normals[plane + idx] = NAN;
       normals[2 * plane + idx] = NAN;

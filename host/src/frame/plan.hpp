@@ -76,7 +76,7 @@ struct TerrainBlurOp {
   TerrainBlurParams params;
   Image in, out;
 };
-struct CombineTerrainOp {  // also marks the terrain pixels' input normals unusable
+struct CombineTerrainOp {  // also marks the input normals of terrain pixels the blur moved unusable
   CombineTerrainParams params;
   Image depth, terrain, terrain_smooth, combined, normals;  // normals may be None
 };

@@ -48,8 +48,9 @@ class Kernels {
                               cl::Buffer& half_terrain);
   // One 1-D pass of the terrain blur; in and out must differ.
   cl::Event terrainBlur(const TerrainBlurParams& p, const cl::Buffer& in, cl::Buffer& out);
-  // combined = terrain_smooth where the pixel shows the terrain, else depth; normals (planar,
-  // may be null) are set to NaN on terrain pixels.
+  // combined = terrain_smooth (half resolution, interpolated) where the pixel shows the
+  // terrain, else depth; normals (planar,
+  // may be null) are set to NaN on the terrain pixels the blur moved.
   cl::Event combineTerrain(const CombineTerrainParams& p, const cl::Buffer& depth,
                            const cl::Buffer& terrain, const cl::Buffer& terrain_smooth,
                            cl::Buffer& combined, cl::Buffer* normals);
