@@ -386,7 +386,7 @@ TEST_P(ResampleVsReference, TerrainBlurBothDirections) {
   const ScreenParams half = halfScreen(s);
   const size_t half_n = static_cast<size_t>(half.width) * half.height;
   const auto terrain = structuredRandomDepth(half.width, half.height, 41);
-  // Radii that clamp the tap spacing to one pixel, and that spread it over many pixels.
+  // Radii whose taps all fall on the centre pixel, and that spread them over many pixels.
   for (const float radius : {0.01f, 2.0f}) {
     for (const bool horizontal : {true, false}) {
       const TerrainBlurParams args = terrainBlurParams(s, radius, horizontal);
