@@ -12,7 +12,7 @@
 #endif
 
 // Relative depth change beyond which the combine counts a terrain pixel as moved by the blur.
-#define MOVED 1e-4f
+#define MOVED 3e-4f
 
 // The value the blur averages and the upsample interpolates: inverse depth under a perspective
 // camera, depth under an orthographic one. Either is affine in screen coordinates on any plane.

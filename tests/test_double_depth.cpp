@@ -122,17 +122,17 @@ TEST_P(TerrainScene, DoubleDepthStandsForTheSmoothTerrain) {
 }
 
 // Measured (640 x 360, 128 spp), terrain RMSE off -> on (no AO), MAE_open off -> on:
-//   coarse_terrain     0.0285 -> 0.0208 (0.0139), 0.00951 -> 0.00729
+//   coarse_terrain     0.0285 -> 0.0212 (0.0139), 0.00951 -> 0.00741
 //   terrain_rocks      0.0292 -> 0.0291 (0.0395), 0.00413 -> 0.00374
-//   terrain_resting    0.0392 -> 0.0389 (0.0677), 0.00355 -> 0.00285
-//   terrain_valley     0.0273 -> 0.0274 (0.0204), 0.00323 -> 0.00254
-//   terrain_silhouette 0.0181 -> 0.0145 (0.0123), 0.00425 -> 0.00390
-//   terrain_grazing    0.0080 -> 0.0086 (0.0048), 0.00326 -> 0.00298
+//   terrain_resting    0.0392 -> 0.0389 (0.0677), 0.00355 -> 0.00289
+//   terrain_valley     0.0273 -> 0.0270 (0.0204), 0.00323 -> 0.00256
+//   terrain_silhouette 0.0181 -> 0.0146 (0.0123), 0.00425 -> 0.00393
+//   terrain_grazing    0.0080 -> 0.0084 (0.0048), 0.00326 -> 0.00296
 INSTANTIATE_TEST_SUITE_P(DoubleDepth, TerrainScene,
                          ::testing::Values(TerrainCase{"coarse_terrain", true, false, true},
                                            TerrainCase{"terrain_rocks", true, true, false},
                                            TerrainCase{"terrain_resting", true, true, false},
-                                           TerrainCase{"terrain_valley", false, false, true},
+                                           TerrainCase{"terrain_valley", true, false, true},
                                            TerrainCase{"terrain_silhouette", true, false, false},
                                            TerrainCase{"terrain_grazing", false, false, false}),
                          [](const auto& info) { return std::string(info.param.scene); });

@@ -442,8 +442,8 @@ void combineTerrain(const CombineTerrainParams& p, const float* depth, const flo
       const float v = sum / std::max(weight, 1e-30f);
       const float smooth = weight > 0.0f && v > 0.0f ? value(v) : t;
       combined[i] = on_terrain ? smooth : depth[i];
-      // Only pixels the blur moved (MOVED in terrain.cl: 1e-4 relative) lose their normals.
-      const bool moved = (smooth - t) * (smooth - t) > 1e-4f * 1e-4f * t * t;
+      // Only pixels the blur moved (MOVED in terrain.cl: 3e-4 relative) lose their normals.
+      const bool moved = (smooth - t) * (smooth - t) > 3e-4f * 3e-4f * t * t;
       if (normals && p.has_normals && on_terrain && moved) normals[i] = glm::vec3(nan);
     }
   }
