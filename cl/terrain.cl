@@ -86,11 +86,11 @@ __kernel void ssao_terrain_downsample(__global const float* terrain, __global fl
   if (gx < half_width && gy < half_height) half_terrain[hy * half_width + hx] = d;
 }
 
-// One 1-D pass of the terrain blur. The facets of a coarse terrain are as wide on screen as the
-// mesh is coarse, so the blur works in world units measured along the surface: the pixel's
-// footprint g (world distance to its neighbour along the pass, the one nearer in depth) spaces
-// the taps so that they reach `span` each side whatever the viewing angle (rounded to whole
-// pixels), Gaussian weights of sigma = TAPS / 2 taps.
+// One 1-D pass of the terrain blur (at half resolution). The facets of a coarse terrain are as
+// wide on screen as the mesh is coarse, so the blur works in world units measured along the
+// surface: the pixel's footprint g (world units per pixel along the surface, below) spaces the
+// taps so that they reach `span` each side whatever the viewing angle, rounded to whole pixels;
+// where a pixel is wider than span / TAPS they all round to the centre and nothing is smoothed.
 // Taps go in symmetric pairs (+k, -k): on a plane the mean of a pair is exactly the centre's
 // value, so slopes stay flat however wide the blur and only the kinks between facets are
 // rounded off. (A least-squares fit of a + b k^2 instead of the mean, meant to keep curvature,
