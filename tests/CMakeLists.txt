@@ -38,3 +38,4 @@ add_test(NAME install.package
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_check.sh ${CMAKE_BINARY_DIR} ${CMAKE_COMMAND})
 set_tests_properties(install.package PROPERTIES LABELS install TIMEOUT 600
                      ENVIRONMENT "${SSAO_TEST_ENV}")
+add_subdirectory(stability)

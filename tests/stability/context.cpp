@@ -1,0 +1,87 @@
+#include <cmath>
+
+#include "suite.hpp"
+
+namespace ssao::stability {
+
+FrameInput Frame::input(bool with_terrain) const {
+  FrameInput in;
+  in.width = render.width;
+  in.height = render.height;
+  in.depth = render.depth.data();
+  in.normals = normals.data();
+  in.normal_space = NormalSpace::World;
+  in.camera = render.camera;
+  if (with_terrain) in.terrain_depth = render.terrain_depth.data();
+  return in;
+}
+
+Scene loadSuiteScene(const std::string& name) {
+  return loadScene(std::string(SSAO_DATA_DIR) + "/scenes/" + name + ".json");
+}
+
+Frame renderFrame(const Scene& scene, int width, int height, int spp) {
+  SceneRenderOptions options;
+  options.width = width;
+  options.height = height;
+  options.spp = spp;
+  Frame f;
+  f.render = renderScene(scene, options);
+  const SceneRender& r = f.render;
+  f.normals.reserve(r.depth.size());
+  for (size_t i = 0; i < r.depth.size(); ++i) f.normals.emplace_back(r.nx[i], r.ny[i], r.nz[i]);
+  // Kept in `normals`, or not used: the temporal cases keep 128 frames.
+  f.render.nx = f.render.ny = f.render.nz = f.render.ao_stderr = {};
+  return f;
+}
+
+const Frame& sceneFrame(Context& context, const std::string& name, int width, int height, int spp) {
+  const std::string key =
+      name + "@" + std::to_string(width) + "x" + std::to_string(height) + "/" + std::to_string(spp);
+  return context.frame(key, [&] { return renderFrame(loadSuiteScene(name), width, height, spp); });
+}
+
+Context::Context(const std::string& device_selector) : device_(device_selector) {}
+
+const Frame& Context::frame(const std::string& key, const std::function<Frame()>& make) {
+  auto it = frames_.find(key);
+  if (it == frames_.end()) it = frames_.emplace(key, make()).first;
+  return it->second;
+}
+
+std::vector<float> Context::run(const Frame& frame, const Mode& mode, const RunOptions& options) {
+  auto& effect = effects_[{frame.width(), frame.height(), options.reference}];
+  if (!effect)
+    effect = options.reference ? makeReferenceEffect(frame.width(), frame.height())
+                               : makeOpenCLEffect(device_, frame.width(), frame.height());
+  SSAOSettings settings = modeSettings(mode, frame.render.ao_distance);
+  if (options.settings) options.settings(settings);
+  ConfigVars vars = mode.vars;
+  if (options.vars) options.vars(vars);
+  FrameInput in = frame.input(mode.terrain);
+  if (options.reconstruct_normals) in.normals = nullptr;
+  in.seed = options.seed;
+  effect->RenderSSAOEffect(in, settings, vars);
+  effect->BlurSSAO(settings);
+  std::vector<float> ao = effect->ao();
+  size_t invalid = 0;
+  for (size_t i = 0; i < ao.size(); ++i) {
+    const bool in_range = ao[i] >= 0.0f && ao[i] <= 1.0f;  // false for NaN
+    if (!in_range || (isSky(frame.render.depth[i]) && ao[i] != 1.0f)) ++invalid;
+  }
+  invalid_[mode.name] += invalid;
+  ++runs_[mode.name];
+  return ao;
+}
+
+size_t Context::invalidPixels(const std::string& mode) const {
+  auto it = invalid_.find(mode);
+  return it == invalid_.end() ? 0 : it->second;
+}
+
+size_t Context::runs(const std::string& mode) const {
+  auto it = runs_.find(mode);
+  return it == runs_.end() ? 0 : it->second;
+}
+
+}  // namespace ssao::stability
