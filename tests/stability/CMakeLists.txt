@@ -20,3 +20,10 @@ foreach(source ${SSAO_STABILITY_GROUP_SOURCES})
   set_tests_properties(stability.${group} PROPERTIES LABELS stability TIMEOUT 300
                        FIXTURES_REQUIRED stability_kernels ENVIRONMENT "${SSAO_TEST_ENV}")
 endforeach()
+
+# The thresholds can fail: with the blur's depth test off, the ledge's leak rows must fail.
+add_test(NAME stability.can_fail
+         COMMAND ssao_stability --group discontinuity --set BlurDepthSensitivity=0)
+set_tests_properties(stability.can_fail PROPERTIES LABELS stability TIMEOUT 300
+                     PASS_REGULAR_EXPRESSION "occluded ledge[^\n]*FAIL"
+                     FIXTURES_REQUIRED stability_kernels ENVIRONMENT "${SSAO_TEST_ENV}")

@@ -1,5 +1,6 @@
 #include <cmath>
 
+#include "ssao/error.hpp"
 #include "suite.hpp"
 
 namespace ssao::stability {
@@ -58,6 +59,8 @@ std::vector<float> Context::run(const Frame& frame, const Mode& mode, const RunO
   if (options.settings) options.settings(settings);
   ConfigVars vars = mode.vars;
   if (options.vars) options.vars(vars);
+  for (const auto& [name, value] : overrides_)
+    if (!setConfigVar(vars, name, value)) setSettingsField(settings, name, value);
   FrameInput in = frame.input(mode.terrain);
   if (options.reconstruct_normals) in.normals = nullptr;
   in.seed = options.seed;
@@ -72,6 +75,15 @@ std::vector<float> Context::run(const Frame& frame, const Mode& mode, const RunO
   invalid_[mode.name] += invalid;
   ++runs_[mode.name];
   return ao;
+}
+
+void Context::setOverrides(const std::vector<std::pair<std::string, std::string>>& sets) {
+  SSAOSettings settings = kDefaultSSAOSettings;
+  ConfigVars vars;
+  for (const auto& [name, value] : sets)
+    if (!setConfigVar(vars, name, value) && !setSettingsField(settings, name, value))
+      throw Error("--set: unknown name '" + name + "'");
+  overrides_ = sets;
 }
 
 size_t Context::invalidPixels(const std::string& mode) const {

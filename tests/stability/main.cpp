@@ -2,8 +2,11 @@
 // truth. Prints one table (each case's figure against its threshold) and exits 1 when a figure
 // is outside its threshold.
 //
-//   ssao_stability [--group NAME]... [--markdown] [--device SUBSTRING] [--list] [--build]
+//   ssao_stability [--group NAME]... [--set NAME=VALUE]... [--markdown] [--device SUBSTRING]
+//                  [--list] [--build]
 //
+// --set applies an SSAOSettings field or config variable to every run, after the case's own
+// settings: what a change would do to the table (ctest's stability.can_fail uses it).
 // --build only builds the kernels of every mode into the kernel cache (ctest's fixture).
 #include <chrono>
 #include <iostream>
@@ -18,11 +21,16 @@ int main(int argc, char** argv) {
   std::set<std::string> groups;
   bool markdown = false, list = false, build = false;
   std::string device;
+  std::vector<std::pair<std::string, std::string>> sets;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if ((a == "--group" || a == "--device") && i + 1 < argc) {
       (a == "--group" ? static_cast<void>(groups.insert(argv[++i]))
                       : static_cast<void>(device = argv[++i]));
+    } else if (a == "--set" && i + 1 < argc &&
+               std::string(argv[i + 1]).find('=') != std::string::npos) {
+      const std::string set = argv[++i];
+      sets.emplace_back(set.substr(0, set.find('=')), set.substr(set.find('=') + 1));
     } else if (a == "--markdown") {
       markdown = true;
     } else if (a == "--list") {
@@ -30,8 +38,8 @@ int main(int argc, char** argv) {
     } else if (a == "--build") {
       build = true;
     } else {
-      std::cerr << "usage: ssao_stability [--group NAME]... [--markdown] [--device SUBSTRING] "
-                   "[--list] [--build]\n";
+      std::cerr << "usage: ssao_stability [--group NAME]... [--set NAME=VALUE]... [--markdown] "
+                   "[--device SUBSTRING] [--list] [--build]\n";
       return 2;
     }
   }
@@ -52,6 +60,7 @@ int main(int argc, char** argv) {
   try {
     const auto start = std::chrono::steady_clock::now();
     Context context(device);
+    context.setOverrides(sets);
     if (build) {
       buildEveryMode(context);
       return 0;

@@ -46,6 +46,10 @@ class Context {
   // The effect of `mode` on `frame` (Radius = the frame's AO distance), checked for validity.
   std::vector<float> run(const Frame& frame, const Mode& mode, const RunOptions& options = {});
 
+  // NAME=VALUE settings fields or config variables applied to every run, last (ssao_stability
+  // --set: what a change would do to the table). Throws ssao::Error for a bad one.
+  void setOverrides(const std::vector<std::pair<std::string, std::string>>& sets);
+
   size_t invalidPixels(const std::string& mode) const;
   size_t runs(const std::string& mode) const;
 
@@ -54,6 +58,7 @@ class Context {
   std::map<std::tuple<int, int, bool>, std::unique_ptr<SSAOEffect>> effects_;  // w, h, reference
   std::map<std::string, Frame> frames_;
   std::map<std::string, size_t> invalid_, runs_;
+  std::vector<std::pair<std::string, std::string>> overrides_;
 };
 
 // A scene of data/scenes (`name`) or of data/scenes/stability (`stability/name`).

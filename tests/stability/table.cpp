@@ -76,12 +76,18 @@ Row measure(Context& context, const Case& c) {
 void printTable(std::ostream& out, const std::vector<Row>& rows, bool markdown) {
   const auto g = grid(rows, markdown);
   if (markdown) {
+    // A "|" inside a cell (|ΔAO|, |figure|) would end it.
+    auto escaped = [](const std::string& s) {
+      std::string e;
+      for (char ch : s) e += ch == '|' ? std::string("\\|") : std::string(1, ch);
+      return e;
+    };
     for (const Row& r : rows)
       if (!r.source->note.empty()) out << "- " << r.source->name << ": " << r.source->note << ".\n";
     out << "\n";
     for (size_t r = 0; r < g.size(); ++r) {
       out << "|";
-      for (const std::string& cell : g[r]) out << " " << cell << " |";
+      for (const std::string& cell : g[r]) out << " " << escaped(cell) << " |";
       out << "\n";
       if (r == 0) {
         out << "|";
