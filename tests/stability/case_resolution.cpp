@@ -19,7 +19,7 @@ struct BlockMeans {
 
 BlockMeans blockMeans(const Frame& f, const std::vector<float>& ao) {
   const Mask interior = interiorMask(f);
-  const int w = f.width(), h = f.height();
+  const int w = f.render.width, h = f.render.height;
   std::vector<double> sum(kBlocksX * kBlocksY, 0.0);
   std::vector<size_t> n(sum.size(), 0), all(sum.size(), 0);
   for (int y = 0; y < h; ++y)

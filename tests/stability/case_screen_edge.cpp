@@ -16,7 +16,7 @@ struct EdgeError {
 EdgeError edgeError(Context& context, const Mode& mode) {
   const Frame& f = sceneFrame(context, "screen_edge", 640, 360, 64);
   const std::vector<float> ao = context.run(f, mode);
-  const int w = f.width(), h = f.height();
+  const int w = f.render.width, h = f.render.height;
   auto in_border = [&](size_t i) {
     const int x = static_cast<int>(i % w), y = static_cast<int>(i / w);
     return x < kBorderPx || y < kBorderPx || x >= w - kBorderPx || y >= h - kBorderPx;

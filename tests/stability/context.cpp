@@ -5,18 +5,6 @@
 
 namespace ssao::stability {
 
-FrameInput Frame::input(bool with_terrain) const {
-  FrameInput in;
-  in.width = render.width;
-  in.height = render.height;
-  in.depth = render.depth.data();
-  in.normals = normals.data();
-  in.normal_space = NormalSpace::World;
-  in.camera = render.camera;
-  if (with_terrain) in.terrain_depth = render.terrain_depth.data();
-  return in;
-}
-
 Scene loadSuiteScene(const std::string& name) {
   return loadScene(std::string(SSAO_DATA_DIR) + "/scenes/" + name + ".json");
 }
@@ -51,10 +39,10 @@ const Frame& Context::frame(const std::string& key, const std::function<Frame()>
 }
 
 std::vector<float> Context::run(const Frame& frame, const Mode& mode, const RunOptions& options) {
-  auto& effect = effects_[{frame.width(), frame.height(), options.reference}];
+  auto& effect = effects_[{frame.render.width, frame.render.height, options.reference}];
   if (!effect)
-    effect = options.reference ? makeReferenceEffect(frame.width(), frame.height())
-                               : makeOpenCLEffect(device_, frame.width(), frame.height());
+    effect = options.reference ? makeReferenceEffect(frame.render.width, frame.render.height)
+                               : makeOpenCLEffect(device_, frame.render.width, frame.render.height);
   SSAOSettings settings = modeSettings(mode, frame.render.ao_distance);
   if (options.settings) options.settings(settings);
   ConfigVars vars = mode.vars;

@@ -12,19 +12,14 @@
 
 #include "modes.hpp"
 #include "scene/scene.hpp"
+#include "scene_frame.hpp"
 #include "ssao/device.hpp"
 #include "ssao/effect.hpp"
 
 namespace ssao::stability {
 
 // A ray-traced scene: its G-buffer and ground truth, ready to feed the effect.
-struct Frame {
-  SceneRender render;
-  std::vector<glm::vec3> normals;  // world space
-  int width() const { return render.width; }
-  int height() const { return render.height; }
-  FrameInput input(bool with_terrain) const;
-};
+using Frame = testing::SceneFrame;
 
 // Optional changes to a run: settings on top of the mode's, normals dropped, a seed.
 struct RunOptions {
