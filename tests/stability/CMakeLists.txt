@@ -27,3 +27,12 @@ add_test(NAME stability.can_fail
 set_tests_properties(stability.can_fail PROPERTIES LABELS stability TIMEOUT 300
                      PASS_REGULAR_EXPRESSION "occluded ledge[^\n]*FAIL"
                      FIXTURES_REQUIRED stability_kernels ENVIRONMENT "${SSAO_TEST_ENV}")
+
+# Its own errors: an unknown group and an unknown --set name, each named in one line.
+add_test(NAME stability.unknown_group COMMAND ssao_stability --group no_such_group)
+set_tests_properties(stability.unknown_group PROPERTIES LABELS stability
+                     PASS_REGULAR_EXPRESSION "no group named 'no_such_group'")
+add_test(NAME stability.unknown_setting COMMAND ssao_stability --group grazing --set NoSuchField=1)
+set_tests_properties(stability.unknown_setting PROPERTIES LABELS stability
+                     PASS_REGULAR_EXPRESSION "unknown name 'NoSuchField'"
+                     ENVIRONMENT "${SSAO_TEST_ENV}")
