@@ -60,11 +60,16 @@ typedef struct {
 } GtaoParams;
 
 // blur.cl: one 1-D pass of the depth-aware blur.
+#define SSAO_MAX_BLUR_TAPS 16
 typedef struct {
   ScreenParams screen;
-  int horizontal;                     // 1: along rows, 0: along columns
+  int horizontal;                     // build option HORIZONTAL: 1 along rows, 0 along columns
   float strength, depth_sensitivity;  // BlurStrength, BlurDepthSensitivity
   int taps;                           // build option TAPS: BlurTapCount
+  // Spatial weight of tap |i|, i <= taps: a Gaussian with sigma = taps / 2 pixels. A field, not
+  // a table in memory: a load from a buffer cannot leave PoCL's work-item loop (the store may
+  // alias it), and a uniform load in the loop becomes a gather per tap.
+  float spatial[SSAO_MAX_BLUR_TAPS + 1];
 } BlurParams;
 
 // resample.cl, ssao_downsample and ssao_upsample (r_half_scale_ssao).

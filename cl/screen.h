@@ -20,10 +20,14 @@
 // The column of the work-item. When the host launches exactly `width` work-items per row
 // (EXACT_WIDTH: the width is a multiple of the work-group width), no clamp is needed, and loads
 // at y * width + x stay affine in the work-item id: PoCL loads whole vectors instead of gathering.
+// The index is a size_t built from get_global_id itself: an int column, sign-extended back to
+// 64 bits, is no longer affine to LLVM, and every load through it becomes a gather.
 #ifdef EXACT_WIDTH
 #define SSAO_COLUMN(gx, width) (gx)
+#define SSAO_COLUMN_INDEX(width) get_global_id(0)
 #else
 #define SSAO_COLUMN(gx, width) min((gx), (width)-1)
+#define SSAO_COLUMN_INDEX(width) (size_t)min((int)get_global_id(0), (width)-1)
 #endif
 
 // The work-item's pixel: its ids gx, gy; x, y clamped into the screen, so that every load stays
@@ -32,6 +36,6 @@
   const int gx = get_global_id(0);                               \
   const int gy = get_global_id(1);                               \
   const int x = SSAO_COLUMN(gx, width), y = min(gy, height - 1); \
-  const int idx = y * width + x
+  const size_t idx = (size_t)y * (size_t)(width) + SSAO_COLUMN_INDEX(width)
 
 #endif

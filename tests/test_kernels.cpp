@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "cl_test_env.hpp"
+#include "frame/plan.hpp"
 #include "opencl/kernels.hpp"
 #include "reference/kernels.hpp"
 #include "test_inputs.hpp"
@@ -234,7 +235,11 @@ TEST_P(KernelVsReference, BlurBothDirections) {
   for (const auto& [taps, strength, sensitivity] :
        {std::tuple{4, 1.0f, 40.0f}, std::tuple{1, 0.5f, 0.0f}, std::tuple{16, 0.8f, 400.0f}}) {
     for (const int horizontal : {1, 0}) {
-      const BlurParams args{s, horizontal, strength, sensitivity, taps};
+      SSAOSettings settings = kDefaultSSAOSettings;
+      settings.BlurTapCount = taps;
+      settings.BlurStrength = strength;
+      settings.BlurDepthSensitivity = sensitivity;
+      const BlurParams args = blurParams(s, settings, horizontal);
       GuardedBuffer<float> d_ao(dev, n(), ao.data());
       GuardedBuffer<float> d_depth(dev, n(), depth.data());
       GuardedBuffer<float> d_out(dev, n());

@@ -1,5 +1,6 @@
 #include "frame/plan.hpp"
 
+#include <algorithm>
 #include <string>
 
 #include "ssao/error.hpp"
@@ -217,7 +218,12 @@ GtaoParams gtaoParams(const ScreenParams& screen, const SSAOSettings& st,
 }
 
 BlurParams blurParams(const ScreenParams& screen, const SSAOSettings& st, bool horizontal) {
-  return {screen, horizontal ? 1 : 0, st.BlurStrength, st.BlurDepthSensitivity, st.BlurTapCount};
+  static_assert(kMaxBlurTapCount == SSAO_MAX_BLUR_TAPS);
+  BlurParams p{
+      screen, horizontal ? 1 : 0, st.BlurStrength, st.BlurDepthSensitivity, st.BlurTapCount, {}};
+  const std::vector<float> spatial = blurSpatialWeights(st.BlurTapCount);
+  std::copy(spatial.begin(), spatial.end(), p.spatial);
+  return p;
 }
 
 ResampleParams resampleParams(const ScreenParams& full, bool has_normals) {

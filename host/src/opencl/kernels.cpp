@@ -134,8 +134,10 @@ cl::Event Kernels::blur(const BlurParams& p, const cl::Buffer& ao_in, const cl::
   if (p.taps < 1 || p.taps > kMaxBlurTapCount)
     throw Error("blur: taps must be in [1, " + std::to_string(kMaxBlurTapCount) + "]");
   // The tap count is a compile-time constant so the loop unrolls (one variant per count).
-  cl::Kernel& k = kernel("blur", "ssao_blur", define("TAPS", p.taps), p.screen.width);
-  setArgs(k, ao_in, depth, table("spatial", blurSpatialWeights(p.taps)), ao_out, p);
+  cl::Kernel& k =
+      kernel("blur", "ssao_blur", define("TAPS", p.taps) + (p.horizontal ? " -D HORIZONTAL" : ""),
+             p.screen.width);
+  setArgs(k, ao_in, depth, ao_out, p);
   return launch(k, p.screen.width, p.screen.height);
 }
 

@@ -385,7 +385,7 @@ void combineTerrain(const CombineTerrainParams& p, const float* depth, const flo
 void blur(const BlurParams& a, const float* ao_in, const float* depth, float* ao_out) {
   const ScreenParams& s = a.screen;
   const int step_x = a.horizontal, step_y = 1 - a.horizontal;
-  const std::vector<float> spatial = blurSpatialWeights(a.taps);
+  const float* spatial = a.spatial;
   auto surfaceAt = [&](int x, int y, float* d) {
     if (x < 0 || x >= s.width || y < 0 || y >= s.height) return false;
     *d = depth[y * s.width + x];
