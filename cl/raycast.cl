@@ -44,14 +44,22 @@
 #define STEP_COUNT 4
 #endif
 
+// The direction set (u, v, w per ray, tangent space), from the host as exact literals: constants
+// the compiler folds into the unrolled loop. (Loaded from a buffer, each would be a gather per
+// ray: a load cannot leave PoCL's work-item loop when a store in it may alias the buffer.)
+#ifndef RAY_DIRECTIONS
+#error "RAY_DIRECTIONS: the host passes the direction set"
+#endif
+__constant float ray_directions[3 * RAY_COUNT] = {RAY_DIRECTIONS};
+
 #ifdef DETAIL_PATH
 __kernel void ssao_detail(__global const float* depth, __global const float* normals,
-                          __constant float* directions, __global float* ao_out, DetailParams dp) {
+                          __global float* ao_out, DetailParams dp) {
   const RaycastParams p = dp.rays;
 #else
 __kernel void ssao_raycast(__global const float* depth, __global const float* normals,
-                           __constant float* directions, __constant float* tone_table,
-                           __global float* ao_out, RaycastParams p) {
+                           __constant float* tone_table, __global float* ao_out,
+                           RaycastParams p) {
 #endif
   const int width = p.screen.width, height = p.screen.height, ortho = p.screen.ortho;
   const float scale_x = p.screen.scale_x, scale_y = p.screen.scale_y;
@@ -98,7 +106,8 @@ __kernel void ssao_raycast(__global const float* depth, __global const float* no
   int blocked = 0;
 #pragma unroll
   for (int i = 0; i < RAY_COUNT; ++i) {
-    const float u = directions[4 * i], v = directions[4 * i + 1], w = directions[4 * i + 2];
+    const float u = ray_directions[3 * i], v = ray_directions[3 * i + 1];
+    const float w = ray_directions[3 * i + 2];
     const float ru = ca * u - sa * v, rv = sa * u + ca * v;
     const float dx = (tx * ru + bx * rv + nx * w) * r;
     const float dy = (ty * ru + by * rv + ny * w) * r;

@@ -1,5 +1,6 @@
 #include "opencl/kernels.hpp"
 
+#include <cstdio>
 #include <cstring>
 #include <string>
 
@@ -28,12 +29,27 @@ std::string define(const char* name, int value) {
   return std::string(" -D ") + name + "=" + std::to_string(value);
 }
 
-// The build options of the ray casting's compile-time fields.
+// A list of floats as a build option, each an exact hexadecimal literal: the kernel declares
+// it as a program-scope constant array, which the compiler folds into the unrolled loops.
+std::string defineFloats(const char* name, const std::vector<float>& values) {
+  std::string list;
+  char literal[32];
+  for (const float v : values) {
+    std::snprintf(literal, sizeof literal, "%s%af", list.empty() ? "" : ",", v);
+    list += literal;
+  }
+  return std::string(" -D ") + name + "=" + list;
+}
+
+// The build options of the ray casting's compile-time fields, and its direction set.
 std::string raycastDefines(const RaycastParams& p) {
   RayMarch march{p.ray_count, p.step_count, p.thickness_scale, p.normal_bias, p.depth_epsilon};
   validate(march);
+  std::vector<float> directions;
+  for (const glm::vec4& d : cosineDirections(p.ray_count))
+    directions.insert(directions.end(), {d.x, d.y, d.z});
   return define("RAY_COUNT", p.ray_count) + define("STEP_COUNT", p.step_count) +
-         (p.tiled ? " -D TILED_RANDOMIZATION" : "");
+         (p.tiled ? " -D TILED_RANDOMIZATION" : "") + defineFloats("RAY_DIRECTIONS", directions);
 }
 
 }  // namespace
@@ -103,8 +119,8 @@ cl::Event Kernels::raycast(const RaycastParams& p, const cl::Buffer& depth,
   // Ray and step counts are compile-time constants so the loops unroll; each variant is built
   // once per process and cached on disk.
   cl::Kernel& k = kernel("raycast", "ssao_raycast", raycastDefines(p), p.screen.width);
-  setArgs(k, depth, normals, table("directions", cosineDirections(p.ray_count)),
-          table("tone", toneTable(p.ray_count, p.brightness, p.contrast)), ao, p);
+  setArgs(k, depth, normals, table("tone", toneTable(p.ray_count, p.brightness, p.contrast)), ao,
+          p);
   return launch(k, p.screen.width, p.screen.height);
 }
 
@@ -125,7 +141,7 @@ cl::Event Kernels::detail(const DetailParams& p, const cl::Buffer& depth, const 
   const RaycastParams& r = p.rays;
   cl::Kernel& k =
       kernel("raycast", "ssao_detail", " -D DETAIL_PATH" + raycastDefines(r), r.screen.width);
-  setArgs(k, depth, normals, table("detail_directions", cosineDirections(r.ray_count)), ao, p);
+  setArgs(k, depth, normals, ao, p);
   return launch(k, r.screen.width, r.screen.height);
 }
 
