@@ -15,7 +15,6 @@ __kernel void ssao_normals(__global const float* depth, __global const float* no
   const int width = p.screen.width, height = p.screen.height, ortho = p.screen.ortho;
   const float scale_x = p.screen.scale_x, scale_y = p.screen.scale_y;
   const float sky_depth = p.screen.sky_depth;
-  const int has_input = p.has_input;
   const float* rot = p.to_view;
   SSAO_PIXEL(width, height);
   const float d_raw = depth[idx];
@@ -30,29 +29,34 @@ __kernel void ssao_normals(__global const float* depth, __global const float* no
   const float ez = ortho ? 1.0f : -pz * inv_p;
 
   // The renderer's normal rotated into view space, where usable (false for zero and NaN).
-  const int plane = width * height;
-  // Without input normals the buffer is a 3-float dummy: read its elements 0, 1, 2.
-  const int in_idx = has_input ? idx : 0, in_plane = has_input ? plane : 1;
-  const float mx = normals_in[in_idx], my = normals_in[in_plane + in_idx];
-  const float mz = normals_in[2 * in_plane + in_idx];
+  // HAS_INPUT (build option, NormalsParams.has_input): without it the buffer is a 3-float dummy.
+  const size_t plane = (size_t)width * height;
+#ifdef HAS_INPUT
+  const float mx = normals_in[idx], my = normals_in[plane + idx];
+  const float mz = normals_in[2 * plane + idx];
   const float vx = rot[0] * mx + rot[1] * my + rot[2] * mz;
   const float vy = rot[3] * mx + rot[4] * my + rot[5] * mz;
   const float vz = rot[6] * mx + rot[7] * my + rot[8] * mz;
   const float v_len2 = vx * vx + vy * vy + vz * vz;
-  const int have_input = has_input && v_len2 > 1e-12f && v_len2 < 1e30f;
+  const int have_input = v_len2 > 1e-12f && v_len2 < 1e30f;
+#else
+  const float vx = 0.0f, vy = 0.0f, vz = 0.0f, v_len2 = 0.0f;
+  const int have_input = 0;
+#endif
 
   // Reconstruction from one-sided differences, towards the neighbour whose depth is closer to
   // the centre's: across a silhouette the other side belongs to another surface, and a central
   // difference would tilt the normal into a black line. Rows grow downwards and view +Y
-  // upwards, so the vertical tangent points from row y + 1 to row y - 1.
-  const float dl = depth[y * width + max(x - 1, 0)];
-  const float dr = depth[y * width + min(x + 1, width - 1)];
-  const float dd = depth[min(y + 1, height - 1) * width + x];
-  const float du = depth[max(y - 1, 0) * width + x];
-  const int ok_l = x > 0 && ssao_is_surface(dl, sky_depth);
-  const int ok_r = x + 1 < width && ssao_is_surface(dr, sky_depth);
-  const int ok_d = y + 1 < height && ssao_is_surface(dd, sky_depth);
-  const int ok_u = y > 0 && ssao_is_surface(du, sky_depth);
+  // upwards, so the vertical tangent points from row y + 1 to row y - 1. The neighbours are
+  // loaded at constant offsets from idx, as in blur.cl: vector loads, no gathers.
+  const float dl = x > 0 ? depth[idx - 1] : 0.0f;
+  const float dr = x + 1 < width ? depth[idx + 1] : 0.0f;
+  const float dd = depth[idx + (long)(min(y + 1, height - 1) - y) * width];
+  const float du = depth[idx - (long)(y - max(y - 1, 0)) * width];
+  const int ok_l = (x > 0) & ssao_is_surface(dl, sky_depth);
+  const int ok_r = (x + 1 < width) & ssao_is_surface(dr, sky_depth);
+  const int ok_d = (y + 1 < height) & ssao_is_surface(dd, sky_depth);
+  const int ok_u = (y > 0) & ssao_is_surface(du, sky_depth);
   // (Squares rather than fabs(): PoCL's fabs blocks the work-item loop vectoriser.)
   const int use_r = ok_r && (!ok_l || (dr - d0) * (dr - d0) < (dl - d0) * (dl - d0));
   const int use_u = ok_u && (!ok_d || (du - d0) * (du - d0) < (dd - d0) * (dd - d0));

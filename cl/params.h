@@ -20,7 +20,7 @@ typedef struct {
 // normals.cl: view-space normals from the renderer's (rotated by to_view) or from depth.
 typedef struct {
   ScreenParams screen;
-  int has_input;     // use the input normals where they are usable
+  int has_input;     // build option HAS_INPUT: use the input normals where they are usable
   float to_view[9];  // row-major rotation of the input normals into view space
 } NormalsParams;
 

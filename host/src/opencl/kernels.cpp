@@ -109,7 +109,8 @@ cl::Event Kernels::normals(const NormalsParams& p, const cl::Buffer& depth,
                            const cl::Buffer* normals_in, cl::Buffer& out) {
   NormalsParams args = p;
   args.has_input = p.has_input && normals_in;
-  cl::Kernel& k = kernel("normals", "ssao_normals", "", p.screen.width);
+  cl::Kernel& k =
+      kernel("normals", "ssao_normals", args.has_input ? " -D HAS_INPUT" : "", p.screen.width);
   setArgs(k, depth, args.has_input ? *normals_in : dummy_normals_, out, args);
   return launch(k, p.screen.width, p.screen.height);
 }
