@@ -38,9 +38,15 @@
 #define STEP_COUNT 2
 #endif
 
+// The slice rotations (cos, sin of pi * s / SLICE_COUNT), from the host as exact literals:
+// constants folded into the unrolled loop, like raycast.cl's directions.
+#ifndef SLICE_ROTATIONS
+#error "SLICE_ROTATIONS: the host passes the slice rotations"
+#endif
+__constant float slice_rotation[2 * SLICE_COUNT] = {SLICE_ROTATIONS};
+
 __kernel void ssao_gtao(__global const float* depth, __global const float* normals,
-                        __constant float* slice_rotation, __constant float* tone_table,
-                        __global float* ao_out, GtaoParams p) {
+                        __constant float* tone_table, __global float* ao_out, GtaoParams p) {
   const int width = p.screen.width, height = p.screen.height, ortho = p.screen.ortho;
   const float scale_x = p.screen.scale_x, scale_y = p.screen.scale_y;
   const float sky_depth = p.screen.sky_depth;

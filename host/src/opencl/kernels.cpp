@@ -130,9 +130,10 @@ cl::Event Kernels::gtao(const GtaoParams& p, const cl::Buffer& depth, const cl::
   validate(HorizonSearch{p.slice_count, p.step_count, p.falloff, p.thin_occluder, p.depth_epsilon});
   const std::string defines = define("SLICE_COUNT", p.slice_count) +
                               define("STEP_COUNT", p.step_count) +
-                              (p.tiled ? " -D TILED_RANDOMIZATION" : "");
+                              (p.tiled ? " -D TILED_RANDOMIZATION" : "") +
+                              defineFloats("SLICE_ROTATIONS", sliceRotations(p.slice_count));
   cl::Kernel& k = kernel("gtao", "ssao_gtao", defines, p.screen.width);
-  setArgs(k, depth, normals, table("slice_rotation", sliceRotations(p.slice_count)),
+  setArgs(k, depth, normals,
           table("gtao_tone", toneTable(kGtaoToneSteps, p.brightness, p.contrast)), ao, p);
   return launch(k, p.screen.width, p.screen.height);
 }
