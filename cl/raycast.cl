@@ -47,6 +47,10 @@
 // The direction set (u, v, w per ray, tangent space), from the host as exact literals: constants
 // the compiler folds into the unrolled loop. (Loaded from a buffer, each would be a gather per
 // ray: a load cannot leave PoCL's work-item loop when a store in it may alias the buffer.)
+// One vminps / vmaxps each: (a < b ? a : b) is b when either is NaN (fmin is not one instruction).
+#define SSAO_MIN(a, b) ((a) < (b) ? (a) : (b))
+#define SSAO_MAX(a, b) ((a) > (b) ? (a) : (b))
+
 #ifndef RAY_DIRECTIONS
 #error "RAY_DIRECTIONS: the host passes the direction set"
 #endif
@@ -58,8 +62,7 @@ __kernel void ssao_detail(__global const float* depth, __global const float* nor
   const RaycastParams p = dp.rays;
 #else
 __kernel void ssao_raycast(__global const float* depth, __global const float* normals,
-                           __constant float* tone_table, __global float* ao_out,
-                           RaycastParams p) {
+                           __constant float* tone_table, __global float* ao_out, RaycastParams p) {
 #endif
   const int width = p.screen.width, height = p.screen.height, ortho = p.screen.ortho;
   const float scale_x = p.screen.scale_x, scale_y = p.screen.scale_y;
@@ -95,13 +98,21 @@ __kernel void ssao_raycast(__global const float* depth, __global const float* no
   const float jitter = ssao_noise_jitter((uint)x, (uint)y, p.seed, SSAO_TILED, h);
   const float ca = ssao_rotation_cos(h), sa = ssao_rotation_sin(h);
 
-  // Projection to pixels: pixel = offset + ndc * half_size, ndc = v.xy / (scale * w).
+  // Projection to pixels: pixel = offset + ndc * half_size, ndc = v.xy / (scale * w), with
+  // w = -v.z the distance along the view axis (1 for orthographic cameras).
   const float half_w = 0.5f * width, half_h = 0.5f * height;
-  const float kx = half_w / scale_x, ky = half_h / scale_y;
-  const float plane_epsilon = p.depth_epsilon * d;
-  // view.x of pixel column ix at depth 1 is ix * cx1 + cx0 (rows likewise): no division per step.
+  const float kx = half_w / scale_x, ky = -half_h / scale_y;  // rows grow downwards
+  const float okx = ox * kx, oky = oy * ky;
+  // The visible point at pixel (ix, iy) of depth db is (X(ix) pb, Y(iy) pb, -db), pb = db (1 for
+  // orthographic cameras), with X, Y affine (view.x of column ix at depth 1 is ix * cx1 + cx0).
+  // Its height above the tangent plane at p, dot(visible - p, n), is then
+  //   pb (ix ax + iy ay + a0) - db nz - dot(p, n):
+  // a few multiply-adds per step, and no division.
   const float cx1 = 2.0f * scale_x / width, cx0 = (1.0f / width - 1.0f) * scale_x;
   const float cy1 = -2.0f * scale_y / height, cy0 = (1.0f - 1.0f / height) * scale_y;
+  const float ax = cx1 * nx, ay = cy1 * ny, a0 = cx0 * nx + cy0 * ny;
+  const float above_min = px * nx + py * ny + pz * nz + p.depth_epsilon * d;
+  const float near_gap = 1.0f - p.depth_epsilon;  // the step's w must exceed db / near_gap
 
   int blocked = 0;
 #pragma unroll
@@ -112,29 +123,34 @@ __kernel void ssao_raycast(__global const float* depth, __global const float* no
     const float dx = (tx * ru + bx * rv + nx * w) * r;
     const float dy = (ty * ru + by * rv + ny * w) * r;
     const float dz = (tz * ru + bz * rv + nz * w) * r * p.depth_range;
-    int hit = 0;
+    const float dkx = dx * kx, dky = dy * ky;
+    float hit = -1.0f;  // > 0: some step blocks the ray
 #pragma unroll
     for (int k = 0; k < STEP_COUNT; ++k) {
       const float s = ((float)k + jitter) * (1.0f / STEP_COUNT);
-      const float qx = ox + dx * s, qy = oy + dy * s, qz = oz + dz * s;
-      const float inv_w = ortho ? 1.0f : 1.0f / -qz;
-      const float fx = half_w + qx * inv_w * kx;
-      const float fy = half_h - qy * inv_w * ky;
+      const float qw = -(oz + dz * s);  // the step's distance along the view axis
+      const float inv_w = ortho ? 1.0f : 1.0f / qw;
+      const float fx = half_w + (okx + dkx * s) * inv_w;
+      const float fy = half_h + (oky + dky * s) * inv_w;
       // Off-screen steps carry no evidence either way: counted as open. The float test comes
       // first so the int conversion never sees an out-of-range value.
-      const int inside = fx >= 0.0f && fx < width && fy >= 0.0f && fy < height && qz < 0.0f;
+      const int inside = (fx >= 0.0f) & (fx < width) & (fy >= 0.0f) & (fy < height) & (qw > 0.0f);
       const int ix = inside ? (int)fx : x, iy = inside ? (int)fy : y;
       const float db = depth[iy * width + ix];
-      const float gap = -qz - db;  // > 0: the step is behind the visible surface
-      // The visible point at that pixel's centre, relative to the tangent plane at p.
-      const float persp_b = ortho ? 1.0f : db;
-      const float vx = ((float)ix * cx1 + cx0) * persp_b;
-      const float vy = ((float)iy * cy1 + cy0) * persp_b;
-      const float above = (vx - px) * nx + (vy - py) * ny + (-db - pz) * nz;
-      hit |= inside & ssao_is_surface(db, sky_depth) & (gap > p.depth_epsilon * -qz) &
-             (gap < thickness) & (above > plane_epsilon);
+      const float pb = ortho ? 1.0f : db;
+      const float above = pb * ((float)ix * ax + ((float)iy * ay + a0)) - db * nz;
+      // The step blocks the ray if the buffer there holds a surface (0 < db < sky), the step
+      // lies behind it by more than the depth epsilon (qw - db > eps qw) but by less than the
+      // occluder thickness, and that visible point lies above the tangent plane. Each test is
+      // a number, positive iff it holds, and the step blocks iff the least is positive: min and
+      // max instead of a chain of masks (which, 48 steps unrolled, spill). A NaN depth makes
+      // every number NaN, and SSAO_MIN passes it on, so it never blocks.
+      const float blocks = SSAO_MIN(SSAO_MIN(SSAO_MIN(db, sky_depth - db),
+                                             SSAO_MIN(qw * near_gap - db, thickness - (qw - db))),
+                                    above - above_min);
+      hit = SSAO_MAX(inside ? blocks : -1.0f, hit);  // keeps hit when blocks is NaN
     }
-    blocked += hit;
+    blocked += hit > 0.0f;
   }
 #ifdef DETAIL_PATH
   const float occlusion = (float)blocked * (1.0f / RAY_COUNT);
