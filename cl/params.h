@@ -76,7 +76,7 @@ typedef struct {
 typedef struct {
   ScreenParams full;  // the full-resolution screen
   int half_width, half_height;
-  int has_normals;  // downsample: carry the input normals too
+  int has_normals;  // downsample, build option HAS_NORMALS: carry the input normals too
   float tolerance;  // upsample: relative depth within which half-resolution samples blend
 } ResampleParams;
 

@@ -13,16 +13,23 @@
 __kernel void ssao_downsample(__global const float* depth, __global const float* normals_in,
                               __global float* half_depth, __global float* half_normals,
                               ResampleParams p) {
-  const int width = p.full.width, height = p.full.height, has_normals = p.has_normals;
+  const int width = p.full.width, height = p.full.height;
   const int half_width = p.half_width, half_height = p.half_height;
   const float sky_depth = p.full.sky_depth;
   const int gx = get_global_id(0);
   const int gy = get_global_id(1);
   const int hx = SSAO_COLUMN(gx, half_width), hy = min(gy, half_height - 1);
-  const int x0 = 2 * hx, y0 = 2 * hy;
-  const int x1 = min(x0 + 1, width - 1), y1 = min(y0 + 1, height - 1);
-  const int i00 = y0 * width + x0, i10 = y0 * width + x1;
-  const int i01 = y1 * width + x0, i11 = y1 * width + x1;
+  // size_t columns from get_global_id (see screen.h): the pairs of columns load as vectors and
+  // shuffles. ODD_WIDTH (build option): the last half column sees the last full column only.
+  const size_t x0 = 2 * SSAO_COLUMN_INDEX(half_width);
+#ifdef ODD_WIDTH
+  const size_t x1 = min(x0 + 1, (size_t)width - 1);
+#else
+  const size_t x1 = x0 + 1;
+#endif
+  const size_t row0 = (size_t)(2 * hy) * width;
+  const size_t row1 = (size_t)min(2 * hy + 1, height - 1) * width;
+  const size_t i00 = row0 + x0, i10 = row0 + x1, i01 = row1 + x0, i11 = row1 + x1;
   // Key to maximise: depth for "farthest", -depth for "nearest"; sky is -infinity, so a
   // surface wins. (Arithmetic sign rather than nested selects, which stop PoCL vectorising.)
   const float sign = ((hx + hy) & 1) ? 1.0f : -1.0f;
@@ -31,25 +38,28 @@ __kernel void ssao_downsample(__global const float* depth, __global const float*
   const float k10 = ssao_is_surface(d10, sky_depth) ? sign * d10 : -INFINITY;
   const float k01 = ssao_is_surface(d01, sky_depth) ? sign * d01 : -INFINITY;
   const float k11 = ssao_is_surface(d11, sky_depth) ? sign * d11 : -INFINITY;
-  int best = i00;
-  float best_key = k00;
-  best = k10 > best_key ? i10 : best;
-  best_key = fmax(best_key, k10);
-  best = k01 > best_key ? i01 : best;
-  best_key = fmax(best_key, k01);
-  best = k11 > best_key ? i11 : best;
+  // Which of the four wins, in x-major block order (the first on ties); the winner's values are
+  // selected, not loaded again through its index (a gather).
+  const int take10 = k10 > k00;
+  const float key1 = fmax(k00, k10);
+  const int take01 = k01 > key1;
+  const float key2 = fmax(key1, k01);
+  const int take11 = k11 > key2;
+#define SSAO_PICK(v00, v10, v01, v11) (take11 ? (v11) : (take01 ? (v01) : (take10 ? (v10) : (v00))))
 
-  const int plane = width * height, half_plane = half_width * half_height;
-  const int n_idx = has_normals ? best : 0, n_plane = has_normals ? plane : 1;  // 3-float dummy
-  const float nx = normals_in[n_idx], ny = normals_in[n_plane + n_idx];
-  const float nz = normals_in[2 * n_plane + n_idx];
-  if (gx < half_width && gy < half_height) {
-    const int out = gy * half_width + gx;
-    half_depth[out] = depth[best];
-    half_normals[out] = nx;
-    half_normals[half_plane + out] = ny;
-    half_normals[2 * half_plane + out] = nz;
+  const size_t out = (size_t)hy * half_width + SSAO_COLUMN_INDEX(half_width);
+  const int store = gx < half_width && gy < half_height;
+  if (store) half_depth[out] = SSAO_PICK(d00, d10, d01, d11);
+#ifdef HAS_NORMALS
+  const size_t plane = (size_t)width * height, half_plane = (size_t)half_width * half_height;
+#pragma unroll
+  for (int c = 0; c < 3; ++c) {
+    __global const float* n = normals_in + c * plane;
+    const float picked = SSAO_PICK(n[i00], n[i10], n[i01], n[i11]);
+    if (store) half_normals[c * half_plane + out] = picked;
   }
+#endif
+#undef SSAO_PICK
 }
 
 // Full-resolution AO from the half-resolution one. Of the 2x2 half-resolution samples around

@@ -164,7 +164,9 @@ cl::Event Kernels::downsample(const ResampleParams& p, const cl::Buffer& depth,
                               cl::Buffer& half_normals) {
   ResampleParams args = p;
   args.has_normals = p.has_normals && normals;
-  cl::Kernel& k = kernel("resample", "ssao_downsample", "", p.half_width);
+  const std::string defines = std::string(args.has_normals ? " -D HAS_NORMALS" : "") +
+                              (p.full.width % 2 ? " -D ODD_WIDTH" : "");
+  cl::Kernel& k = kernel("resample", "ssao_downsample", defines, p.half_width);
   setArgs(k, depth, args.has_normals ? *normals : dummy_normals_, half_depth, half_normals, args);
   return launch(k, p.half_width, p.half_height);
 }
