@@ -21,6 +21,13 @@ struct DeviceInfo {
   bool image_support = false;
 };
 
+// How kernels are built and launched on a device (a per-device table with defaults, see
+// host/src/opencl/device_tuning.cpp; $SSAO_LOCAL_SIZE and $SSAO_LLVM_OPTIONS override it).
+struct DeviceTuning {
+  unsigned local_x = 64, local_y = 4;  // the work-group shape of every kernel
+  std::string llvm_options;            // for a driver that compiles with an in-process LLVM
+};
+
 // All devices of all platforms. Throws ssao::Error when no OpenCL platform exists, with a
 // message naming the package to install.
 std::vector<DeviceInfo> listDevices();
@@ -33,6 +40,7 @@ class Device {
   explicit Device(const std::string& selector = "");
 
   const DeviceInfo& info() const { return info_; }
+  const DeviceTuning& tuning() const { return tuning_; }
   const cl::Context& context() const { return context_; }
   cl::CommandQueue& queue() { return queue_; }
   const cl::Device& device() const { return device_; }
@@ -47,6 +55,7 @@ class Device {
   cl::Context context_;
   cl::CommandQueue queue_;
   DeviceInfo info_;
+  DeviceTuning tuning_;
   std::map<std::string, cl::Program> programs_;
   std::string compiler_tag_;  // build options that key programs on the compiler's tuning
 };

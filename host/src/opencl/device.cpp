@@ -5,7 +5,7 @@
 #include <regex>
 #include <sstream>
 
-#include "opencl/compiler_tuning.hpp"
+#include "opencl/device_tuning.hpp"
 #include "opencl/embedded_kernels.hpp"
 #include "opencl/program_cache.hpp"
 #include "ssao/error.hpp"
@@ -122,7 +122,12 @@ Device::Device(const std::string& selector) {
   try {
     context_ = cl::Context(device_);
     queue_ = cl::CommandQueue(context_, device_, CL_QUEUE_PROFILING_ENABLE);
-    compiler_tag_ = applyLLVMOptions(llvmOptionsFor(info_));
+    tuning_ = tuningFor(info_);
+    if (tuning_.local_x * tuning_.local_y > info_.max_work_group_size)
+      throw Error("work-group " + std::to_string(tuning_.local_x) + "x" +
+                  std::to_string(tuning_.local_y) + " exceeds the device's maximum of " +
+                  std::to_string(info_.max_work_group_size) + " (SSAO_LOCAL_SIZE)");
+    compiler_tag_ = applyLLVMOptions(tuning_.llvm_options);
   } catch (const cl::Error& e) {
     throw Error("cannot open OpenCL device " + info_.name + ": " + e.what() + " (" +
                 std::to_string(e.err()) + ")");

@@ -11,10 +11,6 @@
 namespace ssao {
 namespace {
 
-// One fixed local size: PoCL compiles a work-group function per distinct size, and GPUs are
-// happy with 64-lane groups. The global size is rounded up; kernels guard x < w, y < h.
-constexpr size_t kLocalX = 64, kLocalY = 4;
-
 size_t roundUp(int n, size_t to) {
   return (static_cast<size_t>(n) + to - 1) / to * to;
 }
@@ -61,7 +57,7 @@ cl::Kernel& Kernels::kernel(const std::string& file, const char* name, std::stri
                             int launch_width) {
   // Rows of whole work-groups need no clamp of the column: the EXACT_WIDTH variant's loads
   // stay affine in the work-item id (see cl/screen.h).
-  if (launch_width % kLocalX == 0) defines += " -D EXACT_WIDTH";
+  if (launch_width % device_.tuning().local_x == 0) defines += " -D EXACT_WIDTH";
   const std::string key = file + "|" + name + "|" + defines;
   auto it = kernels_.find(key);
   if (it == kernels_.end())
@@ -69,11 +65,14 @@ cl::Kernel& Kernels::kernel(const std::string& file, const char* name, std::stri
   return it->second;
 }
 
+// Every kernel with the device's work-group shape (device_tuning.cpp); the global size is
+// rounded up to it, and kernels guard x < w, y < h.
 cl::Event Kernels::launch(cl::Kernel& kernel, int width, int height) {
+  const size_t lx = device_.tuning().local_x, ly = device_.tuning().local_y;
   cl::Event event;
-  device_.queue().enqueueNDRangeKernel(
-      kernel, cl::NullRange, cl::NDRange(roundUp(width, kLocalX), roundUp(height, kLocalY)),
-      cl::NDRange(kLocalX, kLocalY), nullptr, &event);
+  device_.queue().enqueueNDRangeKernel(kernel, cl::NullRange,
+                                       cl::NDRange(roundUp(width, lx), roundUp(height, ly)),
+                                       cl::NDRange(lx, ly), nullptr, &event);
   return event;
 }
 

@@ -1,15 +1,16 @@
 #pragma once
-// Options for the LLVM that compiles OpenCL C inside this process, where the driver does so
-// (PoCL), chosen per device: see compiler_tuning.cpp.
+// How the effect is compiled and launched on each device: a table keyed on the platform and the
+// device type, with defaults, and environment overrides. See device_tuning.cpp.
 #include <string>
 
 #include "ssao/device.hpp"
 
 namespace ssao {
 
-// The LLVM options for `device`: $SSAO_LLVM_OPTIONS when set ("none": no options), else the
-// table's entry for the device's platform and type. Empty: leave the compiler as it is.
-std::string llvmOptionsFor(const DeviceInfo& device);
+// The table's first row matching `device` (platform substring and type), else the defaults;
+// then the overrides: $SSAO_LOCAL_SIZE ("WxH": the work-group shape) and $SSAO_LLVM_OPTIONS
+// ("none": no options). Throws ssao::Error naming the variable when an override is malformed.
+DeviceTuning tuningFor(const DeviceInfo& device);
 
 // Passes `options` to the in-process LLVM before the first program is built (once per process;
 // later calls must pass the same options). Returns the build-option tag that keys compiled

@@ -1,3 +1,9 @@
+// The work-group shape: every kernel launches with the same one (PoCL compiles a work-group
+// function per distinct shape). Rows of 64 suit both sides: PoCL's work-item loop runs along x
+// and vectorises 16 wide (a local x below the vector width collapses it, 4-10x slower), and a
+// GPU reads a row of 64 floats in two coalesced transactions. The GPU rows are a starting
+// point for `scripts/gpu-bench.sh`, not a measurement.
+//
 // PoCL (the CPU driver) compiles kernels with the libLLVM loaded into this process. With
 // LLVM 15 its SLP vectoriser runs before the work-item loops are formed: it packs pairs of
 // like operations (the two sides of a GTAO slice, x/y pairs) into 2-wide vectors, and the
@@ -7,11 +13,12 @@
 // threshold no packing reaches. 512-bit work-item vectors (-force-vector-width=16) suit the
 // AVX-512 CPUs PoCL runs on here. Both are passed through LLVMParseCommandLineOptions of the
 // libLLVM that PoCL loaded, before its first build.
-#include "opencl/compiler_tuning.hpp"
+#include "opencl/device_tuning.hpp"
 
 #include <dlfcn.h>
 #include <link.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <mutex>
 #include <sstream>
@@ -25,12 +32,26 @@ namespace {
 struct TuningRow {
   const char* platform;  // substring of the platform name
   const char* type;      // DeviceInfo::type
-  const char* llvm_options;
+  DeviceTuning tuning;
 };
 
 const TuningRow kTuning[] = {
-    {"Portable Computing Language", "CPU", "-slp-threshold=100000 -force-vector-width=16"},
+    {"Portable Computing Language", "CPU", {64, 4, "-slp-threshold=100000 -force-vector-width=16"}},
+    {"NVIDIA", "GPU", {64, 2, ""}},
+    {"AMD", "GPU", {64, 4, ""}},
+    {"Intel", "GPU", {32, 4, ""}},
 };
+
+// "WxH" with both in [1, 1024], or an error naming the variable.
+void parseLocalSize(const std::string& text, DeviceTuning* t) {
+  unsigned w = 0, h = 0;
+  char x = 0, rest = 0;
+  if (std::sscanf(text.c_str(), "%u%c%u%c", &w, &x, &h, &rest) != 3 || (x != 'x' && x != 'X') ||
+      w < 1 || w > 1024 || h < 1 || h > 1024)
+    throw Error("SSAO_LOCAL_SIZE = '" + text + "': expected WxH, each in [1, 1024] (e.g. 64x4)");
+  t->local_x = w;
+  t->local_y = h;
+}
 
 // The path of the libLLVM already loaded into the process (by the driver), or "".
 std::string loadedLLVM() {
@@ -59,15 +80,17 @@ std::string tagOf(const std::string& options) {
 
 }  // namespace
 
-std::string llvmOptionsFor(const DeviceInfo& device) {
-  if (const char* env = std::getenv("SSAO_LLVM_OPTIONS")) {
-    const std::string value = env;
-    return value == "none" ? std::string() : value;
-  }
+DeviceTuning tuningFor(const DeviceInfo& device) {
+  DeviceTuning t;
   for (const TuningRow& row : kTuning)
-    if (device.platform.find(row.platform) != std::string::npos && device.type == row.type)
-      return row.llvm_options;
-  return "";
+    if (device.platform.find(row.platform) != std::string::npos && device.type == row.type) {
+      t = row.tuning;
+      break;
+    }
+  if (const char* env = std::getenv("SSAO_LOCAL_SIZE"); env && *env) parseLocalSize(env, &t);
+  if (const char* env = std::getenv("SSAO_LLVM_OPTIONS"))
+    t.llvm_options = std::string(env) == "none" ? std::string() : std::string(env);
+  return t;
 }
 
 std::string applyLLVMOptions(const std::string& options) {
