@@ -17,11 +17,11 @@ done
 configs=(
   "Default|"
   "half scale|--set r_half_scale_ssao=1"
-  "HQ|--preset hq"
+  "HQ (r_ssao_method=2)|--set r_ssao_method=2"
   "low (r_ssao_quality=1)|--set r_ssao_quality=1"
   "optimized randomization|--set r_optimized_ssao=1"
   "double depth|--set r_double_depth_ssao=1"
-  "GTAO (medium)|--preset gtao"
+  "GTAO medium (r_ssao_method=3)|--set r_ssao_method=3"
 )
 # One row's figure: the total, or one kernel's time (blur: both directions summed).
 figure() {  # figure OUTPUT WHAT
