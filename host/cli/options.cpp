@@ -30,7 +30,21 @@ const std::string kRenderOptions =
     "  --device SUBSTRING      OpenCL device by platform/device name, or 'reference'\n"
     "                          (default: $SSAO_DEVICE, else first GPU, else first CPU)\n"
     "  --sky-depth D           depths >= D are sky (default 1e9)\n"
-    "  --seed N                seed of the per-pixel ray rotation (default 0)\n";
+    "  --seed N                seed of the per-pixel ray rotation (default 0)\n"
+    "  --warmup N              run the effect N times before the timed run, so that --report's\n"
+    "                          device ms are steady state, not a first launch (default 0)\n"
+    "sequences: IN and OUT (and --png, --report) with a frame placeholder, # per digit or\n"
+    "%04d (shot.####.exr), or several inputs numbered by the digits in their names:\n"
+    "  --frames LIST           the frames of IN's pattern: 1001-1100, or 1001-1010,1020\n"
+    "  --keep-going            go on after a frame that fails (default: stop); exit 1 either way\n"
+    "  --skip-existing         leave frames whose outputs all exist (idempotent farm chunks)\n"
+    "merging:\n"
+    "  --merge                 OUT is a copy of IN, every channel and attribute kept, with the\n"
+    "                          AO added as the layer SSAO (ViewLayer.SSAO.Y in a Blender file)\n"
+    "  --layer NAME            the AO layer's name (default SSAO); an existing layer is an error\n"
+    "  --half                  store the AO as HALF (default FLOAT)\n"
+    "  --compression NAME      OUT's compression (default: IN's): " +
+    exrCompressionNames() + "\n";
 
 const std::string kSceneOptions =
     "  -o, --output OUT.exr    Z, N.X/N.Y/N.Z, id, terrain.Z, AO.Y (ground truth) and\n"
@@ -57,7 +71,7 @@ const std::string kHelpOption = "  -h, --help              this text\n";
 }  // namespace
 
 const std::string kRenderUsage =
-    "usage: ssao render IN.exr -o OUT.exr [options]\n" + kRenderOptions + kHelpOption;
+    "usage: ssao render IN.exr... -o OUT.exr [options]\n" + kRenderOptions + kHelpOption;
 const std::string kSceneUsage =
     "usage: ssao scene SCENE.json -o OUT.exr [options]\n" + kSceneOptions + kHelpOption;
 const std::string kCompareUsage =
@@ -70,7 +84,7 @@ const std::string kDevicesUsage =
     "Lists the OpenCL platforms and devices with their capabilities, and the C++ reference\n"
     "(--device reference), which is always there.\n";
 const std::string kUsage =
-    "usage: ssao render IN.exr -o OUT.exr [options]\n"
+    "usage: ssao render IN.exr... -o OUT.exr [options]\n"
     "       ssao scene SCENE.json -o OUT.exr [options]\n"
     "       ssao compare CAND.exr REF.exr [options]\n"
     "       ssao devices\n"
@@ -108,6 +122,7 @@ RenderOptions parseRenderOptions(const std::vector<std::string>& args) {
   // An empty (or blank) SSAO_DEVICE is as if unset, not a substring every device matches.
   if (const char* d = std::getenv("SSAO_DEVICE"); d && !isBlank(d)) o.device = d;
   std::vector<std::pair<std::string, std::string>> sets;
+  std::string merge_option;  // the last of --layer, --half, --compression given
 
   for (ArgCursor arg(args); arg.next();) {
     const std::string& a = arg.current();
@@ -161,12 +176,43 @@ RenderOptions parseRenderOptions(const std::vector<std::string>& args) {
       if (!(o.sky_depth > 0.0f)) throw UsageError("--sky-depth must be > 0");
     } else if (a == "--seed") {
       o.seed = static_cast<unsigned int>(integerOption(a, arg.value(), 0, 0xffffffffL));
+    } else if (a == "--warmup") {
+      o.warmup = static_cast<int>(integerOption(a, arg.value(), 0, 1000));
+    } else if (a == "--frames") {
+      o.frames = arg.value();
+      if (o.frames.empty()) throw UsageError("--frames needs a frame list, e.g. 1001-1100");
+    } else if (a == "--keep-going") {
+      o.keep_going = true;
+    } else if (a == "--skip-existing") {
+      o.skip_existing = true;
+    } else if (a == "--merge") {
+      o.merge = true;
+    } else if (a == "--layer") {
+      o.merge_options.layer = arg.value();
+      merge_option = a;
+      const std::string& l = o.merge_options.layer;
+      if (l.empty() || l.front() == '.' || l.back() == '.' || l.find("..") != std::string::npos)
+        throw UsageError("--layer needs a name like SSAO or AO.extra, not '" + l + "'");
+    } else if (a == "--half") {
+      o.merge_options.half = true;
+      merge_option = a;
+    } else if (a == "--compression") {
+      o.merge_options.compression = arg.value();
+      merge_option = a;
+      if (!isExrCompressionName(o.merge_options.compression))
+        throw UsageError("--compression must be one of " + exrCompressionNames() + ", not '" +
+                         o.merge_options.compression + "'");
+    } else if (!a.empty() && a[0] == '-') {
+      throw UsageError("unknown option '" + a + "'");
     } else {
-      arg.positional(&o.input);
+      o.inputs.push_back(a);
     }
   }
-  if (o.input.empty()) throw UsageError("render needs an input EXR");
+  if (o.inputs.empty()) throw UsageError("render needs an input EXR");
   if (o.output.empty()) throw UsageError("render needs -o OUT.exr");
+  if (!merge_option.empty() && !o.merge)
+    throw UsageError(merge_option + " applies to --merge only");
+  o.input = o.inputs.front();
   if (o.ignore_normals && !o.channels.normal_prefix.empty())
     throw UsageError("--no-normals and --normal contradict each other");
 

@@ -14,7 +14,16 @@
 namespace ssao::cli {
 
 struct RenderOptions {
+  // The files of one frame; a sequence's come from expandFrames (frame_sequence.hpp).
   std::string input, output, png, report;
+  std::vector<std::string> inputs;  // the positional arguments: files, or one frame pattern
+  std::string frames;               // --frames A-B,C (empty: not given)
+  bool keep_going = false;          // a sequence goes on after a frame that failed
+  bool skip_existing = false;       // a frame whose outputs all exist is not rendered again
+  int warmup = 0;                   // effect runs before the timed one (--report's device ms)
+  // --merge: a copy of the input with the AO added as a layer, instead of a single channel.
+  bool merge = false;
+  MergeOptions merge_options;
   ChannelRequest channels;
   std::optional<NormalSpace> normal_space;  // unset: world (Blender's convention)
   bool ignore_normals = false;

@@ -1,92 +1,117 @@
-// `ssao render IN.exr -o OUT.exr ...`: a G-buffer EXR in, an AO EXR (+ PNG, + report) out.
+// `ssao render IN.exr -o OUT.exr ...`: a G-buffer EXR in, an AO EXR (+ PNG, + report) out; or
+// a sequence of them (frame patterns with --frames, or a list of inputs) in one run.
+#include <CL/opencl.hpp>
+#include <filesystem>
 #include <iostream>
-#include <memory>
+#include <set>
+#include <thread>
 
 #include "commands.hpp"
+#include "frame_renderer.hpp"
+#include "frame_sequence.hpp"
 #include "options.hpp"
 #include "output_files.hpp"
-#include "report.hpp"
+#include "sequence_progress.hpp"
 #include "ssao/camera_source.hpp"
-#include "ssao/device.hpp"
-#include "ssao/effect.hpp"
 #include "ssao/error.hpp"
 #include "ssao/exr_io.hpp"
-#include "ssao/png_io.hpp"
 
 namespace ssao::cli {
 namespace {
 
-// Every file the run reads is an input, never an output: the EXR and the camera file.
-void checkOutputs(const RenderOptions& o) {
-  const std::string camera_file = cameraFileFor(o.camera, o.input);
-  const std::vector<const std::string*> outputs = {&o.output, &o.png, &o.report};
-  for (size_t i = 0; i < outputs.size(); ++i) {
-    if (outputs[i]->empty()) continue;
-    checkDestination(*outputs[i]);
-    if (samePath(*outputs[i], o.input))
-      throw Error("refusing to write over the input '" + o.input + "'");
-    if (!camera_file.empty() && samePath(*outputs[i], camera_file))
-      throw Error("refusing to write over the camera file '" + camera_file + "'");
-    for (size_t j = 0; j < i; ++j)
-      if (!outputs[j]->empty() && samePath(*outputs[i], *outputs[j]) &&
-          !isDeviceOrFifo(*outputs[i]))
-        throw Error("two outputs name the same file '" + *outputs[i] + "'");
+RenderOptions forFrame(const RenderOptions& o, const FrameFiles& f) {
+  RenderOptions frame = o;
+  frame.input = f.input;
+  frame.output = f.output;
+  frame.png = f.png;
+  frame.report = f.report;
+  return frame;
+}
+
+std::string canonical(const std::string& path) {
+  std::error_code ignored;
+  return std::filesystem::weakly_canonical(path, ignored).string();
+}
+
+// No frame's output is another frame's input or camera file (each frame checks its own).
+void checkAcrossFrames(const RenderOptions& o, const std::vector<FrameFiles>& frames) {
+  std::set<std::string> inputs;
+  for (const FrameFiles& f : frames) {
+    inputs.insert(canonical(f.input));
+    if (const std::string camera = cameraFileFor(o.camera, f.input); !camera.empty())
+      inputs.insert(canonical(camera));
   }
+  for (const FrameFiles& f : frames)
+    for (const std::string* out : {&f.output, &f.png, &f.report})
+      if (!out->empty() && inputs.count(canonical(*out)))
+        throw Error("refusing to write over an input of the sequence: '" + *out + "'");
+}
+
+bool outputsExist(const FrameFiles& f) {
+  std::error_code ignored;
+  for (const std::string* out : {&f.output, &f.png, &f.report})
+    if (!out->empty() && !std::filesystem::exists(*out, ignored)) return false;
+  return true;
+}
+
+std::string messageOf(const std::exception& e) {
+  if (const auto* cl_error = dynamic_cast<const cl::Error*>(&e))
+    return "OpenCL error in " + std::string(cl_error->what()) + " (" +
+           std::to_string(cl_error->err()) + ")";
+  return oneLine(e.what());
+}
+
+int renderSequence(const RenderOptions& o, const std::vector<FrameFiles>& frames,
+                   WallTimes opening) {
+  checkAcrossFrames(o, frames);
+  FrameRenderer renderer(o);
+  opening.mark("device_open");
+  SequenceProgress progress(static_cast<int>(frames.size()));
+  bool first = true;
+  for (const FrameFiles& f : frames) {
+    const long number = f.frame.value_or(0);
+    if (o.skip_existing && outputsExist(f)) {
+      progress.skipped(number, f.output);
+      continue;
+    }
+    try {
+      WallTimes wall = first ? opening : WallTimes();
+      first = false;
+      const FrameResult r = renderer.render(forFrame(o, f), wall);
+      progress.rendered(number, f.output, r.wall.total(), r.device_ms);
+    } catch (const std::exception& e) {
+      progress.failed(number, messageOf(e));
+      if (!o.keep_going) {
+        progress.finish(&f != &frames.back());
+        return 1;
+      }
+    }
+  }
+  progress.finish(false);
+  return progress.totals().failed > 0 ? 1 : 0;
 }
 
 }  // namespace
 
 int renderCommand(const Args& args) {
+  WallTimes start;
+  // Coarse (the kernel's clock ticks, 10 ms here) but the only view of the dynamic loading.
+  start.add("process_start", msSinceProcessStart());
   const RenderOptions o = parseRenderOptions(args);
   if (o.help) {
     std::cout << kRenderUsage;
     return 0;
   }
-  checkOutputs(o);
-  ChannelRequest channels = o.channels;
-  const GBuffer g = readGBuffer(o.input, channels);
-  const ResolvedCamera camera = resolveCamera(o.camera, o.input, g);
+  // OpenEXR decompresses and compresses chunks on its own threads.
+  setExrThreadCount(static_cast<int>(std::thread::hardware_concurrency()));
+  const std::vector<FrameFiles> frames =
+      expandFrames({o.inputs, o.output, o.png, o.report, o.frames});
+  start.mark("options");
+  if (frames.size() > 1 || frames.front().frame) return renderSequence(o, frames, start);
 
-  FrameInput frame;
-  frame.width = g.width;
-  frame.height = g.height;
-  frame.depth = g.depth.data();
-  frame.camera = camera.camera;
-  frame.sky_depth = o.sky_depth;
-  frame.seed = o.seed;
-  if (!g.terrain_depth.empty()) frame.terrain_depth = g.terrain_depth.data();
-  frame.normal_space = o.normal_space.value_or(NormalSpace::World);
-  const bool use_normals = !o.ignore_normals && !g.normals.empty();
-  if (use_normals) {
-    if (frame.normal_space == NormalSpace::World && !camera.has_rotation)
-      throw Error("world-space normals need the camera rotation, which " + camera.source +
-                  " does not give: pass --camera FILE.json, --normal-space camera or --no-normals");
-    frame.normals = g.normals.data();
-  }
-
-  std::unique_ptr<Device> device;
-  std::unique_ptr<SSAOEffect> effect;
-  if (o.device == "reference") {
-    effect = makeReferenceEffect(g.width, g.height);
-  } else {
-    device = std::make_unique<Device>(o.device);
-    effect = makeOpenCLEffect(*device, g.width, g.height);
-  }
-  effect->RenderSSAOEffect(frame, o.settings, o.vars);
-  effect->BlurSSAO(o.settings);
-  const std::vector<float> ao = effect->ao();
-  for (float v : ao)
-    if (!(v >= 0.0f && v <= 1.0f)) throw Error("internal error: AO outside [0, 1]");
-
-  StagedOutputs outputs;
-  writeSingleChannelExr(outputs.stage(o.output), g.width, g.height, ao, "Y");
-  if (!o.png.empty()) writeGrayPng(outputs.stage(o.png), g.width, g.height, ao);
-  if (!o.report.empty()) {
-    const RenderRecord record{
-        o, g, camera, use_normals, effect->deviceName(), effect->deviceTiming(), effect->timings()};
-    writeText(outputs.stage(o.report), reportJson(record));
-  }
-  outputs.commit();
+  FrameRenderer renderer(o);
+  start.mark("device_open");
+  renderer.render(forFrame(o, frames.front()), start);
   return 0;
 }
 

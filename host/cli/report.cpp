@@ -51,6 +51,18 @@ std::string reportJson(const RenderRecord& r) {
     total += t.device_ms;
   }
   j["total_device_ms"] = total;
+  // A process's first launch of each kernel pays the driver's one-time start-up (PoCL's, above
+  // all): those device times are no measure of the steady state, which --warmup gives.
+  j["kernel_launch"] =
+      r.runs_before == 0 ? "first (includes the driver's start-up; see --warmup)" : "steady state";
+  j["effect_runs_before"] = r.runs_before;
+  double wall = 0.0;
+  j["wall_ms"] = nlohmann::ordered_json::object();
+  for (const auto& [phase, ms] : r.wall_ms) {
+    j["wall_ms"][phase] = ms;
+    wall += ms;
+  }
+  j["total_wall_ms"] = wall;
   return j.dump(2) + "\n";
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "options.hpp"
@@ -16,10 +17,13 @@ struct RenderRecord {
   std::string device;
   bool device_timing;  // false: host wall-clock (reference path)
   std::vector<KernelTiming> timings;
+  int runs_before;  // effect runs of this process before the timed one (warm-up, earlier frames)
+  std::vector<std::pair<std::string, double>> wall_ms;  // the phases until the report's writing
 };
 
 // The --report JSON: settings used, config variables, ray march, device, camera source,
-// channels, per-kernel device ms and their sum under "total_device_ms".
+// channels, per-kernel device ms and their sum under "total_device_ms", whether those are a
+// first launch or steady state, and the wall-clock ms of each phase.
 std::string reportJson(const RenderRecord& record);
 
 }  // namespace ssao::cli

@@ -68,4 +68,36 @@ void writeSingleChannelExr(const std::string& path, int width, int height,
                            const std::vector<float>& values, const std::string& channel = "Y",
                            const std::string& note = "");
 
+// How writeMergedExr adds the AO to a copy of its input.
+struct MergeOptions {
+  // The AO layer's name: its one channel is LAYER.Y, after the input's view-layer prefix when it
+  // is a Blender multilayer file (ViewLayer.Depth.Z -> ViewLayer.SSAO.Y), so that compositors
+  // show it as a pass.
+  std::string layer = "SSAO";
+  bool half = false;  // the AO as HALF instead of FLOAT
+  // One of exrCompressionNames(); empty: the input's compression.
+  std::string compression;
+};
+
+// The compressions by name ("none", "rle", "zips", "zip", "piz", "pxr24", "b44", "b44a",
+// "dwaa", "dwab"), comma-separated, for messages and --help.
+std::string exrCompressionNames();
+bool isExrCompressionName(const std::string& name);
+
+// The channel writeMergedExr adds to `input` (reads its header only). Throws ssao::Error when
+// the layer would collide with a channel the file has (a renderer's own AO pass, say), or when
+// the file cannot be merged into: several parts, deep data, subsampled channels.
+std::string mergedAoChannel(const std::string& input, const MergeOptions& options);
+
+// Writes `output` as a copy of the EXR `input`: every channel with its pixel type and bytes,
+// every header attribute, plus `ao` (the data window's size, row 0 = top) as the channel
+// mergedAoChannel() names. A tiled input is written as scan lines (its "tiles" attribute
+// goes); every other attribute stays. Via a temporary file renamed into place.
+void writeMergedExr(const std::string& input, const std::string& output,
+                    const std::vector<float>& ao, const MergeOptions& options);
+
+// Worker threads of OpenEXR's global pool, which decompresses and compresses chunks in parallel
+// for every read and write here (0: none, OpenEXR's default).
+void setExrThreadCount(int threads);
+
 }  // namespace ssao

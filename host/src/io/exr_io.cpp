@@ -1,14 +1,18 @@
 #include "ssao/exr_io.hpp"
 
+#include <Imath/half.h>
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfMatrixAttribute.h>
 #include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfPartType.h>
 #include <OpenEXR/ImfStdIO.h>
 #include <OpenEXR/ImfStringAttribute.h>
+#include <OpenEXR/ImfThreading.h>
 #include <OpenEXR/ImfTileDescription.h>
+#include <OpenEXR/ImfVersion.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -458,6 +462,115 @@ void writeFile(const std::string& file_path, const ExrChannels& image, const std
   out.writePixels(image.height);
 }
 
+// Runs write(temporary) and renames the temporary file to `path`; on any failure nothing is
+// left behind and the message names `path`.
+template <typename F>
+void writeViaTemporary(const std::string& path, F&& write) {
+  const std::string prefix = "cannot write EXR '" + path + "': ";
+  const std::string temporary = temporaryPath(path);
+  try {
+    write(temporary);
+  } catch (const std::exception& e) {
+    std::remove(temporary.c_str());
+    throw Error(prefix + oneLine(replaceAll(e.what(), temporary, path)));
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    const std::string reason = std::strerror(errno);
+    std::remove(temporary.c_str());
+    throw Error(prefix + reason);
+  }
+}
+
+const std::pair<const char*, Imf::Compression> kCompressions[] = {
+    {"none", Imf::NO_COMPRESSION},   {"rle", Imf::RLE_COMPRESSION},
+    {"zips", Imf::ZIPS_COMPRESSION}, {"zip", Imf::ZIP_COMPRESSION},
+    {"piz", Imf::PIZ_COMPRESSION},   {"pxr24", Imf::PXR24_COMPRESSION},
+    {"b44", Imf::B44_COMPRESSION},   {"b44a", Imf::B44A_COMPRESSION},
+    {"dwaa", Imf::DWAA_COMPRESSION}, {"dwab", Imf::DWAB_COMPRESSION}};
+
+// The view-layer prefix of a Blender multilayer file ("ViewLayer." when its one depth pass is
+// ViewLayer.Depth.Z), else "".
+std::string layerPrefix(const ChannelSet& channels) {
+  const std::string pass = "Depth.Z";
+  const auto depth = uniqueEndingWith(channels, "." + pass);
+  return depth ? depth->substr(0, depth->size() - pass.size()) : std::string();
+}
+
+// A merge copies one part of flat pixels without subsampling; anything else is refused.
+void checkMergeable(const std::string& path, const Imf::InputFile& file) {
+  const std::string prefix = "cannot merge into EXR '" + path + "': ";
+  if (Imf::isMultiPart(file.version()))
+    throw Error(prefix + "it has several parts (only single-part files are merged)");
+  if (Imf::isNonImage(file.version())) throw Error(prefix + "it holds deep data");
+  const Imf::ChannelList& channels = file.header().channels();
+  for (auto it = channels.begin(); it != channels.end(); ++it)
+    if (it.channel().xSampling != 1 || it.channel().ySampling != 1)
+      throw Error(prefix + "channel '" + std::string(it.name()) + "' is subsampled");
+}
+
+std::string aoChannelFor(const std::string& path, const Imf::Header& header,
+                         const MergeOptions& options) {
+  const ChannelSet channels = channelNames(header.channels());
+  const std::string layer = layerPrefix(channels) + options.layer;
+  for (const std::string& name : channels)
+    if (name == layer || name.compare(0, layer.size() + 1, layer + ".") == 0)
+      throw Error("EXR '" + path + "' has a layer '" + layer + "' already (channel '" + name +
+                  "'): choose another name with --layer");
+  return layer + ".Y";
+}
+
+size_t pixelBytes(Imf::PixelType type) {
+  return type == Imf::HALF ? 2 : 4;
+}
+
+void writeMerged(const std::string& input, Imf::InputFile& file, const std::string& output,
+                 const std::vector<float>& ao, const MergeOptions& options) {
+  Imf::Header header = file.header();
+  const Imath::Box2i window = header.dataWindow();
+  GBuffer size;
+  sizeFromDataWindow(input, window, size);
+  const size_t pixels = size_t(size.width) * size_t(size.height);
+  if (ao.size() != pixels)
+    throw Error("cannot merge into EXR '" + input + "': " + std::to_string(ao.size()) +
+                " AO values for a " + std::to_string(size.width) + "x" +
+                std::to_string(size.height) + " data window");
+  const std::string ao_channel = aoChannelFor(input, header, options);
+
+  // Every channel read at its own pixel type, so that it is written back bit for bit.
+  Imf::FrameBuffer frame;
+  std::vector<std::vector<char>> storage;  // moving a vector keeps its data where it is
+  for (auto it = header.channels().begin(); it != header.channels().end(); ++it) {
+    const Imf::PixelType type = it.channel().type;
+    storage.emplace_back(pixels * pixelBytes(type));
+    frame.insert(it.name(),
+                 Imf::Slice::Make(type, storage.back().data(), window, pixelBytes(type)));
+  }
+  file.setFrameBuffer(frame);
+  file.readPixels(window.min.y, window.max.y);
+
+  for (const auto& [name, compression] : kCompressions)
+    if (options.compression == name) header.compression() = compression;
+  if (header.hasTileDescription()) header.erase("tiles");
+  if (header.hasType()) header.setType(Imf::SCANLINEIMAGE);
+  // OpenEXR writes a channel only from a slice of its own type. Its Slice takes a non-const
+  // pointer for both directions; an output file only reads.
+  std::vector<half> ao_half;
+  if (options.half) {
+    ao_half.assign(ao.begin(), ao.end());
+    header.channels().insert(ao_channel, Imf::Channel(Imf::HALF));
+    frame.insert(ao_channel, Imf::Slice::Make(Imf::HALF, ao_half.data(), window, sizeof(half)));
+  } else {
+    header.channels().insert(ao_channel, Imf::Channel(Imf::FLOAT));
+    frame.insert(ao_channel, Imf::Slice::Make(Imf::FLOAT, const_cast<float*>(ao.data()), window,
+                                              sizeof(float)));
+  }
+  writeViaTemporary(output, [&](const std::string& temporary) {
+    Imf::OutputFile out(temporary.c_str(), header);
+    out.setFrameBuffer(frame);
+    out.writePixels(size.height);
+  });
+}
+
 template <typename F>
 auto withReadErrors(const std::string& path, F&& read) {
   try {
@@ -530,18 +643,7 @@ void writeExr(const std::string& path, const ExrChannels& image, const std::stri
                   std::to_string(image.width) + "x" + std::to_string(image.height) + " image");
     }
   }
-  const std::string temporary = temporaryPath(path);
-  try {
-    writeFile(temporary, image, note);
-  } catch (const std::exception& e) {
-    std::remove(temporary.c_str());
-    throw Error(prefix + oneLine(replaceAll(e.what(), temporary, path)));
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    const std::string reason = std::strerror(errno);
-    std::remove(temporary.c_str());
-    throw Error(prefix + reason);
-  }
+  writeViaTemporary(path, [&](const std::string& temporary) { writeFile(temporary, image, note); });
 }
 
 void writeSingleChannelExr(const std::string& path, int width, int height,
@@ -553,6 +655,46 @@ void writeSingleChannelExr(const std::string& path, int width, int height,
   image.names = {channel};
   image.values = {values};
   writeExr(path, image, note);
+}
+
+std::string exrCompressionNames() {
+  std::string names;
+  for (const auto& entry : kCompressions)
+    names += (names.empty() ? "" : ", ") + std::string(entry.first);
+  return names;
+}
+
+bool isExrCompressionName(const std::string& name) {
+  for (const auto& entry : kCompressions)
+    if (name == entry.first) return true;
+  return false;
+}
+
+std::string mergedAoChannel(const std::string& input, const MergeOptions& options) {
+  return withReadErrors(input, [&] {
+    checkBeforeOpening(input);
+    Imf::InputFile file(input.c_str());
+    checkMergeable(input, file);
+    return aoChannelFor(input, file.header(), options);
+  });
+}
+
+void writeMergedExr(const std::string& input, const std::string& output,
+                    const std::vector<float>& ao, const MergeOptions& options) {
+  if (!options.compression.empty() && !isExrCompressionName(options.compression))
+    throw Error("unknown EXR compression '" + options.compression + "' (one of " +
+                exrCompressionNames() + ")");
+  withReadErrors(input, [&] {
+    checkBeforeOpening(input);
+    Imf::InputFile file(input.c_str());
+    checkMergeable(input, file);
+    writeMerged(input, file, output, ao, options);
+    return 0;
+  });
+}
+
+void setExrThreadCount(int threads) {
+  Imf::setGlobalThreadCount(std::max(0, threads));
 }
 
 }  // namespace ssao

@@ -1,0 +1,116 @@
+#include "frame_renderer.hpp"
+
+#include "output_files.hpp"
+#include "report.hpp"
+#include "ssao/camera_source.hpp"
+#include "ssao/error.hpp"
+#include "ssao/exr_io.hpp"
+#include "ssao/png_io.hpp"
+
+namespace ssao::cli {
+namespace {
+
+// Every file the frame reads is an input, never an output: the EXR and the camera file.
+void checkOutputs(const RenderOptions& o) {
+  const std::string camera_file = cameraFileFor(o.camera, o.input);
+  const std::vector<const std::string*> outputs = {&o.output, &o.png, &o.report};
+  for (size_t i = 0; i < outputs.size(); ++i) {
+    if (outputs[i]->empty()) continue;
+    checkDestination(*outputs[i]);
+    if (samePath(*outputs[i], o.input))
+      throw Error("refusing to write over the input '" + o.input + "'");
+    if (!camera_file.empty() && samePath(*outputs[i], camera_file))
+      throw Error("refusing to write over the camera file '" + camera_file + "'");
+    for (size_t j = 0; j < i; ++j)
+      if (!outputs[j]->empty() && samePath(*outputs[i], *outputs[j]) &&
+          !isDeviceOrFifo(*outputs[i]))
+        throw Error("two outputs name the same file '" + *outputs[i] + "'");
+  }
+}
+
+double deviceMilliseconds(const std::vector<KernelTiming>& timings) {
+  double sum = 0.0;
+  for (const KernelTiming& t : timings) sum += t.device_ms;
+  return sum;
+}
+
+}  // namespace
+
+FrameRenderer::FrameRenderer(const RenderOptions& options) {
+  if (options.device != "reference") device_ = std::make_unique<Device>(options.device);
+}
+
+SSAOEffect& FrameRenderer::effectFor(int width, int height) {
+  if (!effect_ || effect_->width() != width || effect_->height() != height) {
+    effect_.reset();
+    effect_ =
+        device_ ? makeOpenCLEffect(*device_, width, height) : makeReferenceEffect(width, height);
+  }
+  return *effect_;
+}
+
+FrameResult FrameRenderer::render(const RenderOptions& o, WallTimes wall) {
+  checkOutputs(o);
+  // A merge fails on a layer collision before any work.
+  if (o.merge) mergedAoChannel(o.input, o.merge_options);
+  ChannelRequest channels = o.channels;
+  const GBuffer g = readGBuffer(o.input, channels);
+  wall.mark("exr_read");
+  const ResolvedCamera camera = resolveCamera(o.camera, o.input, g);
+
+  FrameInput frame;
+  frame.width = g.width;
+  frame.height = g.height;
+  frame.depth = g.depth.data();
+  frame.camera = camera.camera;
+  frame.sky_depth = o.sky_depth;
+  frame.seed = o.seed;
+  if (!g.terrain_depth.empty()) frame.terrain_depth = g.terrain_depth.data();
+  frame.normal_space = o.normal_space.value_or(NormalSpace::World);
+  const bool use_normals = !o.ignore_normals && !g.normals.empty();
+  if (use_normals) {
+    if (frame.normal_space == NormalSpace::World && !camera.has_rotation)
+      throw Error("world-space normals need the camera rotation, which " + camera.source +
+                  " does not give: pass --camera FILE.json, --normal-space camera or --no-normals");
+    frame.normals = g.normals.data();
+  }
+  wall.mark("camera");
+
+  SSAOEffect& effect = effectFor(g.width, g.height);
+  wall.mark("effect_setup");  // the program cache (or compilation) and the buffers
+  const int warmups = runs_ == 0 ? o.warmup : 0;
+  for (int i = 0; i < warmups; ++i) {
+    effect.RenderSSAOEffect(frame, o.settings, o.vars);
+    effect.BlurSSAO(o.settings);
+    effect.ao();
+  }
+  if (warmups > 0) wall.mark("warmup");
+  const int runs_before = runs_ + warmups;
+  runs_ = runs_before + 1;
+  effect.RenderSSAOEffect(frame, o.settings, o.vars);
+  effect.BlurSSAO(o.settings);
+  const std::vector<float> ao = effect.ao();
+  const std::vector<KernelTiming> timings = effect.timings();
+  wall.mark("effect");  // upload, kernels, download
+  for (float v : ao)
+    if (!(v >= 0.0f && v <= 1.0f)) throw Error("internal error: AO outside [0, 1]");
+
+  StagedOutputs outputs;
+  if (o.merge)
+    writeMergedExr(o.input, outputs.stage(o.output), ao, o.merge_options);
+  else
+    writeSingleChannelExr(outputs.stage(o.output), g.width, g.height, ao, "Y");
+  if (!o.png.empty()) writeGrayPng(outputs.stage(o.png), g.width, g.height, ao);
+  wall.mark("exr_write");
+  if (!o.report.empty()) {
+    const RenderRecord record{
+        o,       g,           camera,       use_normals, effect.deviceName(), effect.deviceTiming(),
+        timings, runs_before, wall.phases()};
+    writeText(outputs.stage(o.report), reportJson(record));
+  }
+  outputs.commit();
+  wall.mark("commit");
+  return {deviceMilliseconds(timings), wall};
+}
+
+}  // namespace ssao::cli
