@@ -93,28 +93,36 @@ std::vector<DeviceInfo> listDevices() {
 }
 
 Device::Device(const std::string& selector) {
-  bool found = false;
   // A blank selector is no selector: it would match every device, whatever its type.
   const bool blank = selector.find_first_not_of(" \t\n\r\f\v") == std::string::npos;
   const std::string want = blank ? std::string() : lower(selector);
-  for (cl_device_type pass :
-       {cl_device_type(CL_DEVICE_TYPE_GPU), cl_device_type(CL_DEVICE_TYPE_CPU),
-        cl_device_type(CL_DEVICE_TYPE_ALL)}) {
-    for (const cl::Platform& p : platforms()) {
-      for (const cl::Device& d : devicesOf(p)) {
-        DeviceInfo i = describe(p, d);
-        const bool match = want.empty()
-                               ? (d.getInfo<CL_DEVICE_TYPE>() & pass) != 0
-                               : lower(i.platform + " / " + i.name).find(want) != std::string::npos;
-        if (!match) continue;
-        device_ = d;
-        info_ = std::move(i);
-        found = true;
-        break;
-      }
-      if (found) break;
-    }
-    if (found || !want.empty()) break;
+  // Every platform and device is asked once: each query goes through the ICD loader to the
+  // driver, and a run opens one device.
+  struct Candidate {
+    cl::Device device;
+    cl_device_type type;
+    DeviceInfo info;
+  };
+  std::vector<Candidate> candidates;
+  for (const cl::Platform& p : platforms())
+    for (const cl::Device& d : devicesOf(p))
+      candidates.push_back({d, d.getInfo<CL_DEVICE_TYPE>(), describe(p, d)});
+  bool found = false;
+  const auto take = [&](const Candidate& c) {
+    device_ = c.device;
+    info_ = c.info;
+    found = true;
+  };
+  if (want.empty()) {
+    for (cl_device_type pass :
+         {cl_device_type(CL_DEVICE_TYPE_GPU), cl_device_type(CL_DEVICE_TYPE_CPU),
+          cl_device_type(CL_DEVICE_TYPE_ALL)})
+      for (const Candidate& c : candidates)
+        if (!found && (c.type & pass) != 0) take(c);
+  } else {
+    for (const Candidate& c : candidates)
+      if (!found && lower(c.info.platform + " / " + c.info.name).find(want) != std::string::npos)
+        take(c);
   }
   if (!found)
     throw Error(want.empty() ? std::string("no OpenCL device found: ") + kNoPlatform
