@@ -2,8 +2,10 @@
 // (no shell) in a fresh temporary directory and checks its exit code, its stderr and the files
 // it writes.
 #include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfStdIO.h>
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -20,6 +22,7 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <set>
@@ -813,10 +816,11 @@ TEST_F(CliUsage, NoArgumentsIsUsageError) {
 // overall `ssao --help` and the README list every option the command takes.
 TEST_F(CliUsage, EveryCommandHasHelpListingEveryOption) {
   const std::vector<std::pair<std::string, std::vector<std::string>>> commands = {
-      {"render",
-       {"-o", "--output", "--png", "--report", "--camera", "--fov-x", "--depth", "--normal",
-        "--terrain-depth", "--normal-space", "--no-normals", "--preset", "--set", "--device",
-        "--sky-depth", "--seed"}},
+      {"render", {"-o",           "--output", "--png",    "--report",        "--camera",
+                  "--fov-x",      "--depth",  "--normal", "--terrain-depth", "--normal-space",
+                  "--no-normals", "--preset", "--set",    "--device",        "--sky-depth",
+                  "--seed",       "--warmup", "--frames", "--keep-going",    "--skip-existing",
+                  "--merge",      "--layer",  "--half",   "--compression"}},
       {"scene",
        {"-o", "--output", "--width", "--height", "--spp", "--seed", "--threads", "--progress"}},
       {"compare",
@@ -970,6 +974,368 @@ TEST_F(CliRender, ScenePipelineInEveryMode) {
   const auto report = nlohmann::json::parse(capturedStdout());
   EXPECT_GT(report["interior"]["pixels"].get<double>(), 1000);
   EXPECT_LT(report["interior"]["rmse"].get<double>(), 0.2);
+}
+
+// --- sequences ----------------------------------------------------------------------------
+
+class CliSequence : public CliTest {
+ protected:
+  // The Blender fixture as frame `name` (e.g. "shot.0001.exr"), with its camera beside it.
+  void addFrame(const std::string& name) const {
+    copyIn(kBlenderExr, name);
+    const std::string stem = name.substr(0, name.size() - 4);
+    copyIn(kBlenderJson, stem + ".json");
+  }
+  // Lines of stderr that contain `part`.
+  static int linesWith(const std::string& text, const std::string& part) {
+    int count = 0;
+    for (size_t at = 0; at < text.size();) {
+      const size_t end = std::min(text.find('\n', at), text.size());
+      count += text.substr(at, end - at).find(part) != std::string::npos;
+      at = end + 1;
+    }
+    return count;
+  }
+  void expectAo(const std::string& name) const {
+    ASSERT_TRUE(fs::exists(path(name))) << name;
+    const GBuffer ao = readAo(path(name));
+    EXPECT_EQ(ao.width, kBlenderWidth);
+    expectAoValues(ao.depth, [](size_t) { return false; });
+  }
+};
+
+TEST_F(CliSequence, HashPatternRendersEveryFrameOfTheRange) {
+  for (const char* f : {"shot.0001.exr", "shot.0002.exr", "shot.0003.exr"}) addFrame(f);
+  const RunResult r =
+      ssao({"render", p("shot.####.exr"), "-o", p("ao.####.exr"), "--frames", "1-3"});
+  expectSuccess(r);
+  for (const char* f : {"ao.0001.exr", "ao.0002.exr", "ao.0003.exr"}) expectAo(f);
+  // Not a terminal: one plain line per frame, then the summary.
+  EXPECT_EQ(linesWith(r.err, "-> '"), 3) << r;
+  EXPECT_TRUE(Contains(r.err, "3 done, 0 failed, 0 skipped of 3 frames")) << r;
+  EXPECT_TRUE(Contains(r.err, "ms device per frame done")) << r;
+  // The same frame renders to the same AO as a single render of it.
+  expectSuccess(ssao({"render", p("shot.0002.exr"), "-o", p("single.exr")}));
+  EXPECT_EQ(readAo(path("ao.0002.exr")).depth, readAo(path("single.exr")).depth);
+}
+
+TEST_F(CliSequence, PrintfPatternWithAListOfFramesAndRanges) {
+  for (const char* f : {"s.0007.exr", "s.0009.exr", "s.0010.exr", "s.0011.exr"}) addFrame(f);
+  expectSuccess(ssao({"render", p("s.%04d.exr"), "-o", p("o.%04d.exr"), "--frames", "7,9-11"}));
+  for (const char* f : {"o.0007.exr", "o.0009.exr", "o.0010.exr", "o.0011.exr"}) expectAo(f);
+  EXPECT_FALSE(fs::exists(path("o.0008.exr")));
+  // %d without padding, # of a different width.
+  expectSuccess(ssao({"render", p("s.0007.exr"), p("s.0009.exr"), "-o", p("n.%d.exr")}));
+  expectAo("n.7.exr");
+  expectAo("n.9.exr");
+  expectSuccess(ssao({"render", p("s.%04d.exr"), "-o", p("w.######.exr"), "--frames", "10"}));
+  expectAo("w.000010.exr");
+}
+
+TEST_F(CliSequence, ListOfInputsIsNumberedByTheirNames) {
+  addFrame("a_1001.exr");
+  addFrame("a_1002.exr");
+  const RunResult r = ssao({"render", p("a_1001.exr"), p("a_1002.exr"), "-o", p("ao.#.exr"),
+                            "--png", p("ao.#.png"), "--report", p("r.#.json")});
+  expectSuccess(r);
+  for (const char* f : {"ao.1001.exr", "ao.1002.exr"}) expectAo(f);
+  for (const char* f : {"ao.1001.png", "ao.1002.png", "r.1001.json", "r.1002.json"})
+    EXPECT_TRUE(fs::exists(path(f))) << f;
+  // Each frame's camera is the JSON beside that frame.
+  EXPECT_TRUE(
+      Contains(readJson(path("r.1002.json"))["camera_source"].get<std::string>(), "a_1002.json"));
+  EXPECT_EQ(readJson(path("r.1002.json"))["kernel_launch"], "steady state");
+}
+
+TEST_F(CliSequence, EachFrameReadsItsOwnCamera) {
+  addFrame("c.0001.exr");
+  addFrame("c.0002.exr");
+  writeBytes(path("c.0002.json"), "{\"fov_x_deg\": 500}");  // frame 2's camera is broken
+  const RunResult r =
+      ssao({"render", p("c.####.exr"), "-o", p("o.####.exr"), "--frames", "1-2", "--keep-going"});
+  EXPECT_EQ(r.exit_code, 1) << r;
+  EXPECT_TRUE(fs::exists(path("o.0001.exr")));
+  EXPECT_FALSE(fs::exists(path("o.0002.exr")));
+  EXPECT_EQ(linesWith(r.err, "frame 2: camera file '" + p("c.0002.json") + "'"), 1) << r;
+}
+
+TEST_F(CliSequence, MissingFrameStopsTheRunUnlessKeepGoing) {
+  addFrame("shot.0001.exr");
+  addFrame("shot.0003.exr");
+  const std::vector<std::string> args = {"render",         p("shot.####.exr"), "-o",
+                                         p("ao.####.exr"), "--frames",         "1-3"};
+  const RunResult stop = ssao(args);
+  EXPECT_TRUE(stop.exited);
+  EXPECT_EQ(stop.exit_code, 1) << stop;
+  EXPECT_EQ(linesWith(stop.err, "frame 2: "), 1) << stop;
+  EXPECT_TRUE(Contains(stop.err, "shot.0002.exr")) << stop;
+  EXPECT_TRUE(Contains(stop.err, "1 done, 1 failed, 0 skipped of 3 frames")) << stop;
+  EXPECT_TRUE(Contains(stop.err, "stopped at the first failure")) << stop;
+  EXPECT_TRUE(fs::exists(path("ao.0001.exr")));
+  EXPECT_FALSE(fs::exists(path("ao.0003.exr")));
+
+  std::vector<std::string> keep = args;
+  keep.push_back("--keep-going");
+  const RunResult going = ssao(keep);
+  EXPECT_EQ(going.exit_code, 1) << going;  // a frame failed: the run is not a success
+  EXPECT_TRUE(Contains(going.err, "shot.0002.exr")) << going;
+  EXPECT_TRUE(Contains(going.err, "2 done, 1 failed, 0 skipped of 3 frames")) << going;
+  EXPECT_FALSE(Contains(going.err, "stopped")) << going;
+  expectAo("ao.0003.exr");
+  for (const std::string& name : listing())
+    EXPECT_EQ(name.find("partial"), std::string::npos) << name << " left behind";
+}
+
+TEST_F(CliSequence, CorruptFrameIsNamedAndTheOthersRender) {
+  addFrame("shot.0001.exr");
+  addFrame("shot.0002.exr");
+  writeBytes(path("shot.0002.exr"), readBytes(kBlenderExr).substr(0, 5000));  // truncated
+  const RunResult r = ssao(
+      {"render", p("shot.####.exr"), "-o", p("ao.####.exr"), "--frames", "2,1", "--keep-going"});
+  EXPECT_EQ(r.exit_code, 1) << r;
+  EXPECT_EQ(linesWith(r.err, "shot.0002.exr"), 1) << r;
+  EXPECT_FALSE(fs::exists(path("ao.0002.exr")));
+  expectAo("ao.0001.exr");
+}
+
+TEST_F(CliSequence, SkipExistingLeavesRenderedFramesAndRendersTheRest) {
+  for (const char* f : {"shot.0001.exr", "shot.0002.exr", "shot.0003.exr"}) addFrame(f);
+  expectSuccess(ssao({"render", p("shot.####.exr"), "-o", p("ao.####.exr"), "--frames", "1-2"}));
+  // A frame the first chunk wrote is not touched again: mark it to tell.
+  writeBytes(path("ao.0002.exr"), "rendered earlier");
+  const std::vector<std::string> args = {
+      "render", p("shot.####.exr"), "-o", p("ao.####.exr"), "--frames", "1-3", "--skip-existing"};
+  const RunResult r = ssao(args);
+  expectSuccess(r);
+  EXPECT_TRUE(Contains(r.err, "1 done, 0 failed, 2 skipped of 3 frames")) << r;
+  EXPECT_EQ(readBytes(path("ao.0002.exr")), "rendered earlier");
+  expectAo("ao.0003.exr");
+  // Idempotent: the same chunk again does nothing.
+  const RunResult again = ssao(args);
+  expectSuccess(again);
+  EXPECT_TRUE(Contains(again.err, "0 done, 0 failed, 3 skipped of 3 frames")) << again;
+  // A frame counts as done only when every output it asks for exists.
+  const RunResult with_png = ssao({"render", p("shot.####.exr"), "-o", p("ao.####.exr"), "--png",
+                                   p("ao.####.png"), "--frames", "1-3", "--skip-existing"});
+  expectSuccess(with_png);
+  EXPECT_TRUE(Contains(with_png.err, "3 done, 0 failed, 0 skipped")) << with_png;
+}
+
+TEST_F(CliSequence, BadPatternsAndFrameListsAreOneLineUsageErrors) {
+  addFrame("shot.0001.exr");
+  const std::string in = p("shot.####.exr"), out = p("ao.####.exr");
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{in, "-o", out, "--frames", "5-1"}, "ends before it starts"},
+      {{in, "-o", out, "--frames", "1,1"}, "listed twice"},
+      {{in, "-o", out, "--frames", "a-3"}, "not a frame number"},
+      {{in, "-o", out, "--frames", "-3"}, "not a frame number"},
+      {{in, "-o", out, "--frames", "1-"}, "not a frame number"},
+      {{in, "-o", out, "--frames", "0-99999999"}, "more than"},
+      {{in, "-o", out}, "give its frames with --frames"},
+      {{p("shot.0001.exr"), "-o", out, "--frames", "1-3"}, "--frames needs a frame pattern"},
+      {{in, "-o", p("ao.exr"), "--frames", "1"}, "has no frame placeholder"},
+      {{in, "-o", out, "--png", p("a.png"), "--frames", "1"}, "--png"},
+      {{p("s.#.#.exr"), "-o", out, "--frames", "1"}, "2 frame placeholders"},
+      {{in, "-o", p("ao.%5d.exr"), "--frames", "1"}, "not a frame placeholder"},
+      {{in, p("shot.0001.exr"), "-o", out}, "is one input"},
+      {{p("shot.0001.exr"), p("shot.0001.exr"), "-o", p("x.exr")}, "2 inputs"},
+      {{p("shot.0001.exr"), p("x.exr"), "-o", out}, "has no frame number"},
+      {{p("shot.0001.exr"), p("b/shot.0001.exr"), "-o", out}, "two inputs have frame number 1"},
+      {{p("shot.0001.exr"), "-o", p("o.exr"), "--layer", "X"}, "--merge only"},
+      {{p("shot.0001.exr"), "-o", p("o.exr"), "--half"}, "--merge only"},
+      {{p("shot.0001.exr"), "-o", p("o.exr"), "--merge", "--compression", "lzma"},
+       "--compression must be one of"},
+      {{p("shot.0001.exr"), "-o", p("o.exr"), "--merge", "--layer", "A..B"}, "--layer"},
+  };
+  for (const auto& [args, mention] : cases) {
+    std::vector<std::string> all = {"render"};
+    all.insert(all.end(), args.begin(), args.end());
+    SCOPED_TRACE(all[1] + " ... " + mention);
+    expectError(ssao(all), 2, mention, {"ao.0001.exr", "ao.exr", "o.exr", "x.exr"});
+  }
+}
+
+TEST_F(CliSequence, NoFrameWritesOverAnInputOfTheSequence) {
+  addFrame("shot.0001.exr");
+  addFrame("shot.0002.exr");
+  const std::string before = readBytes(path("shot.0001.exr"));
+  // The output pattern names the inputs themselves, or another frame's camera file.
+  expectError(ssao({"render", p("shot.####.exr"), "-o", p("shot.####.exr"), "--frames", "1-2"}), 1,
+              "shot.0001.exr", {});
+  expectError(ssao({"render", p("shot.####.exr"), "-o", p("out.####.exr"), "--report",
+                    p("shot.####.json"), "--frames", "1-2"}),
+              1, "shot.0001.json", {"out.0001.exr"});
+  EXPECT_EQ(readBytes(path("shot.0001.exr")), before);
+}
+
+// --- merging into the input -----------------------------------------------------------------
+
+// Every channel of an EXR as its stored bytes, read at its own pixel type.
+std::map<std::string, std::pair<Imf::PixelType, std::string>> rawChannels(const fs::path& file) {
+  Imf::InputFile in(file.c_str());
+  const Imath::Box2i window = in.header().dataWindow();
+  const size_t pixels = size_t(window.max.x - window.min.x + 1) * (window.max.y - window.min.y + 1);
+  std::map<std::string, std::pair<Imf::PixelType, std::string>> channels;
+  Imf::FrameBuffer frame;
+  for (auto it = in.header().channels().begin(); it != in.header().channels().end(); ++it) {
+    const size_t size = it.channel().type == Imf::HALF ? 2 : 4;
+    auto& [type, bytes] = channels[it.name()];
+    type = it.channel().type;
+    bytes.assign(pixels * size, '\0');
+    frame.insert(it.name(), Imf::Slice::Make(type, bytes.data(), window, size));
+  }
+  in.setFrameBuffer(frame);
+  in.readPixels(window.min.y, window.max.y);
+  return channels;
+}
+
+// Every header attribute as its type and its value as stored.
+std::map<std::string, std::string> attributes(const fs::path& file) {
+  Imf::InputFile in(file.c_str());
+  std::map<std::string, std::string> out;
+  for (auto it = in.header().begin(); it != in.header().end(); ++it) {
+    Imf::StdOSStream value;
+    it.attribute().writeValueTo(value, 2);
+    out[it.name()] = std::string(it.attribute().typeName()) + ":" + value.str();
+  }
+  return out;
+}
+
+class CliMerge : public CliTest {
+ protected:
+  // Renders `fixture` with --merge plus `extra`, checks every input channel and attribute came
+  // through unchanged, and returns the merged file's channels.
+  std::map<std::string, std::pair<Imf::PixelType, std::string>> mergeAndCompare(
+      const fs::path& fixture, const std::vector<std::string>& extra,
+      const std::set<std::string>& changed_attributes = {}) {
+    const fs::path in = copyIn(fixture, fixture.filename().string());
+    fs::copy_file(fs::path(fixture).replace_extension(".json"),
+                  fs::path(in).replace_extension(".json"), fs::copy_options::overwrite_existing);
+    std::vector<std::string> args = {"render", in.string(), "-o", p("merged.exr"), "--merge"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const RunResult r = ssao(args);
+    expectSuccess(r);
+    EXPECT_EQ(readBytes(in), readBytes(fixture)) << "the input was modified";
+    const auto before = rawChannels(in), after = rawChannels(path("merged.exr"));
+    EXPECT_EQ(after.size(), before.size() + 1);
+    for (const auto& [name, channel] : before) {
+      if (!after.count(name)) {
+        ADD_FAILURE() << name << " is missing from the merged file";
+        continue;
+      }
+      EXPECT_EQ(after.at(name).first, channel.first) << name << "'s pixel type changed";
+      EXPECT_TRUE(after.at(name).second == channel.second) << name << "'s bytes changed";
+    }
+    const auto attributes_before = attributes(in),
+               attributes_after = attributes(path("merged.exr"));
+    for (const auto& [name, value] : attributes_before) {
+      if (name == "channels" || changed_attributes.count(name)) continue;
+      if (!attributes_after.count(name)) {
+        ADD_FAILURE() << "attribute " << name << " is missing";
+        continue;
+      }
+      EXPECT_EQ(attributes_after.at(name), value) << "attribute " << name << " changed";
+    }
+    return after;
+  }
+};
+
+TEST_F(CliMerge, BlenderFixturesRoundTripWithTheAoAsAViewLayerPass) {
+  for (const char* name : {"sphere_on_floor", "crease_box", "pillars_wall"}) {
+    SCOPED_TRACE(name);
+    const fs::path fixture = kDataDir / "blender" / (std::string(name) + ".exr");
+    const auto merged = mergeAndCompare(fixture, {});
+    ASSERT_TRUE(merged.count("ViewLayer.SSAO.Y")) << "no ViewLayer.SSAO.Y";
+    EXPECT_EQ(merged.at("ViewLayer.SSAO.Y").first, Imf::FLOAT);
+    // The AO is the one a plain render writes, to the bit.
+    expectSuccess(ssao({"render", p(std::string(name) + ".exr"), "-o", p("plain.exr")}));
+    const std::vector<float> plain = readAo(path("plain.exr")).depth;
+    ASSERT_EQ(merged.at("ViewLayer.SSAO.Y").second.size(), plain.size() * sizeof(float));
+    EXPECT_EQ(std::memcmp(merged.at("ViewLayer.SSAO.Y").second.data(), plain.data(),
+                          plain.size() * sizeof(float)),
+              0);
+  }
+}
+
+TEST_F(CliMerge, LayerNameHalfAndCompression) {
+  const auto merged = mergeAndCompare(
+      kBlenderExr, {"--layer", "Occlusion", "--half", "--compression", "piz"}, {"compression"});
+  ASSERT_TRUE(merged.count("ViewLayer.Occlusion.Y"));
+  EXPECT_EQ(merged.at("ViewLayer.Occlusion.Y").first, Imf::HALF);
+  Imf::InputFile out(path("merged.exr").c_str());
+  EXPECT_EQ(out.header().compression(), Imf::PIZ_COMPRESSION);
+  // HALF holds the FLOAT render's AO to within half's precision.
+  expectSuccess(ssao({"render", p("sphere_on_floor.exr"), "-o", p("plain.exr")}));
+  const std::vector<float> plain = readAo(path("plain.exr")).depth;
+  ChannelRequest request;
+  request.depth = "ViewLayer.Occlusion.Y";
+  const std::vector<float> half = readGBuffer(p("merged.exr"), request).depth;
+  ASSERT_EQ(half.size(), plain.size());
+  for (size_t i = 0; i < half.size(); ++i) ASSERT_NEAR(half[i], plain[i], 1e-3f) << i;
+}
+
+TEST_F(CliMerge, ExistingLayerIsAnErrorNotReplaced) {
+  copyIn(kBlenderExr, "in.exr");
+  copyIn(kBlenderJson, "in.json");
+  // Cycles' own AO pass is ViewLayer.AO.R/G/B.
+  const RunResult r = ssao({"render", p("in.exr"), "-o", p("out.exr"), "--merge", "--layer", "AO"});
+  expectError(r, 1, "'ViewLayer.AO'");
+  EXPECT_TRUE(Contains(r.err, "--layer")) << r;
+  // A second merge into a merged file collides with the first one's layer.
+  expectSuccess(ssao({"render", p("in.exr"), "-o", p("once.exr"), "--merge"}));
+  copyIn(kBlenderJson, "once.json");
+  expectError(ssao({"render", p("once.exr"), "-o", p("out.exr"), "--merge"}), 1,
+              "'ViewLayer.SSAO'");
+}
+
+TEST_F(CliMerge, SingleLayerFilesGetAnSsaoLayer) {
+  copyIn(kDepthOnlyExr, "d.exr");
+  expectSuccess(ssao({"render", p("d.exr"), "-o", p("out.exr"), "--merge", "--fov-x", "60"}));
+  const auto merged = rawChannels(path("out.exr"));
+  EXPECT_TRUE(merged.count("SSAO.Y"));
+  EXPECT_EQ(merged.size(), rawChannels(kDepthOnlyExr).size() + 1);
+}
+
+TEST_F(CliMerge, SequencesMergeEveryFrame) {
+  for (const char* f : {"m.0001.exr", "m.0002.exr"}) {
+    copyIn(kBlenderExr, f);
+    copyIn(kBlenderJson, std::string(f).substr(0, 6) + ".json");
+  }
+  expectSuccess(ssao({"render", p("m.####.exr"), "-o", p("out.####.exr"), "--frames", "1-2",
+                      "--merge", "--half"}));
+  for (const char* f : {"out.0001.exr", "out.0002.exr"}) {
+    const auto merged = rawChannels(path(f));
+    ASSERT_TRUE(merged.count("ViewLayer.SSAO.Y")) << f;
+    EXPECT_EQ(merged.at("ViewLayer.SSAO.Y").first, Imf::HALF);
+    EXPECT_TRUE(merged.at("ViewLayer.Depth.Z").second ==
+                rawChannels(kBlenderExr).at("ViewLayer.Depth.Z").second);
+  }
+}
+
+// --- the report's wall time -------------------------------------------------------------------
+
+TEST_F(CliRender, ReportHasWallTimesAndSaysWhetherKernelsWereWarm) {
+  expectSuccess(
+      ssao({"render", kBlenderExr.string(), "-o", p("out.exr"), "--report", p("r.json")}));
+  const json first = readJson(path("r.json"));
+  for (const char* phase :
+       {"process_start", "options", "device_open", "exr_read", "camera", "effect", "exr_write"}) {
+    ASSERT_TRUE(first["wall_ms"].contains(phase)) << phase << " in " << first["wall_ms"];
+    EXPECT_GE(first["wall_ms"][phase].get<double>(), 0.0) << phase;
+  }
+  EXPECT_GT(first["total_wall_ms"].get<double>(), first["wall_ms"]["effect"].get<double>());
+  EXPECT_EQ(first["effect_runs_before"], 0);
+  EXPECT_TRUE(Contains(first["kernel_launch"].get<std::string>(), "first")) << first;
+
+  expectSuccess(ssao({"render", kBlenderExr.string(), "-o", p("out.exr"), "--report", p("w.json"),
+                      "--warmup", "2"}));
+  const json warm = readJson(path("w.json"));
+  EXPECT_EQ(warm["effect_runs_before"], 2);
+  EXPECT_EQ(warm["kernel_launch"], "steady state");
+  EXPECT_TRUE(warm["wall_ms"].contains("warmup"));
+  // The warm-up leaves the result as it was.
+  expectError(ssao({"render", kBlenderExr.string(), "-o", p("x.exr"), "--warmup", "-1"}), 2,
+              "--warmup", {"x.exr"});
 }
 
 }  // namespace

@@ -49,14 +49,30 @@ SSAOEffect& FrameRenderer::effectFor(int width, int height) {
   return *effect_;
 }
 
-FrameResult FrameRenderer::render(const RenderOptions& o, WallTimes wall) {
+LoadedFrame FrameRenderer::load(const RenderOptions& o, WallTimes wall) {
   checkOutputs(o);
   // A merge fails on a layer collision before any work.
   if (o.merge) mergedAoChannel(o.input, o.merge_options);
-  ChannelRequest channels = o.channels;
-  const GBuffer g = readGBuffer(o.input, channels);
+  LoadedFrame loaded{o, readGBuffer(o.input, o.channels), {}, false, {}};
   wall.mark("exr_read");
-  const ResolvedCamera camera = resolveCamera(o.camera, o.input, g);
+  loaded.camera = resolveCamera(o.camera, o.input, loaded.gbuffer);
+  loaded.use_normals = !o.ignore_normals && !loaded.gbuffer.normals.empty();
+  if (loaded.use_normals && o.normal_space.value_or(NormalSpace::World) == NormalSpace::World &&
+      !loaded.camera.has_rotation)
+    throw Error("world-space normals need the camera rotation, which " + loaded.camera.source +
+                " does not give: pass --camera FILE.json, --normal-space camera or --no-normals");
+  wall.mark("camera");
+  loaded.wall = wall;
+  return loaded;
+}
+
+FrameResult FrameRenderer::render(LoadedFrame& loaded) {
+  const RenderOptions& o = loaded.options;
+  const GBuffer& g = loaded.gbuffer;
+  const ResolvedCamera& camera = loaded.camera;
+  const bool use_normals = loaded.use_normals;
+  WallTimes& wall = loaded.wall;
+  wall.restart();  // a frame loaded ahead waited for the one before
 
   FrameInput frame;
   frame.width = g.width;
@@ -67,14 +83,7 @@ FrameResult FrameRenderer::render(const RenderOptions& o, WallTimes wall) {
   frame.seed = o.seed;
   if (!g.terrain_depth.empty()) frame.terrain_depth = g.terrain_depth.data();
   frame.normal_space = o.normal_space.value_or(NormalSpace::World);
-  const bool use_normals = !o.ignore_normals && !g.normals.empty();
-  if (use_normals) {
-    if (frame.normal_space == NormalSpace::World && !camera.has_rotation)
-      throw Error("world-space normals need the camera rotation, which " + camera.source +
-                  " does not give: pass --camera FILE.json, --normal-space camera or --no-normals");
-    frame.normals = g.normals.data();
-  }
-  wall.mark("camera");
+  if (use_normals) frame.normals = g.normals.data();
 
   SSAOEffect& effect = effectFor(g.width, g.height);
   wall.mark("effect_setup");  // the program cache (or compilation) and the buffers

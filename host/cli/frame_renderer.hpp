@@ -6,11 +6,23 @@
 #include <vector>
 
 #include "options.hpp"
+#include "ssao/camera_source.hpp"
+#include "ssao/exr_io.hpp"
 #include "ssao/device.hpp"
 #include "ssao/effect.hpp"
 #include "wall_times.hpp"
 
 namespace ssao::cli {
+
+// A frame read and checked, ready to render: what load() gives and render() takes, so that a
+// sequence reads the next frame while the device works on this one.
+struct LoadedFrame {
+  RenderOptions options;  // with this frame's files
+  GBuffer gbuffer;
+  ResolvedCamera camera;
+  bool use_normals = false;
+  WallTimes wall;
+};
 
 struct FrameResult {
   double device_ms = 0.0;  // the kernels' device time of the timed run
@@ -22,11 +34,14 @@ class FrameRenderer {
   // Opens the device the options name (platform and device discovery happen here, once).
   explicit FrameRenderer(const RenderOptions& options);
 
-  // Renders the frame whose files `frame` names (options.input, output, png, report) and
-  // writes its outputs; throws ssao::Error naming the file on any failure, leaving none of
-  // that frame's outputs behind. `wall` holds the phases measured before the call (the
-  // device's opening, for the first frame).
-  FrameResult render(const RenderOptions& frame, WallTimes wall = {});
+  // Checks the outputs of the frame whose files `frame` names (options.input, output, png,
+  // report) and reads its G-buffer and camera; throws ssao::Error naming the file on any
+  // failure. Touches nothing of the renderer's: it may run on another thread than render().
+  // `wall` holds the phases measured before the call (the device's opening, for the first
+  // frame).
+  static LoadedFrame load(const RenderOptions& frame, WallTimes wall = {});
+  // Renders a loaded frame and writes its outputs; on failure none of them is left behind.
+  FrameResult render(LoadedFrame& frame);
 
  private:
   SSAOEffect& effectFor(int width, int height);

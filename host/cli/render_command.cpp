@@ -2,6 +2,7 @@
 // a sequence of them (frame patterns with --frames, or a list of inputs) in one run.
 #include <CL/opencl.hpp>
 #include <filesystem>
+#include <future>
 #include <iostream>
 #include <set>
 #include <thread>
@@ -61,28 +62,44 @@ std::string messageOf(const std::exception& e) {
   return oneLine(e.what());
 }
 
+// The frames one after another on one renderer; each frame's G-buffer is read on another
+// thread while the device works on the frame before.
 int renderSequence(const RenderOptions& o, const std::vector<FrameFiles>& frames,
                    WallTimes opening) {
   checkAcrossFrames(o, frames);
   FrameRenderer renderer(o);
   opening.mark("device_open");
   SequenceProgress progress(static_cast<int>(frames.size()));
-  bool first = true;
-  for (const FrameFiles& f : frames) {
+
+  std::vector<size_t> to_render;
+  std::vector<bool> skip(frames.size(), false);
+  for (size_t i = 0; i < frames.size(); ++i) {
+    skip[i] = o.skip_existing && outputsExist(frames[i]);
+    if (!skip[i]) to_render.push_back(i);
+  }
+  const auto loadAhead = [&](size_t i, WallTimes wall) {
+    return std::async(std::launch::async, FrameRenderer::load, forFrame(o, frames[i]), wall);
+  };
+  std::future<LoadedFrame> next;
+  if (!to_render.empty()) next = loadAhead(to_render[0], opening);
+  size_t rendered = 0;
+  for (size_t i = 0; i < frames.size(); ++i) {
+    const FrameFiles& f = frames[i];
     const long number = f.frame.value_or(0);
-    if (o.skip_existing && outputsExist(f)) {
+    if (skip[i]) {
       progress.skipped(number, f.output);
       continue;
     }
     try {
-      WallTimes wall = first ? opening : WallTimes();
-      first = false;
-      const FrameResult r = renderer.render(forFrame(o, f), wall);
+      std::future<LoadedFrame> current = std::move(next);
+      if (++rendered < to_render.size()) next = loadAhead(to_render[rendered], {});
+      LoadedFrame loaded = current.get();
+      const FrameResult r = renderer.render(loaded);
       progress.rendered(number, f.output, r.wall.total(), r.device_ms);
     } catch (const std::exception& e) {
       progress.failed(number, messageOf(e));
       if (!o.keep_going) {
-        progress.finish(&f != &frames.back());
+        progress.finish(i + 1 < frames.size());
         return 1;
       }
     }
@@ -111,7 +128,8 @@ int renderCommand(const Args& args) {
 
   FrameRenderer renderer(o);
   start.mark("device_open");
-  renderer.render(forFrame(o, frames.front()), start);
+  LoadedFrame loaded = FrameRenderer::load(forFrame(o, frames.front()), start);
+  renderer.render(loaded);
   return 0;
 }
 

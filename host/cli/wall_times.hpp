@@ -17,6 +17,8 @@ class WallTimes {
     phases_.emplace_back(phase, std::chrono::duration<double, std::milli>(now - last_).count());
     last_ = now;
   }
+  // Starts the next phase now, not recording the time since the last mark.
+  void restart() { last_ = Clock::now(); }
   // Records a phase measured otherwise; the running one goes on.
   void add(const std::string& phase, double ms) { phases_.emplace_back(phase, ms); }
   const std::vector<std::pair<std::string, double>>& phases() const { return phases_; }
