@@ -1019,6 +1019,31 @@ TEST_F(CliSequence, HashPatternRendersEveryFrameOfTheRange) {
   EXPECT_EQ(readAo(path("ao.0002.exr")).depth, readAo(path("single.exr")).depth);
 }
 
+// On a terminal: one bar redrawn in place with frames/s and the time left, then the summary.
+TEST_F(CliSequence, TerminalShowsAProgressBar) {
+  for (const char* f : {"shot.0001.exr", "shot.0002.exr", "shot.0003.exr"}) addFrame(f);
+  const int master = ::posix_openpt(O_RDWR | O_NOCTTY);
+  ASSERT_GE(master, 0) << std::strerror(errno);
+  ASSERT_EQ(::grantpt(master), 0);
+  ASSERT_EQ(::unlockpt(master), 0);
+  const std::string terminal = ::ptsname(master);
+  const RunResult r = ssao::testing::runSsao(
+      {"render", p("shot.####.exr"), "-o", p("ao.####.exr"), "--frames", "1-3"}, root_, {},
+      terminal);
+  expectSuccess(r);
+  std::string shown;  // well below the terminal's buffer, so the run never blocked on it
+  ::fcntl(master, F_SETFL, O_NONBLOCK);
+  char buffer[4096];
+  for (ssize_t got; (got = ::read(master, buffer, sizeof buffer)) > 0;) shown.append(buffer, got);
+  ::close(master);
+  EXPECT_TRUE(Contains(shown, "\r\033[K[")) << shown;
+  EXPECT_TRUE(Contains(shown, "3/3 frame 3")) << shown;
+  EXPECT_TRUE(Contains(shown, "frames/s")) << shown;
+  EXPECT_TRUE(Contains(shown, "ETA")) << shown;
+  EXPECT_FALSE(Contains(shown, "-> '")) << "plain per-frame lines on a terminal: " << shown;
+  EXPECT_TRUE(Contains(shown, "3 done, 0 failed, 0 skipped of 3 frames")) << shown;
+}
+
 TEST_F(CliSequence, PrintfPatternWithAListOfFramesAndRanges) {
   for (const char* f : {"s.0007.exr", "s.0009.exr", "s.0010.exr", "s.0011.exr"}) addFrame(f);
   expectSuccess(ssao({"render", p("s.%04d.exr"), "-o", p("o.%04d.exr"), "--frames", "7,9-11"}));

@@ -29,7 +29,7 @@ std::ostream& operator<<(std::ostream& os, const CliRun& r) {
 }
 
 CliRun runSsao(const std::vector<std::string>& args, const std::filesystem::path& capture_dir,
-               const std::vector<std::string>& extra_env) {
+               const std::vector<std::string>& extra_env, const std::filesystem::path& stderr_to) {
   std::vector<std::string> strings = {SSAO_CLI};
   strings.insert(strings.end(), args.begin(), args.end());
   std::vector<char*> argv;
@@ -46,7 +46,10 @@ CliRun runSsao(const std::vector<std::string>& args, const std::filesystem::path
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (stderr_to.empty())
+    posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  else
+    posix_spawn_file_actions_addopen(&actions, 2, stderr_to.c_str(), O_WRONLY | O_NOCTTY, 0);
   pid_t pid = 0;
   const int spawn_error = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), envp.data());
   posix_spawn_file_actions_destroy(&actions);
@@ -66,7 +69,7 @@ CliRun runSsao(const std::vector<std::string>& args, const std::filesystem::path
   if (r.exited) r.exit_code = WEXITSTATUS(status);
   if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
   r.out = readFile(out);
-  r.err = readFile(err);
+  if (stderr_to.empty()) r.err = readFile(err);
   return r;
 }
 

@@ -18,8 +18,10 @@ std::ostream& operator<<(std::ostream& os, const CliRun& r);
 
 // Runs `ssao ARGS...` (the binary of the build, SSAO_CLI) without a shell: stdin from
 // /dev/null, stdout and stderr captured through files `capture_dir`/stdout and /stderr.
-// extra_env entries ("NAME=VALUE") take precedence over the inherited environment.
+// extra_env entries ("NAME=VALUE") take precedence over the inherited environment. With
+// stderr_to (a terminal's device, say), stderr goes there instead and `err` stays empty.
 CliRun runSsao(const std::vector<std::string>& args, const std::filesystem::path& capture_dir,
-               const std::vector<std::string>& extra_env = {});
+               const std::vector<std::string>& extra_env = {},
+               const std::filesystem::path& stderr_to = {});
 
 }  // namespace ssao::testing
