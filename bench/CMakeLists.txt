@@ -39,4 +39,13 @@ if(SSAO_BUILD_TESTS)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_sweep.sh $<TARGET_FILE:ssao_sweep>)
   set_tests_properties(bench.sweep_quick PROPERTIES LABELS bench TIMEOUT 300 ENVIRONMENT
                        "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache;SSAO_KERNEL_CACHE=${CMAKE_BINARY_DIR}/kernel-cache")
+  # The sequence cost and the single-run breakdown on a few frames, so that both keep working.
+  add_test(NAME bench.sequence_cost
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sequence_cost.sh $<TARGET_FILE:ssao_cli> 5)
+  add_test(NAME bench.single_run_breakdown
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/single_run_breakdown.sh $<TARGET_FILE:ssao_cli>
+                   ${CMAKE_SOURCE_DIR}/data/blender/sphere_on_floor.exr 2)
+  set_tests_properties(bench.sequence_cost bench.single_run_breakdown PROPERTIES LABELS bench
+                       TIMEOUT 300 ENVIRONMENT
+                       "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache;SSAO_KERNEL_CACHE=${CMAKE_BINARY_DIR}/kernel-cache")
 endif()

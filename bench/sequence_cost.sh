@@ -24,6 +24,7 @@ end=$(date +%s%N)
 summary=$(tail -1 "$work/log")
 echo "$summary"
 device=$(sed -n 's/.* ms wall, \([0-9.]*\) ms device per frame done.*/\1/p' <<<"$summary")
+[[ -n $device ]] || { echo "sequence_cost.sh: no summary with device time per frame" >&2; exit 1; }
 awk -v ns=$((end - start)) -v n="$frames" -v device="$device" 'BEGIN {
   wall = ns / 1e6 / n
   printf "%d frames at 640x360: %.1f ms wall per frame (whole process), %.1f ms device per frame, ratio %.2f\n", n, wall, device, wall / device
