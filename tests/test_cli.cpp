@@ -6,6 +6,7 @@
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfStdIO.h>
+#include <OpenEXR/ImfTiledOutputFile.h>
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -1161,7 +1162,7 @@ TEST_F(CliSequence, BadPatternsAndFrameListsAreOneLineUsageErrors) {
       {{in, "-o", p("ao.exr"), "--frames", "1"}, "has no frame placeholder"},
       {{in, "-o", out, "--png", p("a.png"), "--frames", "1"}, "--png"},
       {{p("s.#.#.exr"), "-o", out, "--frames", "1"}, "2 frame placeholders"},
-      {{in, "-o", p("ao.%5d.exr"), "--frames", "1"}, "not a frame placeholder"},
+      {{in, "-o", p("ao.%5d.exr"), "--frames", "1"}, "-o: '%5d' in"},
       {{in, p("shot.0001.exr"), "-o", out}, "is one input"},
       {{p("shot.0001.exr"), p("shot.0001.exr"), "-o", p("x.exr")}, "2 inputs"},
       {{p("shot.0001.exr"), p("x.exr"), "-o", out}, "has no frame number"},
@@ -1319,6 +1320,58 @@ TEST_F(CliMerge, SingleLayerFilesGetAnSsaoLayer) {
   const auto merged = rawChannels(path("out.exr"));
   EXPECT_TRUE(merged.count("SSAO.Y"));
   EXPECT_EQ(merged.size(), rawChannels(kDepthOnlyExr).size() + 1);
+}
+
+// A tiled file whose data window does not start at 0, with HALF, FLOAT and UINT channels: each
+// comes through bit for bit, the window stays, and the file is written as scan lines.
+TEST_F(CliMerge, TiledOffsetWindowAndEveryPixelType) {
+  const Imath::Box2i window({10, 5}, {73, 52});  // 64x48
+  Imf::Header header(Imath::Box2i({0, 0}, {99, 59}), window);
+  header.channels().insert("Z", Imf::Channel(Imf::FLOAT));
+  header.channels().insert("C.R", Imf::Channel(Imf::HALF));
+  header.channels().insert("id", Imf::Channel(Imf::UINT));
+  header.setTileDescription(Imf::TileDescription(16, 16, Imf::ONE_LEVEL));
+  header.compression() = Imf::PIZ_COMPRESSION;
+  const size_t pixels = 64 * 48;
+  std::vector<float> z(pixels);
+  std::vector<half> c(pixels);
+  std::vector<unsigned> id(pixels);
+  std::mt19937 random(7);
+  for (size_t i = 0; i < pixels; ++i) {
+    z[i] = 2.0f + float(random() % 1000) / 100.0f;
+    c[i] = half(float(random() % 4096) / 37.0f);
+    id[i] = static_cast<unsigned>(random());
+  }
+  Imf::FrameBuffer frame;
+  frame.insert("Z", Imf::Slice::Make(Imf::FLOAT, z.data(), window, sizeof(float)));
+  frame.insert("C.R", Imf::Slice::Make(Imf::HALF, c.data(), window, sizeof(half)));
+  frame.insert("id", Imf::Slice::Make(Imf::UINT, id.data(), window, sizeof(unsigned)));
+  {
+    Imf::TiledOutputFile out(p("tiled.exr").c_str(), header);
+    out.setFrameBuffer(frame);
+    out.writeTiles(0, out.numXTiles() - 1, 0, out.numYTiles() - 1);
+  }
+  const RunResult r =
+      ssao({"render", p("tiled.exr"), "-o", p("out.exr"), "--merge", "--fov-x", "60"});
+  expectSuccess(r);
+  const auto before = rawChannels(path("tiled.exr")), after = rawChannels(path("out.exr"));
+  ASSERT_EQ(after.size(), 4u);
+  for (const auto& [name, channel] : before) {
+    ASSERT_TRUE(after.count(name)) << name;
+    EXPECT_EQ(after.at(name).first, channel.first) << name;
+    EXPECT_TRUE(after.at(name).second == channel.second) << name << "'s bytes changed";
+  }
+  EXPECT_TRUE(after.count("SSAO.Y"));
+  Imf::InputFile out(p("out.exr").c_str());
+  EXPECT_EQ(out.header().dataWindow(), window);
+  EXPECT_EQ(out.header().displayWindow(), header.displayWindow());
+  EXPECT_EQ(out.header().compression(), Imf::PIZ_COMPRESSION);
+  EXPECT_FALSE(out.header().hasTileDescription());
+  // The AO sits where the plain render's does.
+  expectSuccess(ssao({"render", p("tiled.exr"), "-o", p("plain.exr"), "--fov-x", "60"}));
+  ChannelRequest request;
+  request.depth = "SSAO.Y";
+  EXPECT_EQ(readGBuffer(p("out.exr"), request).depth, readAo(path("plain.exr")).depth);
 }
 
 TEST_F(CliMerge, SequencesMergeEveryFrame) {

@@ -64,7 +64,7 @@ long frameNumber(const std::string& text, const std::string& whole) {
 }
 
 bool isSequenceOutput(const std::string& path) {
-  return !path.empty() && FramePattern::hasPlaceholder(path);
+  return !path.empty() && FramePattern::hasPlaceholder(path, "-o");
 }
 
 // The --png or --report pattern of a sequence: required to be one when given.
@@ -80,8 +80,8 @@ std::optional<FramePattern> sequenceOutput(const std::string& path, const std::s
 
 }  // namespace
 
-bool FramePattern::hasPlaceholder(const std::string& path) {
-  return !placeholders(path, "").empty();
+bool FramePattern::hasPlaceholder(const std::string& path, const std::string& option) {
+  return !placeholders(path, option).empty();
 }
 
 std::optional<FramePattern> FramePattern::parse(const std::string& path,
@@ -146,7 +146,7 @@ std::vector<FrameFiles> expandFrames(const SequenceRequest& r) {
   const bool frames_given = !r.frames.empty();
   const auto input_pattern = FramePattern::parse(r.inputs[0], "input");
   for (size_t i = 1; i < r.inputs.size(); ++i)
-    if (FramePattern::hasPlaceholder(r.inputs[i]) || input_pattern)
+    if (FramePattern::hasPlaceholder(r.inputs[i], "input") || input_pattern)
       throw UsageError("a frame pattern ('" + (input_pattern ? r.inputs[0] : r.inputs[i]) +
                        "') is one input: give the frames with --frames, not a list of inputs");
 

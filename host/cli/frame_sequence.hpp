@@ -14,7 +14,7 @@ class FramePattern {
   // Nothing when `path` has no placeholder; a UsageError naming `option` when it has more
   // than one, or a malformed one ("%5d", "%0d").
   static std::optional<FramePattern> parse(const std::string& path, const std::string& option);
-  static bool hasPlaceholder(const std::string& path);
+  static bool hasPlaceholder(const std::string& path, const std::string& option);
   std::string path(long frame) const;  // zero-padded to the placeholder's width
 
  private:
