@@ -66,24 +66,24 @@ LoadedFrame FrameRenderer::load(const RenderOptions& o, WallTimes wall) {
   return loaded;
 }
 
-FrameResult FrameRenderer::render(LoadedFrame& loaded) {
-  const RenderOptions& o = loaded.options;
-  const GBuffer& g = loaded.gbuffer;
-  const ResolvedCamera& camera = loaded.camera;
-  const bool use_normals = loaded.use_normals;
-  WallTimes& wall = loaded.wall;
+RenderedFrame FrameRenderer::compute(LoadedFrame loaded) {
+  RenderedFrame rendered;
+  rendered.loaded = std::move(loaded);
+  const RenderOptions& o = rendered.loaded.options;
+  const GBuffer& g = rendered.loaded.gbuffer;
+  WallTimes& wall = rendered.loaded.wall;
   wall.restart();  // a frame loaded ahead waited for the one before
 
   FrameInput frame;
   frame.width = g.width;
   frame.height = g.height;
   frame.depth = g.depth.data();
-  frame.camera = camera.camera;
+  frame.camera = rendered.loaded.camera.camera;
   frame.sky_depth = o.sky_depth;
   frame.seed = o.seed;
   if (!g.terrain_depth.empty()) frame.terrain_depth = g.terrain_depth.data();
   frame.normal_space = o.normal_space.value_or(NormalSpace::World);
-  if (use_normals) frame.normals = g.normals.data();
+  if (rendered.loaded.use_normals) frame.normals = g.normals.data();
 
   SSAOEffect& effect = effectFor(g.width, g.height);
   wall.mark("effect_setup");  // the program cache (or compilation) and the buffers
@@ -94,32 +94,46 @@ FrameResult FrameRenderer::render(LoadedFrame& loaded) {
     effect.ao();
   }
   if (warmups > 0) wall.mark("warmup");
-  const int runs_before = runs_ + warmups;
-  runs_ = runs_before + 1;
+  rendered.runs_before = runs_ + warmups;
+  runs_ = rendered.runs_before + 1;
   effect.RenderSSAOEffect(frame, o.settings, o.vars);
   effect.BlurSSAO(o.settings);
-  const std::vector<float> ao = effect.ao();
-  const std::vector<KernelTiming> timings = effect.timings();
+  rendered.ao = effect.ao();
+  rendered.timings = effect.timings();
+  rendered.device_name = effect.deviceName();
+  rendered.device_timing = effect.deviceTiming();
   wall.mark("effect");  // upload, kernels, download
-  for (float v : ao)
+  for (float v : rendered.ao)
     if (!(v >= 0.0f && v <= 1.0f)) throw Error("internal error: AO outside [0, 1]");
+  return rendered;
+}
 
+FrameResult FrameRenderer::write(RenderedFrame& r) {
+  const RenderOptions& o = r.loaded.options;
+  const GBuffer& g = r.loaded.gbuffer;
+  WallTimes& wall = r.loaded.wall;
   StagedOutputs outputs;
   if (o.merge)
-    writeMergedExr(o.input, outputs.stage(o.output), ao, o.merge_options);
+    writeMergedExr(o.input, outputs.stage(o.output), r.ao, o.merge_options);
   else
-    writeSingleChannelExr(outputs.stage(o.output), g.width, g.height, ao, "Y");
-  if (!o.png.empty()) writeGrayPng(outputs.stage(o.png), g.width, g.height, ao);
+    writeSingleChannelExr(outputs.stage(o.output), g.width, g.height, r.ao, "Y");
+  if (!o.png.empty()) writeGrayPng(outputs.stage(o.png), g.width, g.height, r.ao);
   wall.mark("exr_write");
   if (!o.report.empty()) {
-    const RenderRecord record{
-        o,       g,           camera,       use_normals, effect.deviceName(), effect.deviceTiming(),
-        timings, runs_before, wall.phases()};
+    const RenderRecord record{o,
+                              g,
+                              r.loaded.camera,
+                              r.loaded.use_normals,
+                              r.device_name,
+                              r.device_timing,
+                              r.timings,
+                              r.runs_before,
+                              wall.phases()};
     writeText(outputs.stage(o.report), reportJson(record));
   }
   outputs.commit();
   wall.mark("commit");
-  return {deviceMilliseconds(timings), wall};
+  return {deviceMilliseconds(r.timings), wall};
 }
 
 }  // namespace ssao::cli

@@ -7,9 +7,9 @@
 
 #include "options.hpp"
 #include "ssao/camera_source.hpp"
-#include "ssao/exr_io.hpp"
 #include "ssao/device.hpp"
 #include "ssao/effect.hpp"
+#include "ssao/exr_io.hpp"
 #include "wall_times.hpp"
 
 namespace ssao::cli {
@@ -22,6 +22,16 @@ struct LoadedFrame {
   ResolvedCamera camera;
   bool use_normals = false;
   WallTimes wall;
+};
+
+// A frame whose AO is computed, ready to be written.
+struct RenderedFrame {
+  LoadedFrame loaded;
+  std::vector<float> ao;
+  std::vector<KernelTiming> timings;
+  std::string device_name;
+  bool device_timing = false;
+  int runs_before = 0;  // effect runs of the process before this frame's
 };
 
 struct FrameResult {
@@ -40,8 +50,11 @@ class FrameRenderer {
   // `wall` holds the phases measured before the call (the device's opening, for the first
   // frame).
   static LoadedFrame load(const RenderOptions& frame, WallTimes wall = {});
-  // Renders a loaded frame and writes its outputs; on failure none of them is left behind.
-  FrameResult render(LoadedFrame& frame);
+  // Renders a loaded frame on the device.
+  RenderedFrame compute(LoadedFrame frame);
+  // Writes a rendered frame's outputs; on failure none of them is left behind. Touches nothing
+  // of the renderer's: it may run on another thread while the next frame is computed.
+  static FrameResult write(RenderedFrame& frame);
 
  private:
   SSAOEffect& effectFor(int width, int height);

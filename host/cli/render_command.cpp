@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <future>
 #include <iostream>
+#include <optional>
 #include <set>
 #include <thread>
 
@@ -62,8 +63,9 @@ std::string messageOf(const std::exception& e) {
   return oneLine(e.what());
 }
 
-// The frames one after another on one renderer; each frame's G-buffer is read on another
-// thread while the device works on the frame before.
+// The frames one after another on one renderer, in three stages that overlap: the next frame's
+// G-buffer is read and the last one's outputs are written on other threads while the device
+// works on the current one. Messages still come in frame order.
 int renderSequence(const RenderOptions& o, const std::vector<FrameFiles>& frames,
                    WallTimes opening) {
   checkAcrossFrames(o, frames);
@@ -82,28 +84,53 @@ int renderSequence(const RenderOptions& o, const std::vector<FrameFiles>& frames
   };
   std::future<LoadedFrame> next;
   if (!to_render.empty()) next = loadAhead(to_render[0], opening);
+
+  struct Writing {
+    std::future<FrameResult> result;
+    long frame;
+    std::string output;
+  };
+  std::optional<Writing> writing;
+  // Waits for the frame being written and reports it; false when it failed and the run stops.
+  const auto finishWriting = [&]() {
+    if (!writing) return true;
+    Writing w = std::move(*writing);
+    writing.reset();
+    try {
+      const FrameResult r = w.result.get();
+      progress.rendered(w.frame, w.output, r.wall.total(), r.device_ms);
+      return true;
+    } catch (const std::exception& e) {
+      progress.failed(w.frame, messageOf(e));
+      return o.keep_going;
+    }
+  };
+
   size_t rendered = 0;
   for (size_t i = 0; i < frames.size(); ++i) {
     const FrameFiles& f = frames[i];
     const long number = f.frame.value_or(0);
     if (skip[i]) {
+      if (!finishWriting()) return progress.finish(true), 1;
       progress.skipped(number, f.output);
       continue;
     }
     try {
       std::future<LoadedFrame> current = std::move(next);
       if (++rendered < to_render.size()) next = loadAhead(to_render[rendered], {});
-      LoadedFrame loaded = current.get();
-      const FrameResult r = renderer.render(loaded);
-      progress.rendered(number, f.output, r.wall.total(), r.device_ms);
+      RenderedFrame frame = renderer.compute(current.get());
+      if (!finishWriting()) return progress.finish(true), 1;
+      writing = Writing{
+          std::async(std::launch::async,
+                     [frame = std::move(frame)]() mutable { return FrameRenderer::write(frame); }),
+          number, f.output};
     } catch (const std::exception& e) {
+      const bool go_on = finishWriting();
       progress.failed(number, messageOf(e));
-      if (!o.keep_going) {
-        progress.finish(i + 1 < frames.size());
-        return 1;
-      }
+      if (!go_on || !o.keep_going) return progress.finish(i + 1 < frames.size()), 1;
     }
   }
+  finishWriting();
   progress.finish(false);
   return progress.totals().failed > 0 ? 1 : 0;
 }
@@ -128,8 +155,8 @@ int renderCommand(const Args& args) {
 
   FrameRenderer renderer(o);
   start.mark("device_open");
-  LoadedFrame loaded = FrameRenderer::load(forFrame(o, frames.front()), start);
-  renderer.render(loaded);
+  RenderedFrame frame = renderer.compute(FrameRenderer::load(forFrame(o, frames.front()), start));
+  FrameRenderer::write(frame);
   return 0;
 }
 
