@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Where the wall time of one `ssao render` goes: runs it RUNS times (each a fresh process, the
-# program cache warm after the first) with --report, and prints the median of each wall-clock
-# phase of the report, the kernels' device time and the process's whole wall time as the
-# shell measures it (start to exit, the teardown included).
+# program cache warm after the first) with --report, and prints the minimum and the median of
+# each wall-clock phase of the report, of the kernels' device time and of the process's whole
+# wall time as the shell measures it (start to exit, the teardown included). On a shared
+# machine the minimum is the better estimate of what the run itself costs.
 #
 #   bench/single_run_breakdown.sh SSAO_BINARY IN.exr [RUNS=7] [extra render options...]
 set -euo pipefail
@@ -22,11 +23,14 @@ import json, statistics, sys
 work, runs = sys.argv[1], int(sys.argv[2])
 reports = [json.load(open(f"{work}/r{i}.json")) for i in range(1, runs + 1)]
 process = [int(open(f"{work}/t{i}").read()) / 1000 for i in range(1, runs + 1)]
-median = statistics.median
-print(f"{reports[0]['width']}x{reports[0]['height']} {reports[0]['device']}, median of {runs} runs (ms):")
+def stat(values):
+    values = list(values)
+    return f"{min(values):8.1f} {statistics.median(values):8.1f}"
+print(f"{reports[0]['width']}x{reports[0]['height']} {reports[0]['device']}, {runs} runs (ms):")
+print(f"  {'':14s} {'min':>8s} {'median':>8s}")
 for phase in reports[0]["wall_ms"]:
-    print(f"  {phase:14s} {median(r['wall_ms'][phase] for r in reports):8.1f}")
-print(f"  {'(in main)':14s} {median(r['total_wall_ms'] for r in reports):8.1f}")
-print(f"  {'process':14s} {median(process):8.1f}   (shell: exec to exit)")
-print(f"  device kernels {median(r['total_device_ms'] for r in reports):8.1f}   ({reports[0]['kernel_launch']})")
+    print(f"  {phase:14s} {stat(r['wall_ms'][phase] for r in reports)}")
+print(f"  {'(in main)':14s} {stat(r['total_wall_ms'] for r in reports)}")
+print(f"  {'process':14s} {stat(process)}   (shell: exec to exit)")
+print(f"  device kernels {stat(r['total_device_ms'] for r in reports)}   ({reports[0]['kernel_launch']})")
 PY
