@@ -1058,6 +1058,22 @@ TEST_F(CliSequence, PrintfPatternWithAListOfFramesAndRanges) {
   expectAo("w.000010.exr");
 }
 
+// A frame of another size gets an effect of its size; each frame renders as it does alone.
+TEST_F(CliSequence, FramesOfDifferentSizes) {
+  const std::string scene = (fs::path(SSAO_DATA_DIR) / "scenes" / "contact.json").string();
+  expectSuccess(ssao({"scene", scene, "-o", p("s.1.exr"), "--width", "64", "--spp", "4"}));
+  expectSuccess(ssao({"scene", scene, "-o", p("s.2.exr"), "--width", "97", "--spp", "4"}));
+  expectSuccess(ssao({"scene", scene, "-o", p("s.3.exr"), "--width", "64", "--spp", "4"}));
+  expectSuccess(ssao({"render", p("s.#.exr"), "-o", p("ao.#.exr"), "--frames", "1-3"}));
+  for (const char* frame : {"1", "2", "3"}) {
+    SCOPED_TRACE(frame);
+    expectSuccess(ssao({"render", p("s." + std::string(frame) + ".exr"), "-o", p("alone.exr")}));
+    const GBuffer in_sequence = readAo(path("ao." + std::string(frame) + ".exr"));
+    EXPECT_EQ(in_sequence.width, frame == std::string("2") ? 97 : 64);
+    EXPECT_EQ(in_sequence.depth, readAo(path("alone.exr")).depth);
+  }
+}
+
 TEST_F(CliSequence, ListOfInputsIsNumberedByTheirNames) {
   addFrame("a_1001.exr");
   addFrame("a_1002.exr");

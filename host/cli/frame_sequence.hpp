@@ -26,7 +26,7 @@ class FramePattern {
 // UsageError for an empty list, a range that ends before it starts, a repeated frame, a
 // negative or non-numeric frame, or more than kMaxFrames frames.
 std::vector<long> parseFrameList(const std::string& text);
-constexpr long kMaxFrames = 1000000;
+constexpr long kMaxFrames = 100000;  // over an hour at 24 frames/s
 
 // The frame number of a file of a list of inputs: the last run of digits in its file name
 // ("shot.1001.exr" -> 1001). Nothing when the name has no digits.
