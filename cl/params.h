@@ -20,7 +20,7 @@ typedef struct {
 // normals.cl: view-space normals from the renderer's (rotated by to_view) or from depth.
 typedef struct {
   ScreenParams screen;
-  int has_input;     // use the input normals where they are usable
+  int has_input;     // build option HAS_INPUT: use the input normals where they are usable
   float to_view[9];  // row-major rotation of the input normals into view space
 } NormalsParams;
 
@@ -60,18 +60,23 @@ typedef struct {
 } GtaoParams;
 
 // blur.cl: one 1-D pass of the depth-aware blur.
+#define SSAO_MAX_BLUR_TAPS 16
 typedef struct {
   ScreenParams screen;
-  int horizontal;                     // 1: along rows, 0: along columns
+  int horizontal;                     // build option HORIZONTAL: 1 along rows, 0 along columns
   float strength, depth_sensitivity;  // BlurStrength, BlurDepthSensitivity
   int taps;                           // build option TAPS: BlurTapCount
+  // Spatial weight of tap |i|, i <= taps: a Gaussian with sigma = taps / 2 pixels. A field, not
+  // a table in memory: a load from a buffer cannot leave PoCL's work-item loop (the store may
+  // alias it), and a uniform load in the loop becomes a gather per tap.
+  float spatial[SSAO_MAX_BLUR_TAPS + 1];
 } BlurParams;
 
 // resample.cl, ssao_downsample and ssao_upsample (r_half_scale_ssao).
 typedef struct {
   ScreenParams full;  // the full-resolution screen
   int half_width, half_height;
-  int has_normals;  // downsample: carry the input normals too
+  int has_normals;  // downsample, build option HAS_NORMALS: carry the input normals too
   float tolerance;  // upsample: relative depth within which half-resolution samples blend
 } ResampleParams;
 
