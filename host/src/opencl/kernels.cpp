@@ -1,5 +1,6 @@
 #include "opencl/kernels.hpp"
 
+#include <cstdio>
 #include <cstring>
 #include <string>
 
@@ -9,10 +10,6 @@
 
 namespace ssao {
 namespace {
-
-// One fixed local size: PoCL compiles a work-group function per distinct size, and GPUs are
-// happy with 64-lane groups. The global size is rounded up; kernels guard x < w, y < h.
-constexpr size_t kLocalX = 64, kLocalY = 4;
 
 size_t roundUp(int n, size_t to) {
   return (static_cast<size_t>(n) + to - 1) / to * to;
@@ -28,12 +25,27 @@ std::string define(const char* name, int value) {
   return std::string(" -D ") + name + "=" + std::to_string(value);
 }
 
-// The build options of the ray casting's compile-time fields.
+// A list of floats as a build option, each an exact hexadecimal literal: the kernel declares
+// it as a program-scope constant array, which the compiler folds into the unrolled loops.
+std::string defineFloats(const char* name, const std::vector<float>& values) {
+  std::string list;
+  char literal[32];
+  for (const float v : values) {
+    std::snprintf(literal, sizeof literal, "%s%af", list.empty() ? "" : ",", v);
+    list += literal;
+  }
+  return std::string(" -D ") + name + "=" + list;
+}
+
+// The build options of the ray casting's compile-time fields, and its direction set.
 std::string raycastDefines(const RaycastParams& p) {
   RayMarch march{p.ray_count, p.step_count, p.thickness_scale, p.normal_bias, p.depth_epsilon};
   validate(march);
+  std::vector<float> directions;
+  for (const glm::vec4& d : cosineDirections(p.ray_count))
+    directions.insert(directions.end(), {d.x, d.y, d.z});
   return define("RAY_COUNT", p.ray_count) + define("STEP_COUNT", p.step_count) +
-         (p.tiled ? " -D TILED_RANDOMIZATION" : "");
+         (p.tiled ? " -D TILED_RANDOMIZATION" : "") + defineFloats("RAY_DIRECTIONS", directions);
 }
 
 }  // namespace
@@ -45,7 +57,7 @@ cl::Kernel& Kernels::kernel(const std::string& file, const char* name, std::stri
                             int launch_width) {
   // Rows of whole work-groups need no clamp of the column: the EXACT_WIDTH variant's loads
   // stay affine in the work-item id (see cl/screen.h).
-  if (launch_width % kLocalX == 0) defines += " -D EXACT_WIDTH";
+  if (launch_width % device_.tuning().local_x == 0) defines += " -D EXACT_WIDTH";
   const std::string key = file + "|" + name + "|" + defines;
   auto it = kernels_.find(key);
   if (it == kernels_.end())
@@ -53,11 +65,14 @@ cl::Kernel& Kernels::kernel(const std::string& file, const char* name, std::stri
   return it->second;
 }
 
+// Every kernel with the device's work-group shape (device_tuning.cpp); the global size is
+// rounded up to it, and kernels guard x < w, y < h.
 cl::Event Kernels::launch(cl::Kernel& kernel, int width, int height) {
+  const size_t lx = device_.tuning().local_x, ly = device_.tuning().local_y;
   cl::Event event;
-  device_.queue().enqueueNDRangeKernel(
-      kernel, cl::NullRange, cl::NDRange(roundUp(width, kLocalX), roundUp(height, kLocalY)),
-      cl::NDRange(kLocalX, kLocalY), nullptr, &event);
+  device_.queue().enqueueNDRangeKernel(kernel, cl::NullRange,
+                                       cl::NDRange(roundUp(width, lx), roundUp(height, ly)),
+                                       cl::NDRange(lx, ly), nullptr, &event);
   return event;
 }
 
@@ -93,7 +108,8 @@ cl::Event Kernels::normals(const NormalsParams& p, const cl::Buffer& depth,
                            const cl::Buffer* normals_in, cl::Buffer& out) {
   NormalsParams args = p;
   args.has_input = p.has_input && normals_in;
-  cl::Kernel& k = kernel("normals", "ssao_normals", "", p.screen.width);
+  cl::Kernel& k =
+      kernel("normals", "ssao_normals", args.has_input ? " -D HAS_INPUT" : "", p.screen.width);
   setArgs(k, depth, args.has_input ? *normals_in : dummy_normals_, out, args);
   return launch(k, p.screen.width, p.screen.height);
 }
@@ -103,8 +119,8 @@ cl::Event Kernels::raycast(const RaycastParams& p, const cl::Buffer& depth,
   // Ray and step counts are compile-time constants so the loops unroll; each variant is built
   // once per process and cached on disk.
   cl::Kernel& k = kernel("raycast", "ssao_raycast", raycastDefines(p), p.screen.width);
-  setArgs(k, depth, normals, table("directions", cosineDirections(p.ray_count)),
-          table("tone", toneTable(p.ray_count, p.brightness, p.contrast)), ao, p);
+  setArgs(k, depth, normals, table("tone", toneTable(p.ray_count, p.brightness, p.contrast)), ao,
+          p);
   return launch(k, p.screen.width, p.screen.height);
 }
 
@@ -113,9 +129,10 @@ cl::Event Kernels::gtao(const GtaoParams& p, const cl::Buffer& depth, const cl::
   validate(HorizonSearch{p.slice_count, p.step_count, p.falloff, p.thin_occluder, p.depth_epsilon});
   const std::string defines = define("SLICE_COUNT", p.slice_count) +
                               define("STEP_COUNT", p.step_count) +
-                              (p.tiled ? " -D TILED_RANDOMIZATION" : "");
+                              (p.tiled ? " -D TILED_RANDOMIZATION" : "") +
+                              defineFloats("SLICE_ROTATIONS", sliceRotations(p.slice_count));
   cl::Kernel& k = kernel("gtao", "ssao_gtao", defines, p.screen.width);
-  setArgs(k, depth, normals, table("slice_rotation", sliceRotations(p.slice_count)),
+  setArgs(k, depth, normals,
           table("gtao_tone", toneTable(kGtaoToneSteps, p.brightness, p.contrast)), ao, p);
   return launch(k, p.screen.width, p.screen.height);
 }
@@ -125,7 +142,7 @@ cl::Event Kernels::detail(const DetailParams& p, const cl::Buffer& depth, const 
   const RaycastParams& r = p.rays;
   cl::Kernel& k =
       kernel("raycast", "ssao_detail", " -D DETAIL_PATH" + raycastDefines(r), r.screen.width);
-  setArgs(k, depth, normals, table("detail_directions", cosineDirections(r.ray_count)), ao, p);
+  setArgs(k, depth, normals, ao, p);
   return launch(k, r.screen.width, r.screen.height);
 }
 
@@ -134,8 +151,10 @@ cl::Event Kernels::blur(const BlurParams& p, const cl::Buffer& ao_in, const cl::
   if (p.taps < 1 || p.taps > kMaxBlurTapCount)
     throw Error("blur: taps must be in [1, " + std::to_string(kMaxBlurTapCount) + "]");
   // The tap count is a compile-time constant so the loop unrolls (one variant per count).
-  cl::Kernel& k = kernel("blur", "ssao_blur", define("TAPS", p.taps), p.screen.width);
-  setArgs(k, ao_in, depth, table("spatial", blurSpatialWeights(p.taps)), ao_out, p);
+  cl::Kernel& k =
+      kernel("blur", "ssao_blur", define("TAPS", p.taps) + (p.horizontal ? " -D HORIZONTAL" : ""),
+             p.screen.width);
+  setArgs(k, ao_in, depth, ao_out, p);
   return launch(k, p.screen.width, p.screen.height);
 }
 
@@ -144,7 +163,9 @@ cl::Event Kernels::downsample(const ResampleParams& p, const cl::Buffer& depth,
                               cl::Buffer& half_normals) {
   ResampleParams args = p;
   args.has_normals = p.has_normals && normals;
-  cl::Kernel& k = kernel("resample", "ssao_downsample", "", p.half_width);
+  const std::string defines = std::string(args.has_normals ? " -D HAS_NORMALS" : "") +
+                              (p.full.width % 2 ? " -D ODD_WIDTH" : "");
+  cl::Kernel& k = kernel("resample", "ssao_downsample", defines, p.half_width);
   setArgs(k, depth, args.has_normals ? *normals : dummy_normals_, half_depth, half_normals, args);
   return launch(k, p.half_width, p.half_height);
 }
