@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 #include <vector>
 
 namespace ssao::reference {
@@ -326,46 +327,80 @@ void upsample(const ResampleParams& p, const float* half_ao, const float* half_d
   }
 }
 
+void terrainDownsample(const ResampleParams& p, const float* terrain, float* half_terrain) {
+  for (int y = 0; y < p.half_height; ++y)
+    for (int x = 0; x < p.half_width; ++x)
+      half_terrain[y * p.half_width + x] = terrain[2 * y * p.full.width + 2 * x];
+}
+
 void terrainBlur(const TerrainBlurParams& p, const float* in, float* out) {
   const ScreenParams& s = p.screen;
-  const int step_x = p.horizontal;
-  const std::vector<float> spatial = blurSpatialWeights(p.taps);
-  const int extent = step_x ? s.width : s.height;
+  const bool horizontal = p.horizontal != 0, ortho = s.ortho != 0;
+  const int extent = horizontal ? s.width : s.height;
+  auto value = [&](float d) { return ortho ? d : 1.0f / d; };  // affine on planes
+  // View-space position of coordinate t along the pass at depth d, as (along, across, depth).
+  const float along_a = horizontal ? 2.0f * s.scale_x / s.width : -2.0f * s.scale_y / s.height;
+  const float along_b =
+      horizontal ? s.scale_x * (1.0f / s.width - 1.0f) : s.scale_y * (1.0f - 1.0f / s.height);
   for (int y = 0; y < s.height; ++y) {
     for (int x = 0; x < s.width; ++x) {
       const int idx = y * s.width + x;
-      const float d0 = in[idx];
+      auto depthAt = [&](int q) { return in[horizontal ? y * s.width + q : q * s.width + x]; };
+      const int pos = horizontal ? x : y;
+      const float d0 = depthAt(pos);
       if (!isSurface(d0, s.sky_depth)) {
         out[idx] = d0;
         continue;
       }
-      // Taps spaced to span the radius at this depth (between pixels: linear interpolation),
-      // inverse depth averaged in symmetric pairs.
-      const float w0 = 1.0f / d0;
-      const float pixels_per_unit = 0.5f * s.width / (s.scale_x * (s.ortho ? 1.0f : d0));
-      const float spacing = std::clamp(p.radius * pixels_per_unit / p.taps, 1.0f, 64.0f);
-      const int pos = step_x ? x : y;
-      // Inverse depth at position p along the pass; false off the image or on the sky.
-      auto inverseAt = [&](float p, float* w) {
-        if (!(p >= 0.0f && p <= static_cast<float>(extent - 1))) return false;
-        const int p0 = static_cast<int>(p), p1 = std::min(p0 + 1, extent - 1);
-        const float t = p - static_cast<float>(p0);
-        const float da = in[step_x ? y * s.width + p0 : p0 * s.width + x];
-        const float db = in[step_x ? y * s.width + p1 : p1 * s.width + x];
-        if (!isSurface(da, s.sky_depth) || !isSurface(db, s.sky_depth)) return false;
-        *w = (1.0f - t) / da + t / db;
-        return true;
+      const float across_ndc = horizontal ? s.scale_y * (1.0f - 2.0f * (y + 0.5f) / s.height)
+                                          : s.scale_x * (2.0f * (x + 0.5f) / s.width - 1.0f);
+      auto position = [&](float t, float d) {
+        const float m = ortho ? 1.0f : d;
+        return glm::vec3((along_a * t + along_b) * m, across_ndc * m, d);
       };
-      float sum = w0 * spatial[0], weight_sum = spatial[0];
-      for (int k = 1; k <= p.taps; ++k) {
-        float lo = 0, hi = 0;
-        if (!inverseAt(pos - k * spacing, &lo) || !inverseAt(pos + k * spacing, &hi)) continue;
-        const float pair = 0.5f * lo + 0.5f * hi;
-        if (p.sensitivity * std::fabs(pair - w0) > w0) continue;  // a discontinuity
-        sum += 2.0f * spatial[k] * pair;
-        weight_sum += 2.0f * spatial[k];
+      const glm::vec3 p0 = position(static_cast<float>(pos), d0);
+      // The footprint: world units per pixel along the surface, from the shorter chord to the
+      // pixels the span reaches (at the footprint of a surface facing the camera) either side.
+      const float g_min = (horizontal ? 2.0f * s.scale_x / s.width : 2.0f * s.scale_y / s.height) *
+                          (ortho ? 1.0f : d0);
+      const int reach = static_cast<int>(std::min(p.span / g_min + 1.0f, 64.0f * p.taps));
+      float g2 = 1e30f;
+      for (const int end : {std::max(pos - reach, 0), std::min(pos + reach, extent - 1)}) {
+        if (end == pos || !isSurface(depthAt(end), s.sky_depth)) continue;
+        const glm::vec3 chord = position(static_cast<float>(end), depthAt(end)) - p0;
+        const float pixels = static_cast<float>(std::abs(end - pos));
+        g2 = std::min(g2, glm::dot(chord, chord) / (pixels * pixels));
       }
-      out[idx] = weight_sum / sum;
+      const float g = g2 < 1e30f ? std::max(std::sqrt(g2), g_min) : g_min;
+      const float spacing = std::min(p.span / (g * p.taps), 64.0f);
+      const float reach2 = p.continuity * p.continuity * g * g * spacing * spacing;
+      // The tap at pixel t: its value, or false off the image, on the sky or too far.
+      auto tap = [&](int t, float limit2, float* v) {
+        if (t < 0 || t > extent - 1) return false;
+        const float d = depthAt(t);
+        if (!isSurface(d, s.sky_depth)) return false;
+        const glm::vec3 e = position(static_cast<float>(t), d) - p0;
+        *v = value(d);
+        return glm::dot(e, e) <= limit2;
+      };
+      const float w0 = value(d0);
+      // Biweight of the offset sampled, over the reach in pixels + 1.
+      const float inv_reach = 1.0f / (spacing * p.taps + 1.0f);
+      float sum = w0, weight_sum = 1.0f;
+      for (int k = 1; k <= p.taps; ++k) {
+        // Rounded to whole pixels: symmetric about the centre.
+        const int offset = static_cast<int>(static_cast<float>(k) * spacing + 0.5f);
+        const float limit2 = reach2 * static_cast<float>(k * k);
+        float lo = 0, hi = 0;
+        if (pos - offset < 0 || pos + offset > extent - 1) continue;
+        if (!tap(pos - offset, limit2, &lo) || !tap(pos + offset, limit2, &hi)) continue;
+        const float u = static_cast<float>(offset) * inv_reach;
+        const float w = 2.0f * (1.0f - u * u) * (1.0f - u * u);
+        sum += w * 0.5f * (lo + hi);
+        weight_sum += w;
+      }
+      const float v = sum / weight_sum;
+      out[idx] = v > 0.0f ? value(v) : d0;
     }
   }
 }
@@ -374,11 +409,43 @@ void combineTerrain(const CombineTerrainParams& p, const float* depth, const flo
                     const float* terrain_smooth, float* combined, glm::vec3* normals) {
   const ScreenParams& s = p.screen;
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  for (int i = 0; i < s.width * s.height; ++i) {
-    const bool on_terrain =
-        isSurface(terrain[i], s.sky_depth) && !(depth[i] < terrain[i] * (1.0f - p.epsilon));
-    combined[i] = on_terrain ? terrain_smooth[i] : depth[i];
-    if (normals && p.has_normals && on_terrain) normals[i] = glm::vec3(nan);
+  const bool ortho = s.ortho != 0;
+  auto value = [&](float d) { return ortho ? d : 1.0f / d; };
+  for (int y = 0; y < s.height; ++y) {
+    for (int x = 0; x < s.width; ++x) {
+      const int i = y * s.width + x;
+      const float t = terrain[i];
+      const bool on_terrain = isSurface(t, s.sky_depth) && !(depth[i] < t * (1.0f - p.epsilon));
+      // The smoothed terrain at half resolution (half pixel (hx, hy) = full pixel (2hx, 2hy)),
+      // bilinear in value over the neighbours not on the sky, else the pixel's own terrain.
+      // Odd pixels halfway to the next half pixel, or past the last one extrapolated.
+      auto between = [](int full, int half_extent, int* h1, float* f) {
+        const int h0 = full / 2;
+        const bool next = h0 + 1 < half_extent;
+        *h1 = full % 2 ? (next ? h0 + 1 : std::max(h0 - 1, 0)) : h0;
+        *f = full % 2 && *h1 != h0 ? (next ? 0.5f : -0.5f) : 0.0f;
+        return h0;
+      };
+      int hx1 = 0, hy1 = 0;
+      float fx = 0, fy = 0;
+      const int hx0 = between(x, p.half_width, &hx1, &fx);
+      const int hy0 = between(y, p.half_height, &hy1, &fy);
+      float sum = 0.0f, weight = 0.0f;
+      for (const auto& [hx, hy, w] :
+           {std::tuple{hx0, hy0, (1 - fx) * (1 - fy)}, std::tuple{hx1, hy0, fx * (1 - fy)},
+            std::tuple{hx0, hy1, (1 - fx) * fy}, std::tuple{hx1, hy1, fx * fy}}) {
+        const float sm = terrain_smooth[hy * p.half_width + hx];
+        if (!isSurface(sm, s.sky_depth)) continue;
+        sum += w * value(sm);
+        weight += w;
+      }
+      const float v = sum / std::max(weight, 1e-30f);
+      const float smooth = weight > 0.0f && v > 0.0f ? value(v) : t;
+      combined[i] = on_terrain ? smooth : depth[i];
+      // Only pixels the blur moved (MOVED in terrain.cl: 3e-4 relative) lose their normals.
+      const bool moved = (smooth - t) * (smooth - t) > 3e-4f * 3e-4f * t * t;
+      if (normals && p.has_normals && on_terrain && moved) normals[i] = glm::vec3(nan);
+    }
   }
 }
 
