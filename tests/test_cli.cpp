@@ -334,6 +334,30 @@ TEST_F(CliRender, ReferenceDeviceAgreesWithOpenCL) {
   EXPECT_LT(total / double(cl.depth.size()), 0.01);
 }
 
+// The work-group shape changes how the work is cut, never a pixel: a shape that is not a
+// multiple of the vector width or of the image's width (16x1 on 60-wide rows...) included.
+TEST_F(CliRender, AnyWorkGroupShapeGivesTheSameOutput) {
+  expectSuccess(ssao(
+      {"render", kBlenderExr.string(), "-o", p("default.exr"), "--set", "r_half_scale_ssao=1"}));
+  const std::string want = readBytes(path("default.exr"));
+  ASSERT_FALSE(want.empty());
+  for (const std::string shape : {"32x8", "16x1", "128x2"}) {
+    const std::string out = "shape_" + shape + ".exr";
+    expectSuccess(
+        ssao({"render", kBlenderExr.string(), "-o", p(out), "--set", "r_half_scale_ssao=1"},
+             {"SSAO_LOCAL_SIZE=" + shape}));
+    EXPECT_TRUE(readBytes(path(out)) == want) << shape;
+  }
+}
+
+TEST_F(CliRender, AMalformedWorkGroupShapeIsNamed) {
+  expectError(ssao({"render", kBlenderExr.string(), "-o", p("out.exr")}, {"SSAO_LOCAL_SIZE=64"}), 1,
+              "SSAO_LOCAL_SIZE");
+  expectError(
+      ssao({"render", kBlenderExr.string(), "-o", p("out.exr")}, {"SSAO_LOCAL_SIZE=1024x1024"}), 1,
+      "SSAO_LOCAL_SIZE");
+}
+
 // --- camera -------------------------------------------------------------------------------
 
 TEST_F(CliCamera, DepthOnlyWithFovRenders) {
