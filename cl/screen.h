@@ -27,7 +27,7 @@
 #define SSAO_COLUMN_INDEX(width) get_global_id(0)
 #else
 #define SSAO_COLUMN(gx, width) min((gx), (width)-1)
-#define SSAO_COLUMN_INDEX(width) (size_t)min((int)get_global_id(0), (width)-1)
+#define SSAO_COLUMN_INDEX(width) (size_t) min((int)get_global_id(0), (width)-1)
 #endif
 
 // The work-item's pixel: its ids gx, gy; x, y clamped into the screen, so that every load stays
