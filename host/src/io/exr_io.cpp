@@ -36,6 +36,16 @@
 namespace ssao {
 namespace {
 
+// A copy of `header` without its tile description, for writing a tiled input as scan lines.
+// Built anew rather than with Header::erase, which in OpenEXR 3.1 leaks the attribute it
+// removes.
+Imf::Header withoutTiles(const Imf::Header& header) {
+  Imf::Header copy;
+  for (auto it = header.begin(); it != header.end(); ++it)
+    if (std::string(it.name()) != "tiles") copy.insert(it.name(), it.attribute());
+  return copy;
+}
+
 // Far beyond any G-buffer; a corrupt header claiming more is refused before allocating.
 constexpr int64_t kMaxPixels = int64_t{1} << 28;
 // Error messages list at most this many of a file's channels.
@@ -550,7 +560,7 @@ void writeMerged(const std::string& input, Imf::InputFile& file, const std::stri
 
   for (const auto& [name, compression] : kCompressions)
     if (options.compression == name) header.compression() = compression;
-  if (header.hasTileDescription()) header.erase("tiles");
+  if (header.hasTileDescription()) header = withoutTiles(header);
   if (header.hasType()) header.setType(Imf::SCANLINEIMAGE);
   // OpenEXR writes a channel only from a slice of its own type. Its Slice takes a non-const
   // pointer for both directions; an output file only reads.
