@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Renders every method and mode of the effect on five inputs (two Blender fixtures, three scene renders
-# with terrain), OpenCL and reference, seed 7, plus every r_ssao_quality level. Two
-# builds' renders, compared file by file, say whether a change kept the output bit-identical.
+# Renders every method and mode of the effect on five inputs (two Blender fixtures, three
+# scene renders with terrain), OpenCL and reference, seed 7, plus every r_ssao_quality level.
+# Two builds' renders, compared file by file, say whether a change kept the output
+# bit-identical.
 #   scripts/render-every-mode.sh SSAO_BINARY OUT_DIR
 #   scripts/render-every-mode.sh --compare DIR_A DIR_B     (lists the files that differ)
 set -euo pipefail
