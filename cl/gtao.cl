@@ -47,18 +47,14 @@ __constant float slice_rotation[2 * SLICE_COUNT] = {SLICE_ROTATIONS};
 
 __kernel void ssao_gtao(__global const float* depth, __global const float* normals,
                         __constant float* tone_table, __global float* ao_out, GtaoParams p) {
-  const int width = p.screen.width, height = p.screen.height, ortho = p.screen.ortho;
-  const float scale_x = p.screen.scale_x, scale_y = p.screen.scale_y;
-  const float sky_depth = p.screen.sky_depth;
+  SSAO_SCREEN(p.screen);
   SSAO_PIXEL(width, height);
   const float d_raw = depth[idx];
   const int surface = ssao_is_surface(d_raw, sky_depth);
   const float d = surface ? d_raw : 1.0f;
 
   const float persp = ortho ? 1.0f : d;
-  const float px = (2.0f * (x + 0.5f) / width - 1.0f) * scale_x * persp;
-  const float py = (1.0f - 2.0f * (y + 0.5f) / height) * scale_y * persp;
-  const float pz = -d;
+  const float px = SSAO_VIEW_X(x, d), py = SSAO_VIEW_Y(y, d), pz = -d;
   const int plane = width * height;
   const float nx = normals[idx], ny = normals[plane + idx], nz = normals[2 * plane + idx];
   // Towards the eye: +Z for orthographic cameras.

@@ -6,21 +6,15 @@
 // Scalar arithmetic and a single masked store, like raycast.cl, so PoCL vectorises it.
 #include "screen.h"
 
-// View-space position of pixel centre (x, y) at depth d, per component (screen.h convention).
-#define VIEW_X(x, d) ((2.0f * ((x) + 0.5f) / width - 1.0f) * scale_x * (ortho ? 1.0f : (d)))
-#define VIEW_Y(y, d) ((1.0f - 2.0f * ((y) + 0.5f) / height) * scale_y * (ortho ? 1.0f : (d)))
-
 __kernel void ssao_normals(__global const float* depth, __global const float* normals_in,
                            __global float* normals_out, NormalsParams p) {
-  const int width = p.screen.width, height = p.screen.height, ortho = p.screen.ortho;
-  const float scale_x = p.screen.scale_x, scale_y = p.screen.scale_y;
-  const float sky_depth = p.screen.sky_depth;
+  SSAO_SCREEN(p.screen);
   const float* rot = p.to_view;
   SSAO_PIXEL(width, height);
   const float d_raw = depth[idx];
   const int surface = ssao_is_surface(d_raw, sky_depth);
   const float d0 = surface ? d_raw : 1.0f;
-  const float px = VIEW_X(x, d0), py = VIEW_Y(y, d0), pz = -d0;
+  const float px = SSAO_VIEW_X(x, d0), py = SSAO_VIEW_Y(y, d0), pz = -d0;
 
   // Direction to the eye: +Z for orthographic cameras, -p normalised for perspective ones.
   const float inv_p = 1.0f / sqrt(px * px + py * py + pz * pz);
@@ -65,8 +59,9 @@ __kernel void ssao_normals(__global const float* depth, __global const float* no
   const float hs = use_r ? 1.0f : -1.0f;           // tangent = sign * (neighbour - centre)
   const float vs = use_u ? 1.0f : -1.0f;
   const int hx = use_r ? x + 1 : x - 1, vy_row = use_u ? y - 1 : y + 1;
-  const float tx = hs * (VIEW_X(hx, dh) - px), ty = hs * (VIEW_Y(y, dh) - py), tz = hs * (d0 - dh);
-  const float ux = vs * (VIEW_X(x, dv) - px), uy = vs * (VIEW_Y(vy_row, dv) - py);
+  const float tx = hs * (SSAO_VIEW_X(hx, dh) - px), ty = hs * (SSAO_VIEW_Y(y, dh) - py),
+              tz = hs * (d0 - dh);
+  const float ux = vs * (SSAO_VIEW_X(x, dv) - px), uy = vs * (SSAO_VIEW_Y(vy_row, dv) - py);
   const float uz = vs * (d0 - dv);
   const float cx = ty * uz - tz * uy, cy = tz * ux - tx * uz, cz = tx * uy - ty * ux;
   const float c_len2 = cx * cx + cy * cy + cz * cz;

@@ -64,19 +64,13 @@ __kernel void ssao_detail(__global const float* depth, __global const float* nor
 __kernel void ssao_raycast(__global const float* depth, __global const float* normals,
                            __constant float* tone_table, __global float* ao_out, RaycastParams p) {
 #endif
-  const int width = p.screen.width, height = p.screen.height, ortho = p.screen.ortho;
-  const float scale_x = p.screen.scale_x, scale_y = p.screen.scale_y;
-  const float sky_depth = p.screen.sky_depth;
+  SSAO_SCREEN(p.screen);
   SSAO_PIXEL(width, height);
   const float d_raw = depth[idx];
   const int surface = ssao_is_surface(d_raw, sky_depth);
   const float d = surface ? d_raw : 1.0f;
 
-  // View-space position (see screen.h for the convention), written out per component.
-  const float persp = ortho ? 1.0f : d;
-  const float px = (2.0f * (x + 0.5f) / width - 1.0f) * scale_x * persp;
-  const float py = (1.0f - 2.0f * (y + 0.5f) / height) * scale_y * persp;
-  const float pz = -d;
+  const float px = SSAO_VIEW_X(x, d), py = SSAO_VIEW_Y(y, d), pz = -d;
   const int plane = width * height;  // normals are planar: x, then y, then z
   const float nx = normals[idx], ny = normals[plane + idx], nz = normals[2 * plane + idx];
 

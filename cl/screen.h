@@ -30,6 +30,15 @@
 #define SSAO_COLUMN_INDEX(width) (size_t) min((int)get_global_id(0), (width)-1)
 #endif
 
+// The screen's fields as locals, the names SSAO_VIEW_X/Y read.
+#define SSAO_SCREEN(s)                                                 \
+  const int width = (s).width, height = (s).height, ortho = (s).ortho; \
+  const float scale_x = (s).scale_x, scale_y = (s).scale_y, sky_depth = (s).sky_depth
+
+// View-space x (y) of the centre of pixel column x (row y) at depth d (the convention above).
+#define SSAO_VIEW_X(x, d) ((2.0f * ((x) + 0.5f) / width - 1.0f) * scale_x * (ortho ? 1.0f : (d)))
+#define SSAO_VIEW_Y(y, d) ((1.0f - 2.0f * ((y) + 0.5f) / height) * scale_y * (ortho ? 1.0f : (d)))
+
 // The work-item's pixel: its ids gx, gy; x, y clamped into the screen, so that every load stays
 // in bounds and only the final store is masked (gx < width && gy < height); idx = y * width + x.
 #define SSAO_PIXEL(width, height)                                \
