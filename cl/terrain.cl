@@ -22,9 +22,11 @@ inline float terrain_value(float d, int ortho) {
 
 // The smoothed terrain comes at half resolution: half pixel (hx, hy) is full pixel (2 hx, 2 hy).
 // A full pixel interpolates its (up to) 2 x 2 half-resolution neighbours bilinearly in
-// terrain_value, those on the sky left out; without them it keeps its own terrain depth.
-// (Leaving out neighbours far in depth as well, against silhouettes, measured worse: near the
-// horizon neighbouring rows of the same terrain lie far apart in depth.)
+// terrain_value. Where one of them is on the sky (a silhouette), the pixel keeps its own
+// terrain depth: the others alone would extrapolate a row or column nearer to the camera, a
+// ledge standing out of the terrain that darkens the pixels behind it along every silhouette.
+// (Leaving out neighbours far in depth as well measured worse: near the horizon neighbouring
+// rows of the same terrain lie far apart in depth.)
 __kernel void ssao_combine_terrain(__global const float* depth, __global const float* terrain,
                                    __global const float* terrain_smooth, __global float* combined,
                                    __global float* normals, CombineTerrainParams p) {
@@ -48,17 +50,17 @@ __kernel void ssao_combine_terrain(__global const float* depth, __global const f
   const float s10 = terrain_smooth[hy0 * half_width + hx1];
   const float s01 = terrain_smooth[hy1 * half_width + hx0];
   const float s11 = terrain_smooth[hy1 * half_width + hx1];
-  const int ok00 = ssao_is_surface(s00, sky_depth), ok10 = ssao_is_surface(s10, sky_depth);
-  const int ok01 = ssao_is_surface(s01, sky_depth), ok11 = ssao_is_surface(s11, sky_depth);
-  const float w00 = ok00 ? (1.0f - fx) * (1.0f - fy) : 0.0f, w10 = ok10 ? fx * (1.0f - fy) : 0.0f;
-  const float w01 = ok01 ? (1.0f - fx) * fy : 0.0f, w11 = ok11 ? fx * fy : 0.0f;
-  const float weight = w00 + w10 + w01 + w11;
-  const float v = (w00 * terrain_value(ok00 ? s00 : 1.0f, ortho) +
-                   w10 * terrain_value(ok10 ? s10 : 1.0f, ortho) +
-                   w01 * terrain_value(ok01 ? s01 : 1.0f, ortho) +
-                   w11 * terrain_value(ok11 ? s11 : 1.0f, ortho)) /
-                  fmax(weight, 1e-30f);
-  const float smooth = weight > 0.0f && v > 0.0f ? terrain_value(v, ortho) : t;
+  const float w00 = (1.0f - fx) * (1.0f - fy), w10 = fx * (1.0f - fy);
+  const float w01 = (1.0f - fx) * fy, w11 = fx * fy;
+  const int complete = (w00 == 0.0f || ssao_is_surface(s00, sky_depth)) &&
+                       (w10 == 0.0f || ssao_is_surface(s10, sky_depth)) &&
+                       (w01 == 0.0f || ssao_is_surface(s01, sky_depth)) &&
+                       (w11 == 0.0f || ssao_is_surface(s11, sky_depth));
+  const float v = w00 * terrain_value(complete ? s00 : 1.0f, ortho) +
+                  w10 * terrain_value(complete ? s10 : 1.0f, ortho) +
+                  w01 * terrain_value(complete ? s01 : 1.0f, ortho) +
+                  w11 * terrain_value(complete ? s11 : 1.0f, ortho);
+  const float smooth = complete && v > 0.0f ? terrain_value(v, ortho) : t;
   const float out = on_terrain ? smooth : d;
   // Only where the blur moved the terrain are the facets' normals wrong; elsewhere (a facet's
   // plane, a pixel wider than the blur) the renderer's stay, better than any reconstruction.

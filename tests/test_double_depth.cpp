@@ -122,19 +122,19 @@ TEST_P(TerrainScene, DoubleDepthStandsForTheSmoothTerrain) {
 }
 
 // Measured (640 x 360, 128 spp), terrain RMSE off -> on (no AO), MAE_open off -> on:
-//   coarse_terrain     0.0285 -> 0.0212 (0.0139), 0.00951 -> 0.00741
-//   terrain_rocks      0.0292 -> 0.0291 (0.0395), 0.00413 -> 0.00374
-//   terrain_resting    0.0392 -> 0.0389 (0.0677), 0.00355 -> 0.00289
-//   terrain_valley     0.0273 -> 0.0270 (0.0204), 0.00323 -> 0.00256
-//   terrain_silhouette 0.0181 -> 0.0146 (0.0123), 0.00425 -> 0.00393
-//   terrain_grazing    0.0080 -> 0.0084 (0.0048), 0.00326 -> 0.00296
+//   coarse_terrain     0.0285 -> 0.0211 (0.0139), 0.00951 -> 0.00729
+//   terrain_rocks      0.0292 -> 0.0288 (0.0395), 0.00413 -> 0.00347
+//   terrain_resting    0.0392 -> 0.0388 (0.0677), 0.00355 -> 0.00274
+//   terrain_valley     0.0273 -> 0.0270 (0.0204), 0.00323 -> 0.00252
+//   terrain_silhouette 0.0181 -> 0.0142 (0.0123), 0.00425 -> 0.00368
+//   terrain_grazing    0.0080 -> 0.0061 (0.0048), 0.00326 -> 0.00253
 INSTANTIATE_TEST_SUITE_P(DoubleDepth, TerrainScene,
                          ::testing::Values(TerrainCase{"coarse_terrain", true, false, true},
                                            TerrainCase{"terrain_rocks", true, true, false},
                                            TerrainCase{"terrain_resting", true, true, false},
                                            TerrainCase{"terrain_valley", true, false, true},
                                            TerrainCase{"terrain_silhouette", true, false, false},
-                                           TerrainCase{"terrain_grazing", false, false, false}),
+                                           TerrainCase{"terrain_grazing", true, false, false}),
                          [](const auto& info) { return std::string(info.param.scene); });
 
 }  // namespace

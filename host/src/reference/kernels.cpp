@@ -417,7 +417,7 @@ void combineTerrain(const CombineTerrainParams& p, const float* depth, const flo
       const float t = terrain[i];
       const bool on_terrain = isSurface(t, s.sky_depth) && !(depth[i] < t * (1.0f - p.epsilon));
       // The smoothed terrain at half resolution (half pixel (hx, hy) = full pixel (2hx, 2hy)),
-      // bilinear in value over the neighbours not on the sky, else the pixel's own terrain.
+      // bilinear in value; with a neighbour on the sky, the pixel's own terrain.
       // Odd pixels halfway to the next half pixel, or past the last one extrapolated.
       auto between = [](int full, int half_extent, int* h1, float* f) {
         const int h0 = full / 2;
@@ -430,17 +430,17 @@ void combineTerrain(const CombineTerrainParams& p, const float* depth, const flo
       float fx = 0, fy = 0;
       const int hx0 = between(x, p.half_width, &hx1, &fx);
       const int hy0 = between(y, p.half_height, &hy1, &fy);
-      float sum = 0.0f, weight = 0.0f;
+      float v = 0.0f;
+      bool complete = true;
       for (const auto& [hx, hy, w] :
            {std::tuple{hx0, hy0, (1 - fx) * (1 - fy)}, std::tuple{hx1, hy0, fx * (1 - fy)},
             std::tuple{hx0, hy1, (1 - fx) * fy}, std::tuple{hx1, hy1, fx * fy}}) {
+        if (w == 0.0f) continue;
         const float sm = terrain_smooth[hy * p.half_width + hx];
-        if (!isSurface(sm, s.sky_depth)) continue;
-        sum += w * value(sm);
-        weight += w;
+        complete = complete && isSurface(sm, s.sky_depth);
+        v += w * value(sm);
       }
-      const float v = sum / std::max(weight, 1e-30f);
-      const float smooth = weight > 0.0f && v > 0.0f ? value(v) : t;
+      const float smooth = complete && v > 0.0f ? value(v) : t;
       combined[i] = on_terrain ? smooth : depth[i];
       // Only pixels the blur moved (MOVED in terrain.cl: 3e-4 relative) lose their normals.
       const bool moved = (smooth - t) * (smooth - t) > 3e-4f * 3e-4f * t * t;
