@@ -8,26 +8,12 @@
 // depth away from the plane) stops the blur: occlusion does not leak onto unrelated geometry.
 // Taps outside the image or on sky get weight 0. Result: mix(ao_0, weighted mean, strength).
 //
-// The direction is a build option (HORIZONTAL), so that every tap's address is the centre's plus
-// a constant: PoCL loads whole vectors of taps instead of gathering them. Along a row, a tap
-// off the image is loaded under a mask (it may lie outside the buffer); along a column, the
-// clamped row is the same for the whole work-group row, so the load stays a vector load. The
-// spatial weights are a field of BlurParams (see there).
+// The direction is a build option (HORIZONTAL; SSAO_PASS_TAP in screen.h). The spatial weights
+// are a field of BlurParams (see there).
 #include "screen.h"
 
 #ifndef TAPS
 #define TAPS 4
-#endif
-
-// BLUR_TAP: tap i of the buffer along the pass. Along a row, a tap off the image reads 0, a
-// depth that is not a surface: its weight is 0 without a test of its own. Along a column, it
-// reads the nearest row on the image, and BLUR_ON_IMAGE (uniform across the row) zeroes it.
-#ifdef HORIZONTAL
-#define BLUR_TAP(buffer, i) (x + (i) >= 0 && x + (i) < width ? (buffer)[idx + (i)] : 0.0f)
-#define BLUR_ON_IMAGE(i) 1
-#else
-#define BLUR_TAP(buffer, i) (buffer)[idx + (long)(clamp(y + (i), 0, height - 1) - y) * width]
-#define BLUR_ON_IMAGE(i) (y + (i) >= 0 && y + (i) < height)
 #endif
 
 __kernel void ssao_blur(__global const float* ao_in, __global const float* depth,
@@ -40,9 +26,9 @@ __kernel void ssao_blur(__global const float* ao_in, __global const float* depth
   const int surface = ssao_is_surface(d_raw, sky_depth);
   const float d0 = surface ? d_raw : 1.0f;
 
-  const float d_lo = BLUR_TAP(depth, -1), d_hi = BLUR_TAP(depth, 1);
-  const int use_lo = BLUR_ON_IMAGE(-1) & ssao_is_surface(d_lo, sky_depth);
-  const int use_hi = BLUR_ON_IMAGE(1) & ssao_is_surface(d_hi, sky_depth);
+  const float d_lo = SSAO_PASS_TAP(depth, -1), d_hi = SSAO_PASS_TAP(depth, 1);
+  const int use_lo = SSAO_PASS_ON_IMAGE(-1) & ssao_is_surface(d_lo, sky_depth);
+  const int use_hi = SSAO_PASS_ON_IMAGE(1) & ssao_is_surface(d_hi, sky_depth);
   const float g_lo = d0 - d_lo, g_hi = d_hi - d0;
   const int hi = use_hi & (!use_lo | (g_hi * g_hi < g_lo * g_lo));
   const float slope = hi ? g_hi : (use_lo ? g_lo : 0.0f);
@@ -52,12 +38,12 @@ __kernel void ssao_blur(__global const float* ao_in, __global const float* depth
 #pragma unroll
   for (int i = -TAPS; i <= TAPS; ++i) {
     if (i == 0) continue;  // resolved at compile time: the loop is unrolled
-    const float di = BLUR_TAP(depth, i);
-    const float ai = BLUR_TAP(ao_in, i);
+    const float di = SSAO_PASS_TAP(depth, i);
+    const float ai = SSAO_PASS_TAP(ao_in, i);
     const float off = di - (d0 + slope * (float)i);
     const float off_plane = fmax(off, -off);
     const float w_depth = fmax(0.0f, 1.0f - sensitivity * off_plane);
-    const float w = (BLUR_ON_IMAGE(i) & ssao_is_surface(di, sky_depth))
+    const float w = (SSAO_PASS_ON_IMAGE(i) & ssao_is_surface(di, sky_depth))
                         ? p.spatial[i < 0 ? -i : i] * w_depth
                         : 0.0f;
     sum += w * ai;

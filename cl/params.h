@@ -90,6 +90,17 @@ typedef struct {
   int taps;          // build option TAPS
 } TerrainBlurParams;
 
+// terrain_ao.cl: the double-depth AO blur along the terrain, its half-resolution images and its
+// passes (ssao_terrain_ao_blur at half_width x half_height).
+typedef struct {
+  ScreenParams full;  // the full-resolution screen
+  int half_width, half_height;
+  int horizontal;      // ssao_terrain_ao_blur, build option HORIZONTAL
+  float radius;        // world units along the terrain the AO is averaged over
+  float object_scale;  // an object at distance e from the pixel shortens the radius to this * e
+  float epsilon;       // as CombineTerrainParams: what is this far in front of the terrain
+} TerrainAoParams;
+
 // terrain.cl, ssao_combine_terrain: the scene laid over the smoothed terrain (given at
 // half_width x half_height).
 typedef struct {

@@ -47,4 +47,20 @@
   const int x = SSAO_COLUMN(gx, width), y = min(gy, height - 1); \
   const size_t idx = (size_t)y * (size_t)(width) + SSAO_COLUMN_INDEX(width)
 
+// The taps of a 1-D pass at constant offsets, its direction a build option (HORIZONTAL: along
+// the row, else along the column), so that every tap's address is the centre's plus a constant
+// and PoCL loads whole vectors of taps instead of gathering them. SSAO_PASS_TAP(buffer, i): tap
+// i of the buffer. Along a row, a tap off the image is loaded under a mask (it may lie outside
+// the buffer) and reads 0, a depth that is not a surface: its weight is 0 without a test of its
+// own. Along a column, it reads the nearest row on the image (the same for the whole work-group
+// row, so the load stays a vector load), and SSAO_PASS_ON_IMAGE(i) (uniform across the row)
+// zeroes it.
+#ifdef HORIZONTAL
+#define SSAO_PASS_TAP(buffer, i) (x + (i) >= 0 && x + (i) < width ? (buffer)[idx + (i)] : 0.0f)
+#define SSAO_PASS_ON_IMAGE(i) 1
+#else
+#define SSAO_PASS_TAP(buffer, i) (buffer)[idx + (long)(clamp(y + (i), 0, height - 1) - y) * width]
+#define SSAO_PASS_ON_IMAGE(i) (y + (i) >= 0 && y + (i) < height)
+#endif
+
 #endif

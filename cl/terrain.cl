@@ -5,6 +5,7 @@
 // combined buffer feeds the SSAO passes. On terrain pixels the blur moved, the renderer's
 // normals belong to the facets, so they are marked unusable (NaN) and the normals pass
 // reconstructs them from the smoothed depth.
+#include "half.h"
 #include "screen.h"
 
 #ifndef TAPS
@@ -38,20 +39,11 @@ __kernel void ssao_combine_terrain(__global const float* depth, __global const f
   // The pixel shows the terrain when the scene's depth is the terrain's (within epsilon); an
   // object in front of the terrain, or a pixel without terrain, keeps the scene's depth.
   const int on_terrain = ssao_is_surface(t, sky_depth) && !(d < t * (1.0f - p.epsilon));
-  // An odd pixel lies halfway to the next half pixel; past the last one (even sizes) it is
-  // extrapolated from the one before, so the edge row and column keep their slope.
-  const int hx0 = x >> 1, hy0 = y >> 1;
-  const int next_x = hx0 + 1 < half_width, next_y = hy0 + 1 < half_height;
-  const int hx1 = (x & 1) ? (next_x ? hx0 + 1 : max(hx0 - 1, 0)) : hx0;
-  const int hy1 = (y & 1) ? (next_y ? hy0 + 1 : max(hy0 - 1, 0)) : hy0;
-  const float fx = (x & 1) && hx1 != hx0 ? (next_x ? 0.5f : -0.5f) : 0.0f;
-  const float fy = (y & 1) && hy1 != hy0 ? (next_y ? 0.5f : -0.5f) : 0.0f;
+  SSAO_HALF_NEIGHBOURS(x, y, half_width, half_height);
   const float s00 = terrain_smooth[hy0 * half_width + hx0];
   const float s10 = terrain_smooth[hy0 * half_width + hx1];
   const float s01 = terrain_smooth[hy1 * half_width + hx0];
   const float s11 = terrain_smooth[hy1 * half_width + hx1];
-  const float w00 = (1.0f - fx) * (1.0f - fy), w10 = fx * (1.0f - fy);
-  const float w01 = (1.0f - fx) * fy, w11 = fx * fy;
   const int complete = (w00 == 0.0f || ssao_is_surface(s00, sky_depth)) &&
                        (w10 == 0.0f || ssao_is_surface(s10, sky_depth)) &&
                        (w01 == 0.0f || ssao_is_surface(s01, sky_depth)) &&

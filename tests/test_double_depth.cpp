@@ -1,7 +1,9 @@
 // r_double_depth_ssao on the terrain scenes (data/scenes/terrain_*.json, coarse_terrain.json),
 // against the ground truth of the smooth terrain the coarse mesh stands for. Each scene pins one
 // failure of a smoothing that removes more than the facets: contact with objects resting on the
-// terrain, valleys, silhouettes against the sky, a grazing view.
+// terrain, valleys, silhouettes against the sky, a grazing view. Each is also rendered with its
+// terrain meshed as finely as the truth: what the effect reaches without facets (the best any
+// smoothing could do), and where double depth must do no harm.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -66,8 +68,8 @@ struct SceneFigures {
   Errors terrain_off, terrain_on, terrain_none, objects_off, objects_on;
 };
 
-SceneFigures sceneFigures(const std::string& name) {
-  const SceneFrame& s = sceneFrame(name, kWidth, kHeight, kSpp);
+SceneFigures sceneFigures(const std::string& name, bool smooth_terrain) {
+  const SceneFrame& s = sceneFrame(name, kWidth, kHeight, kSpp, smooth_terrain);
   const SceneRender& r = s.render;
   const Masks m = masks(r);
   SSAOSettings settings = neutralSSAOSettings(r.ao_distance);
@@ -81,11 +83,12 @@ SceneFigures sceneFigures(const std::string& name) {
                           errors(r, none, m.terrain), errors(r, off, m.objects),
                           errors(r, on, m.objects)};
   std::printf(
-      "%-18s terrain (n=%zu, open %zu): RMSE off %.5f on %.5f none %.5f | MAE_open off %.5f on "
-      "%.5f | bias off %+.4f on %+.4f | objects (n=%zu): RMSE off %.5f on %.5f\n",
-      name.c_str(), f.terrain_on.n, f.terrain_on.n_open, f.terrain_off.rmse, f.terrain_on.rmse,
-      f.terrain_none.rmse, f.terrain_off.mae_open, f.terrain_on.mae_open, f.terrain_off.bias,
-      f.terrain_on.bias, f.objects_on.n, f.objects_off.rmse, f.objects_on.rmse);
+      "%-18s %-6s terrain (n=%zu, open %zu): RMSE off %.5f on %.5f none %.5f | MAE_open off %.5f "
+      "on %.5f | bias off %+.4f on %+.4f | objects (n=%zu): RMSE off %.5f on %.5f\n",
+      name.c_str(), smooth_terrain ? "smooth" : "coarse", f.terrain_on.n, f.terrain_on.n_open,
+      f.terrain_off.rmse, f.terrain_on.rmse, f.terrain_none.rmse, f.terrain_off.mae_open,
+      f.terrain_on.mae_open, f.terrain_off.bias, f.terrain_on.bias, f.objects_on.n,
+      f.objects_off.rmse, f.objects_on.rmse);
   return f;
 }
 
@@ -103,7 +106,7 @@ class TerrainScene : public ::testing::TestWithParam<TerrainCase> {};
 
 TEST_P(TerrainScene, DoubleDepthStandsForTheSmoothTerrain) {
   const TerrainCase& c = GetParam();
-  const SceneFigures f = sceneFigures(c.scene);
+  const SceneFigures f = sceneFigures(c.scene, false);
   ASSERT_GT(f.terrain_on.n, 5000u);
   ASSERT_GT(f.terrain_on.n_open, 500u);
   EXPECT_LE(f.terrain_on.mae_open, f.terrain_off.mae_open);
@@ -121,20 +124,33 @@ TEST_P(TerrainScene, DoubleDepthStandsForTheSmoothTerrain) {
   }
 }
 
-// Measured (640 x 360, 128 spp), terrain RMSE off -> on (no AO), MAE_open off -> on:
-//   coarse_terrain     0.0285 -> 0.0211 (0.0139), 0.00951 -> 0.00729
-//   terrain_rocks      0.0292 -> 0.0288 (0.0395), 0.00413 -> 0.00347
-//   terrain_resting    0.0392 -> 0.0388 (0.0677), 0.00355 -> 0.00274
-//   terrain_valley     0.0273 -> 0.0270 (0.0204), 0.00323 -> 0.00252
-//   terrain_silhouette 0.0181 -> 0.0142 (0.0123), 0.00425 -> 0.00368
-//   terrain_grazing    0.0080 -> 0.0061 (0.0048), 0.00326 -> 0.00253
+// On the same scene without facets, double depth may cost at most this fraction of the
+// terrain's RMSE (measured: 1.12 on terrain_rocks, the most; a ledge raised along silhouettes
+// once cost the grazing view 1.6).
+constexpr double kSmoothTerrainCost = 1.15;
+
+TEST_P(TerrainScene, DoubleDepthKeepsASmoothTerrain) {
+  const SceneFigures f = sceneFigures(GetParam().scene, true);
+  ASSERT_GT(f.terrain_on.n, 5000u);
+  EXPECT_LE(f.terrain_on.rmse, kSmoothTerrainCost * f.terrain_off.rmse);
+}
+
+// Measured (640 x 360, 128 spp), terrain RMSE off -> on (no AO; without facets, off), MAE_open
+// off -> on:
+//   coarse_terrain     0.0285 -> 0.0162 (0.0139; 0.0108), 0.00951 -> 0.00660
+//   terrain_rocks      0.0292 -> 0.0275 (0.0395; 0.0136), 0.00413 -> 0.00349
+//   terrain_resting    0.0392 -> 0.0380 (0.0677; 0.0263), 0.00355 -> 0.00266
+//   terrain_valley     0.0273 -> 0.0176 (0.0204; 0.0148), 0.00323 -> 0.00287
+//   terrain_silhouette 0.0181 -> 0.0118 (0.0123; 0.0104), 0.00425 -> 0.00336
+//   terrain_grazing    0.0080 -> 0.0050 (0.0048; 0.0048), 0.00326 -> 0.00235
+// Without facets the effect itself misses 0.8x no AO on terrain_silhouette and terrain_grazing.
 INSTANTIATE_TEST_SUITE_P(DoubleDepth, TerrainScene,
                          ::testing::Values(TerrainCase{"coarse_terrain", true, false, true},
                                            TerrainCase{"terrain_rocks", true, true, false},
-                                           TerrainCase{"terrain_resting", true, true, false},
-                                           TerrainCase{"terrain_valley", true, false, true},
-                                           TerrainCase{"terrain_silhouette", true, false, false},
-                                           TerrainCase{"terrain_grazing", true, false, false}),
+                                           TerrainCase{"terrain_resting", true, true, true},
+                                           TerrainCase{"terrain_valley", true, false, false},
+                                           TerrainCase{"terrain_silhouette", true, false, true},
+                                           TerrainCase{"terrain_grazing", true, false, true}),
                          [](const auto& info) { return std::string(info.param.scene); });
 
 }  // namespace

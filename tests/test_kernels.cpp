@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <random>
 #include <tuple>
 
 #include "cl_test_env.hpp"
@@ -412,6 +413,85 @@ TEST_P(ResampleVsReference, TerrainBlurBothDirections) {
       }
       EXPECT_LE(bad, half_n / 10000)
           << "radius " << radius << (horizontal ? " horizontal" : " vertical");
+    }
+  }
+}
+
+// The AO blur along the terrain, pass by pass: its half-resolution images, both 1-D passes and
+// the change added back, each from the reference's input of the pass before.
+TEST_P(ResampleVsReference, TerrainAoBlur) {
+  const auto [w, h] = GetParam();
+  Device& dev = testDevice();
+  Kernels kernels(dev);
+  const ScreenParams s = testScreen(w, h);
+  const ScreenParams half = halfScreen(s);
+  const size_t n = static_cast<size_t>(w) * h;
+  const size_t half_n = static_cast<size_t>(half.width) * half.height;
+  // The terrain (with sky and invalid depths), objects in front of it, and a noisy AO.
+  const auto terrain = structuredRandomDepth(w, h, 51);
+  std::vector<float> depth = terrain, ao(n);
+  std::mt19937 rng(52);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  for (size_t i = 0; i < n; ++i) {
+    if ((i / 3) % 7 == 2) depth[i] = terrain[i] * 0.6f;
+    ao[i] = unit(rng);
+  }
+  // Radii whose taps all weigh nothing, and that reach the farthest tap.
+  for (const float radius : {0.001f, 3.0f}) {
+    const TerrainAoParams ph = terrainAoParams(s, radius, true);
+    const TerrainAoParams pv = terrainAoParams(s, radius, false);
+    GuardedBuffer<float> d_depth(dev, n, depth.data()), d_terrain(dev, n, terrain.data());
+    GuardedBuffer<float> d_ao(dev, n, ao.data());
+    GuardedBuffer<float> d_geometry(dev, half_n), d_half_ao(dev, half_n);
+    kernels.terrainAoDown(ph, d_depth.buffer(), d_terrain.buffer(), d_ao.buffer(),
+                          d_geometry.buffer(), d_half_ao.buffer());
+    std::vector<float> geometry(half_n), half_ao(half_n);
+    reference::terrainAoDown(ph, depth.data(), terrain.data(), ao.data(), geometry.data(),
+                             half_ao.data());
+    const auto got_geometry = d_geometry.read(), got_half_ao = d_half_ao.read();
+    EXPECT_TRUE(d_geometry.intact() && d_half_ao.intact());
+    ASSERT_EQ(std::memcmp(got_geometry.data(), geometry.data(), half_n * sizeof(float)), 0);
+    ASSERT_EQ(got_half_ao, half_ao);
+
+    // Weighted means of up to 21 taps. Where a near object shortens the radius, the weights are
+    // steep in the taps' distances, and fused multiply-adds move a few of them: 18 pixels in
+    // 520 000 differ by more than 1e-5, none by more than 3e-5.
+    constexpr float kAoTolerance = 1e-4f;
+    GuardedBuffer<float> d_geo(dev, half_n, geometry.data()), d_base(dev, half_n, half_ao.data());
+    GuardedBuffer<float> d_h(dev, half_n), d_change(dev, half_n);
+    kernels.terrainAoBlur(ph, d_geo.buffer(), d_base.buffer(), d_base.buffer(), d_h.buffer());
+    std::vector<float> blurred_h(half_n), change(half_n);
+    reference::terrainAoBlur(ph, geometry.data(), half_ao.data(), half_ao.data(), blurred_h.data());
+    const auto got_h = d_h.read();
+    for (size_t i = 0; i < half_n; ++i) ASSERT_NEAR(got_h[i], blurred_h[i], kAoTolerance) << i;
+    GuardedBuffer<float> d_h_in(dev, half_n, blurred_h.data());
+    kernels.terrainAoBlur(pv, d_geo.buffer(), d_h_in.buffer(), d_base.buffer(), d_change.buffer());
+    reference::terrainAoBlur(pv, geometry.data(), blurred_h.data(), half_ao.data(), change.data());
+    const auto got_change = d_change.read();
+    EXPECT_TRUE(d_h.intact() && d_change.intact());
+    size_t blurred = 0;
+    for (size_t i = 0; i < half_n; ++i) {
+      ASSERT_NEAR(got_change[i], change[i], change[i] < 1e29f ? kAoTolerance : 0.0f) << i;
+      blurred += change[i] != 0.0f && change[i] < 1e29f;
+    }
+    if (radius > 1.0f && half_n > 100) {
+      EXPECT_GT(blurred, half_n / 4);  // the wide radius blurs, on the terrain only
+    }
+    if (radius < 0.01f) {
+      EXPECT_EQ(blurred, 0u);  // no tap within the radius: nothing changes
+    }
+
+    GuardedBuffer<float> d_change_in(dev, half_n, change.data()), d_out(dev, n);
+    kernels.terrainAoUp(ph, d_depth.buffer(), d_terrain.buffer(), d_change_in.buffer(),
+                        d_ao.buffer(), d_out.buffer());
+    std::vector<float> want(n);
+    reference::terrainAoUp(ph, depth.data(), terrain.data(), change.data(), ao.data(), want.data());
+    const auto got = d_out.read();
+    EXPECT_TRUE(d_out.intact());
+    for (size_t i = 0; i < n; ++i) {
+      ASSERT_NEAR(got[i], want[i], kAoTolerance) << i;
+      ASSERT_GE(got[i], 0.0f);
+      ASSERT_LE(got[i], 1.0f);
     }
   }
 }

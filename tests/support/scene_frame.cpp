@@ -18,11 +18,15 @@ FrameInput SceneFrame::input(bool with_terrain) const {
   return f;
 }
 
-const SceneFrame& sceneFrame(const std::string& name, int width, int height, int spp) {
-  static std::map<std::tuple<std::string, int, int, int>, std::unique_ptr<SceneFrame>> cache;
-  auto& slot = cache[{name, width, height, spp}];
+const SceneFrame& sceneFrame(const std::string& name, int width, int height, int spp,
+                             bool smooth_terrain) {
+  static std::map<std::tuple<std::string, int, int, int, bool>, std::unique_ptr<SceneFrame>> cache;
+  auto& slot = cache[{name, width, height, spp, smooth_terrain}];
   if (!slot) {
-    const Scene scene = loadScene(std::string(SSAO_DATA_DIR) + "/scenes/" + name + ".json");
+    Scene scene = loadScene(std::string(SSAO_DATA_DIR) + "/scenes/" + name + ".json");
+    if (smooth_terrain)
+      for (SceneTerrain& terrain : scene.terrains)
+        terrain.tessellation = terrain.truth_tessellation;
     SceneRenderOptions options;
     options.width = width;
     options.height = height;

@@ -42,7 +42,7 @@ class PlannedEffect final : public SSAOEffect {
       run(planBlur(plan_, SSAOSettings{}, 0));
       finished_ = true;
     }
-    return backend_->download(Image::Ao);
+    return backend_->download(plan_.output);
   }
 
   std::vector<KernelTiming> timings() override {

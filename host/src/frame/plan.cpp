@@ -22,6 +22,13 @@ constexpr int kTerrainBlurTaps = 8;
 constexpr float kTerrainBlurSpan = 0.25f;
 constexpr float kTerrainBlurContinuity = 2.5f;
 constexpr float kTerrainEpsilon = 1e-3f;
+// Then the AO is blurred along the terrain over one AO radius (kTerrainAoTaps taps each side,
+// reaching two radii); an object within reach shortens that to kTerrainAoObjectScale times its
+// distance (cl/terrain.cl, ssao_terrain_ao_blur). Both chosen on the terrain scenes: a wider
+// blur brings the valley's RMSE further down but adds false occlusion on its open slopes and
+// loses contact occlusion around objects, and a larger scale loses more of that contact.
+constexpr int kTerrainAoTaps = 8;
+constexpr float kTerrainAoObjectScale = 0.25f;
 
 struct Planner {
   FramePlan& plan;
@@ -37,6 +44,10 @@ ImageShape imageShape(Image image) {
       return {false, 3};
     case Image::HalfTerrain:
     case Image::TerrainSmooth:
+    case Image::TerrainGeometry:
+    case Image::TerrainAo:
+    case Image::TerrainAoScratch:
+    case Image::TerrainAoChange:
     case Image::TerrainScratch:
     case Image::HalfDepth:
     case Image::HalfAo:
@@ -96,6 +107,18 @@ FramePlan planFrame(const FrameInput& frame, const SSAOSettings& settings, const
           CombineTerrainOp{combineTerrainParams(plan.full, has_normals), Image::Depth,
                            Image::Terrain, Image::TerrainSmooth, Image::Combined, normals_in});
     plan.full_depth = Image::Combined;
+    const TerrainAoParams h = terrainAoParams(plan.full, settings.Radius, true);
+    const TerrainAoParams v = terrainAoParams(plan.full, settings.Radius, false);
+    plan.finish = {
+        {"terrain_ao_down", TerrainAoDownOp{h, Image::Depth, Image::Terrain, Image::Ao,
+                                            Image::TerrainGeometry, Image::TerrainAo}},
+        {"terrain_ao_blur_h", TerrainAoBlurOp{h, Image::TerrainGeometry, Image::TerrainAo,
+                                              Image::TerrainAo, Image::TerrainAoScratch}},
+        {"terrain_ao_blur_v", TerrainAoBlurOp{v, Image::TerrainGeometry, Image::TerrainAoScratch,
+                                              Image::TerrainAo, Image::TerrainAoChange}},
+        {"terrain_ao_up", TerrainAoUpOp{h, Image::Depth, Image::Terrain, Image::TerrainAoChange,
+                                        Image::Ao, Image::AoScratch}}};
+    plan.output = Image::AoScratch;
   }
 
   // r_half_scale_ssao: the SSAO passes at half resolution.
@@ -141,6 +164,7 @@ std::vector<Pass> planBlur(const FramePlan& plan, const SSAOSettings& settings, 
   if (plan.half_scale)
     passes.push_back({"upsample", UpsampleOp{resampleParams(plan.full, false), plan.ao, plan.depth,
                                              plan.full_depth, Image::Ao}});
+  passes.insert(passes.end(), plan.finish.begin(), plan.finish.end());
   return passes;
 }
 
@@ -243,6 +267,13 @@ TerrainBlurParams terrainBlurParams(const ScreenParams& full, float radius, bool
 CombineTerrainParams combineTerrainParams(const ScreenParams& full, bool has_normals) {
   const ScreenParams half = halfScreen(full);
   return {full, half.width, half.height, kTerrainEpsilon, has_normals ? 1 : 0};
+}
+
+TerrainAoParams terrainAoParams(const ScreenParams& full, float radius, bool horizontal) {
+  const ScreenParams half = halfScreen(full);
+  return {
+      full,           half.width, half.height, horizontal ? 1 : 0, radius, kTerrainAoObjectScale,
+      kTerrainEpsilon};
 }
 
 glm::mat3 normalsToView(const FrameInput& frame) {

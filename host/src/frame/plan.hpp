@@ -21,7 +21,11 @@ enum class Image {
   HalfTerrain,
   TerrainSmooth,
   TerrainScratch,
-  Combined,  // the scene laid over the smoothed terrain
+  Combined,         // the scene laid over the smoothed terrain
+  TerrainGeometry,  // then, after the effect, at half resolution: terrain (+depth) or not (-depth)
+  TerrainAo,
+  TerrainAoScratch,
+  TerrainAoChange,
   Normals,
   Ao,  // the effect's output
   AoScratch,
@@ -80,8 +84,21 @@ struct CombineTerrainOp {  // also marks the input normals of terrain pixels the
   CombineTerrainParams params;
   Image depth, terrain, terrain_smooth, combined, normals;  // normals may be None
 };
+struct TerrainAoDownOp {
+  TerrainAoParams params;
+  Image depth, terrain, ao, half_geometry, half_ao;
+};
+struct TerrainAoBlurOp {  // vertical: writes the change from ao_base
+  TerrainAoParams params;
+  Image geometry, ao_in, ao_base, out;
+};
+struct TerrainAoUpOp {  // ao_out = ao_in + the blur's change
+  TerrainAoParams params;
+  Image depth, terrain, half_change, ao_in, ao_out;
+};
 using Operation = std::variant<NormalsOp, RaycastOp, GtaoOp, DetailOp, BlurOp, DownsampleOp,
-                               UpsampleOp, TerrainDownsampleOp, TerrainBlurOp, CombineTerrainOp>;
+                               UpsampleOp, TerrainDownsampleOp, TerrainBlurOp, CombineTerrainOp,
+                               TerrainAoDownOp, TerrainAoBlurOp, TerrainAoUpOp>;
 
 struct Pass {
   const char* name;  // its name in timings and reports
@@ -94,18 +111,20 @@ struct FramePlan {
   ScreenParams full{}, half{};
   bool upload_normals = false, upload_terrain = false;  // besides the depth
   std::vector<Pass> render;
+  std::vector<Pass> finish;  // after BlurSSAO's passes, at full resolution (double depth)
   // The work resolution's AO, scratch and depth, and the full-resolution depth after the
   // double-depth combine: what the blur and the upsample read.
   Image ao = Image::Ao, scratch = Image::AoScratch, depth = Image::Depth;
   Image full_depth = Image::Depth;
+  Image output = Image::Ao;  // where the frame's AO ends up
   bool half_scale = false;
 };
 
 // Checks the frame, settings and variables before any work is done (throws ssao::Error).
 FramePlan planFrame(const FrameInput& frame, const SSAOSettings& settings, const ConfigVars& vars,
                     int width, int height);
-// BlurSSAO: `pass_count` h+v passes of the depth-aware blur, then (half scale) the upsample.
-// The result is always in Image::Ao.
+// BlurSSAO: `pass_count` h+v passes of the depth-aware blur, then (half scale) the upsample,
+// then the plan's finish. The result is in plan.output.
 std::vector<Pass> planBlur(const FramePlan& plan, const SSAOSettings& settings, int pass_count);
 
 ScreenParams screenParams(const Camera& camera, int width, int height, float sky_depth);
@@ -126,6 +145,7 @@ ResampleParams resampleParams(const ScreenParams& full, bool has_normals);
 // Double depth at the full screen: the passes work at halfScreen(full).
 TerrainBlurParams terrainBlurParams(const ScreenParams& full, float radius, bool horizontal);
 CombineTerrainParams combineTerrainParams(const ScreenParams& full, bool has_normals);
+TerrainAoParams terrainAoParams(const ScreenParams& full, float radius, bool horizontal);
 
 // The rotation that takes the frame's normals into view space.
 glm::mat3 normalsToView(const FrameInput& frame);

@@ -83,6 +83,18 @@ class OpenCLBackend final : public Backend {
   cl::Event launch(const TerrainBlurOp& op) {
     return kernels_.terrainBlur(op.params, buffer(op.in), buffer(op.out));
   }
+  cl::Event launch(const TerrainAoDownOp& op) {
+    return kernels_.terrainAoDown(op.params, buffer(op.depth), buffer(op.terrain), buffer(op.ao),
+                                  buffer(op.half_geometry), buffer(op.half_ao));
+  }
+  cl::Event launch(const TerrainAoBlurOp& op) {
+    return kernels_.terrainAoBlur(op.params, buffer(op.geometry), buffer(op.ao_in),
+                                  buffer(op.ao_base), buffer(op.out));
+  }
+  cl::Event launch(const TerrainAoUpOp& op) {
+    return kernels_.terrainAoUp(op.params, buffer(op.depth), buffer(op.terrain),
+                                buffer(op.half_change), buffer(op.ao_in), buffer(op.ao_out));
+  }
   cl::Event launch(const CombineTerrainOp& op) {
     return kernels_.combineTerrain(op.params, buffer(op.depth), buffer(op.terrain),
                                    buffer(op.terrain_smooth), buffer(op.combined),

@@ -190,6 +190,31 @@ cl::Event Kernels::terrainBlur(const TerrainBlurParams& p, const cl::Buffer& in,
   return launch(k, p.screen.width, p.screen.height);
 }
 
+cl::Event Kernels::terrainAoDown(const TerrainAoParams& p, const cl::Buffer& depth,
+                                 const cl::Buffer& terrain, const cl::Buffer& ao,
+                                 cl::Buffer& half_geometry, cl::Buffer& half_ao) {
+  cl::Kernel& k = kernel("terrain_ao", "ssao_terrain_ao_down", "", p.half_width);
+  setArgs(k, depth, terrain, ao, half_geometry, half_ao, p);
+  return launch(k, p.half_width, p.half_height);
+}
+
+cl::Event Kernels::terrainAoBlur(const TerrainAoParams& p, const cl::Buffer& geometry,
+                                 const cl::Buffer& ao_in, const cl::Buffer& ao_base,
+                                 cl::Buffer& out) {
+  cl::Kernel& k = kernel("terrain_ao", "ssao_terrain_ao_blur", p.horizontal ? "-D HORIZONTAL" : "",
+                         p.half_width);
+  setArgs(k, geometry, ao_in, ao_base, out, p);
+  return launch(k, p.half_width, p.half_height);
+}
+
+cl::Event Kernels::terrainAoUp(const TerrainAoParams& p, const cl::Buffer& depth,
+                               const cl::Buffer& terrain, const cl::Buffer& half_change,
+                               const cl::Buffer& ao_in, cl::Buffer& ao_out) {
+  cl::Kernel& k = kernel("terrain_ao", "ssao_terrain_ao_up", "", p.full.width);
+  setArgs(k, depth, terrain, half_change, ao_in, ao_out, p);
+  return launch(k, p.full.width, p.full.height);
+}
+
 cl::Event Kernels::combineTerrain(const CombineTerrainParams& p, const cl::Buffer& depth,
                                   const cl::Buffer& terrain, const cl::Buffer& terrain_smooth,
                                   cl::Buffer& combined, cl::Buffer* normals) {

@@ -48,6 +48,17 @@ class Kernels {
                               cl::Buffer& half_terrain);
   // One 1-D pass of the terrain blur; in and out must differ.
   cl::Event terrainBlur(const TerrainBlurParams& p, const cl::Buffer& in, cl::Buffer& out);
+  // The AO blur along the terrain (terrain_ao.cl): its half-resolution images, one 1-D pass
+  // (out differs from the inputs; the vertical pass writes the change from ao_base), and the
+  // change added to the full-resolution AO (ao_out differs from ao_in).
+  cl::Event terrainAoDown(const TerrainAoParams& p, const cl::Buffer& depth,
+                          const cl::Buffer& terrain, const cl::Buffer& ao,
+                          cl::Buffer& half_geometry, cl::Buffer& half_ao);
+  cl::Event terrainAoBlur(const TerrainAoParams& p, const cl::Buffer& geometry,
+                          const cl::Buffer& ao_in, const cl::Buffer& ao_base, cl::Buffer& out);
+  cl::Event terrainAoUp(const TerrainAoParams& p, const cl::Buffer& depth,
+                        const cl::Buffer& terrain, const cl::Buffer& half_change,
+                        const cl::Buffer& ao_in, cl::Buffer& ao_out);
   // combined = terrain_smooth (half resolution, interpolated) where the pixel shows the
   // terrain, else depth; normals (planar,
   // may be null) are set to NaN on the terrain pixels the blur moved.

@@ -65,6 +65,17 @@ class ReferenceBackend final : public Backend {
     reference::terrainDownsample(op.params, f(op.terrain), f(op.half_terrain));
   }
   void compute(const TerrainBlurOp& op) { reference::terrainBlur(op.params, f(op.in), f(op.out)); }
+  void compute(const TerrainAoDownOp& op) {
+    reference::terrainAoDown(op.params, f(op.depth), f(op.terrain), f(op.ao), f(op.half_geometry),
+                             f(op.half_ao));
+  }
+  void compute(const TerrainAoBlurOp& op) {
+    reference::terrainAoBlur(op.params, f(op.geometry), f(op.ao_in), f(op.ao_base), f(op.out));
+  }
+  void compute(const TerrainAoUpOp& op) {
+    reference::terrainAoUp(op.params, f(op.depth), f(op.terrain), f(op.half_change), f(op.ao_in),
+                           f(op.ao_out));
+  }
   void compute(const CombineTerrainOp& op) {
     reference::combineTerrain(op.params, f(op.depth), f(op.terrain), f(op.terrain_smooth),
                               f(op.combined), optionalVectors(op.normals));

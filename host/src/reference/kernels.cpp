@@ -1,6 +1,7 @@
 #include "reference/kernels.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <tuple>
@@ -10,9 +11,10 @@ namespace ssao::reference {
 namespace {
 
 using std::sqrt;
-#include "hash.h"      // the kernels' integer hash, shared verbatim
-#include "horizon.h"   // the horizon integral of gtao.cl
-#include "rotation.h"  // and their polynomial cos/sin of the per-pixel angle
+#include "hash.h"        // the kernels' integer hash, shared verbatim
+#include "horizon.h"     // the horizon integral of gtao.cl
+#include "rotation.h"    // and their polynomial cos/sin of the per-pixel angle
+#include "terrain_ao.h"  // the terrain AO blur's taps
 
 bool isSurface(float d, float sky_depth) {
   return ssao_is_surface(d, sky_depth);
@@ -327,6 +329,34 @@ void upsample(const ResampleParams& p, const float* half_ao, const float* half_d
   }
 }
 
+namespace {
+
+// cl/half.h's SSAO_HALF_NEIGHBOURS: the 2 x 2 half pixels full pixel (x, y) interpolates, with
+// their bilinear weights; odd pixels halfway to the next half pixel, or past the last one
+// extrapolated from the one before.
+struct HalfTap {
+  int hx, hy;
+  float weight;
+};
+
+std::array<HalfTap, 4> halfTaps(int x, int y, int half_width, int half_height) {
+  auto between = [](int full, int half_extent, int* h1, float* f) {
+    const int h0 = full / 2;
+    const bool next = h0 + 1 < half_extent;
+    *h1 = full % 2 ? (next ? h0 + 1 : std::max(h0 - 1, 0)) : h0;
+    *f = full % 2 && *h1 != h0 ? (next ? 0.5f : -0.5f) : 0.0f;
+    return h0;
+  };
+  int hx1 = 0, hy1 = 0;
+  float fx = 0, fy = 0;
+  const int hx0 = between(x, half_width, &hx1, &fx);
+  const int hy0 = between(y, half_height, &hy1, &fy);
+  return {HalfTap{hx0, hy0, (1 - fx) * (1 - fy)}, HalfTap{hx1, hy0, fx * (1 - fy)},
+          HalfTap{hx0, hy1, (1 - fx) * fy}, HalfTap{hx1, hy1, fx * fy}};
+}
+
+}  // namespace
+
 void terrainDownsample(const ResampleParams& p, const float* terrain, float* half_terrain) {
   for (int y = 0; y < p.half_height; ++y)
     for (int x = 0; x < p.half_width; ++x)
@@ -405,6 +435,119 @@ void terrainBlur(const TerrainBlurParams& p, const float* in, float* out) {
   }
 }
 
+namespace {
+
+// cl/terrain_ao.cl's NOT_TERRAIN and terrain_ao_on_terrain.
+constexpr float kNotTerrain = 1e30f;
+
+bool onTerrain(float d, float t, float sky_depth, float epsilon) {
+  return isSurface(t, sky_depth) && !(d < t * (1.0f - epsilon));
+}
+
+}  // namespace
+
+void terrainAoDown(const TerrainAoParams& p, const float* depth, const float* terrain,
+                   const float* ao, float* half_geometry, float* half_ao) {
+  for (int hy = 0; hy < p.half_height; ++hy) {
+    for (int hx = 0; hx < p.half_width; ++hx) {
+      const size_t full = static_cast<size_t>(2 * hy) * p.full.width + 2 * hx;
+      const size_t half = static_cast<size_t>(hy) * p.half_width + hx;
+      const float d = depth[full];
+      const bool on_terrain = onTerrain(d, terrain[full], p.full.sky_depth, p.epsilon);
+      half_geometry[half] = on_terrain ? d
+                            : isSurface(d, p.full.sky_depth)
+                                ? -d
+                                : std::numeric_limits<float>::infinity();
+      half_ao[half] = ao[full];
+    }
+  }
+}
+
+void terrainAoBlur(const TerrainAoParams& p, const float* geometry, const float* ao_in,
+                   const float* ao_base, float* out) {
+  const ScreenParams& s = p.full;
+  const int width = p.half_width, height = p.half_height;
+  const bool horizontal = p.horizontal != 0, ortho = s.ortho != 0;
+  const int extent = horizontal ? width : height;
+  const float along_a = horizontal ? 2.0f * s.scale_x / width : -2.0f * s.scale_y / height;
+  const float along_b =
+      horizontal ? s.scale_x * (1.0f / width - 1.0f) : s.scale_y * (1.0f - 1.0f / height);
+  constexpr int offsets[SSAO_TERRAIN_AO_TAPS] = SSAO_TERRAIN_AO_OFFSETS;
+  constexpr float shares[SSAO_TERRAIN_AO_TAPS] = SSAO_TERRAIN_AO_SHARES;
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      const size_t idx = static_cast<size_t>(y) * width + x;
+      const float g0 = geometry[idx];
+      if (!isSurface(g0, s.sky_depth)) {
+        out[idx] = horizontal ? ao_in[idx] : kNotTerrain;
+        continue;
+      }
+      auto at = [&](int q) {
+        return horizontal ? static_cast<size_t>(y) * width + q : static_cast<size_t>(q) * width + x;
+      };
+      const int pos = horizontal ? x : y;
+      const float across_ndc = horizontal ? s.scale_y * (1.0f - 2.0f * (y + 0.5f) / height)
+                                          : s.scale_x * (2.0f * (x + 0.5f) / width - 1.0f);
+      const float m0 = ortho ? 1.0f : g0;
+      const float e0 = (along_a * pos + along_b) * m0;
+      const float across2 = ortho ? 1.0f : 1.0f + across_ndc * across_ndc;
+      // The terrain taps (squared distance, AO, share); the nearest object among the taps
+      // shortens the radius.
+      struct Tap {
+        float r2, ao, share;
+      };
+      std::vector<Tap> taps;
+      float object2 = 1e30f;
+      for (int k = 0; k < SSAO_TERRAIN_AO_TAPS; ++k) {
+        for (const int offset : {-offsets[k], offsets[k]}) {
+          const int q = pos + offset;
+          if (q < 0 || q > extent - 1) continue;
+          const float g = geometry[at(q)], d = std::fabs(g);
+          if (!isSurface(d, s.sky_depth)) continue;
+          const float m = ortho ? 1.0f : d;
+          const float e = (along_a * q + along_b) * m - e0, z = d - g0;
+          const float r2 = e * e + across2 * z * z;
+          if (g > 0.0f)
+            taps.push_back({r2, ao_in[at(q)], shares[k]});
+          else
+            object2 = std::min(object2, r2);
+        }
+      }
+      const float radius = std::min(p.radius, p.object_scale * std::sqrt(object2));
+      const float inv_r2 = 1.0f / std::max(radius * radius, 1e-30f);
+      float sum = ao_in[idx], weight_sum = 1.0f;
+      for (const Tap& tap : taps) {
+        const float u = std::min(tap.r2 * inv_r2, 1.0f);
+        const float w = tap.share * (1.0f - u) * (1.0f - u);
+        sum += w * tap.ao;
+        weight_sum += w;
+      }
+      out[idx] = horizontal ? sum / weight_sum : sum / weight_sum - ao_base[idx];
+    }
+  }
+}
+
+void terrainAoUp(const TerrainAoParams& p, const float* depth, const float* terrain,
+                 const float* half_change, const float* ao_in, float* ao_out) {
+  const ScreenParams& s = p.full;
+  for (int y = 0; y < s.height; ++y) {
+    for (int x = 0; x < s.width; ++x) {
+      const size_t i = static_cast<size_t>(y) * s.width + x;
+      ao_out[i] = ao_in[i];
+      if (!onTerrain(depth[i], terrain[i], s.sky_depth, p.epsilon)) continue;
+      float change = 0.0f;
+      bool complete = true;
+      for (const HalfTap& tap : halfTaps(x, y, p.half_width, p.half_height)) {
+        if (tap.weight == 0.0f) continue;
+        const size_t h = static_cast<size_t>(tap.hy) * p.half_width + tap.hx;
+        complete = complete && half_change[h] < kNotTerrain;
+        change += tap.weight * half_change[h];
+      }
+      if (complete) ao_out[i] = std::min(std::max(ao_in[i] + change, 0.0f), 1.0f);
+    }
+  }
+}
+
 void combineTerrain(const CombineTerrainParams& p, const float* depth, const float* terrain,
                     const float* terrain_smooth, float* combined, glm::vec3* normals) {
   const ScreenParams& s = p.screen;
@@ -418,27 +561,13 @@ void combineTerrain(const CombineTerrainParams& p, const float* depth, const flo
       const bool on_terrain = isSurface(t, s.sky_depth) && !(depth[i] < t * (1.0f - p.epsilon));
       // The smoothed terrain at half resolution (half pixel (hx, hy) = full pixel (2hx, 2hy)),
       // bilinear in value; with a neighbour on the sky, the pixel's own terrain.
-      // Odd pixels halfway to the next half pixel, or past the last one extrapolated.
-      auto between = [](int full, int half_extent, int* h1, float* f) {
-        const int h0 = full / 2;
-        const bool next = h0 + 1 < half_extent;
-        *h1 = full % 2 ? (next ? h0 + 1 : std::max(h0 - 1, 0)) : h0;
-        *f = full % 2 && *h1 != h0 ? (next ? 0.5f : -0.5f) : 0.0f;
-        return h0;
-      };
-      int hx1 = 0, hy1 = 0;
-      float fx = 0, fy = 0;
-      const int hx0 = between(x, p.half_width, &hx1, &fx);
-      const int hy0 = between(y, p.half_height, &hy1, &fy);
       float v = 0.0f;
       bool complete = true;
-      for (const auto& [hx, hy, w] :
-           {std::tuple{hx0, hy0, (1 - fx) * (1 - fy)}, std::tuple{hx1, hy0, fx * (1 - fy)},
-            std::tuple{hx0, hy1, (1 - fx) * fy}, std::tuple{hx1, hy1, fx * fy}}) {
-        if (w == 0.0f) continue;
-        const float sm = terrain_smooth[hy * p.half_width + hx];
+      for (const HalfTap& tap : halfTaps(x, y, p.half_width, p.half_height)) {
+        if (tap.weight == 0.0f) continue;
+        const float sm = terrain_smooth[tap.hy * p.half_width + tap.hx];
         complete = complete && isSurface(sm, s.sky_depth);
-        v += w * value(sm);
+        v += tap.weight * value(sm);
       }
       const float smooth = complete && v > 0.0f ? value(v) : t;
       combined[i] = on_terrain ? smooth : depth[i];

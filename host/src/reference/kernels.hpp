@@ -37,6 +37,16 @@ void terrainDownsample(const ResampleParams& p, const float* terrain, float* hal
 // cl/terrain.cl: one 1-D pass of the terrain blur.
 void terrainBlur(const TerrainBlurParams& p, const float* in, float* out);
 
+// cl/terrain_ao.cl: the AO blur along the terrain, its half-resolution images, one 1-D pass at
+// half resolution (the vertical one writes the change from ao_base), and the change added to
+// the AO.
+void terrainAoDown(const TerrainAoParams& p, const float* depth, const float* terrain,
+                   const float* ao, float* half_geometry, float* half_ao);
+void terrainAoBlur(const TerrainAoParams& p, const float* geometry, const float* ao_in,
+                   const float* ao_base, float* out);
+void terrainAoUp(const TerrainAoParams& p, const float* depth, const float* terrain,
+                 const float* half_change, const float* ao_in, float* ao_out);
+
 // cl/terrain.cl. normals may be null.
 void combineTerrain(const CombineTerrainParams& p, const float* depth, const float* terrain,
                     const float* terrain_smooth, float* combined, glm::vec3* normals);
