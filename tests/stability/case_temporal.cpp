@@ -146,10 +146,10 @@ std::vector<Case> temporalCases() {
                     "a slow orbit is the hardest motion: the half-scale AO changes most"),
         motionCases(
             "bumpy_terrain, orbit 0.05°/frame", {"stability/bumpy_terrain", true, 0.05f},
-            {{0.85, 0.46, 0.52, 1.1, 1.1, 1.42, 1.05}, {1.77, 1.5, 1.52, 2.0, 2.0, 2.35, 2.0}},
+            {{0.85, 0.46, 0.52, 1.1, 1.1, 1.42, 0.45}, {1.77, 1.5, 1.52, 2.0, 2.0, 2.35, 1.5}},
             "over a bumpy surface the unblurred AO swims (its change above the "
             "truth's); double depth keeps this relief, which is real at the AO radius, and "
-            "changes about as the Default does")})
+            "its AO blur along the terrain makes it the steadiest mode")})
     cases.insert(cases.end(), list.begin(), list.end());
   return cases;
 }
