@@ -45,6 +45,18 @@ __kernel void ssao_terrain_ao_down(__global const float* depth, __global const f
   }
 }
 
+// Tap `offset` of the blur's pass: whether it shows a surface, and the terrain, and its squared
+// distance from the centre (e along the pass, across_ndc * z across it, 0 under an orthographic
+// camera, and z in depth).
+#define TERRAIN_AO_TAP(offset)                                                    \
+  const float g = SSAO_PASS_TAP(geometry, offset);                                \
+  const float d = fmax(g, -g);                                                    \
+  const int surface = SSAO_PASS_ON_IMAGE(offset) & ssao_is_surface(d, sky_depth); \
+  const int tap_terrain = surface & (g > 0.0f);                                   \
+  const float m = ortho ? 1.0f : d;                                               \
+  const float e = (along_a * (pos + (offset)) + along_b) * m - e0, z = d - d0;    \
+  const float r2 = e * e + across2 * z * z
+
 // One 1-D pass at half resolution (build option HORIZONTAL). Each tap weighs by its share of the
 // pass (terrain_ao.h) times the biweight of its 3-D distance from the centre over the radius:
 // a tap on another surface (a hill before the terrain behind it) weighs nothing. The horizontal
@@ -68,40 +80,30 @@ __kernel void ssao_terrain_ao_blur(__global const float* geometry, __global cons
   const float along_a = -2.0f * scale_y / height, along_b = scale_y * (1.0f - 1.0f / height);
   const float across_ndc = scale_x * (2.0f * (x + 0.5f) / width - 1.0f);
 #endif
-  // A tap's offset from the centre: e along the pass, across_ndc * z across it (0 under an
-  // orthographic camera) and z in depth.
   const float m0 = ortho ? 1.0f : d0;
   const float e0 = (along_a * pos + along_b) * m0;
   const float across2 = ortho ? 1.0f : 1.0f + across_ndc * across_ndc;
   const int offsets[SSAO_TERRAIN_AO_TAPS] = SSAO_TERRAIN_AO_OFFSETS;
   const float shares[SSAO_TERRAIN_AO_TAPS] = SSAO_TERRAIN_AO_SHARES;
 
-  // The taps' squared distances (1e30 off the terrain) and AO; an object among them shortens
-  // the radius.
-  float dist2[2 * SSAO_TERRAIN_AO_TAPS], value[2 * SSAO_TERRAIN_AO_TAPS];
+  // Two loops over the same taps, the first for the nearest object (which shortens the radius),
+  // the second for the weighted mean: reloading a tap is cheaper than keeping 40 values live.
   float object2 = 1e30f;  // the nearest object's squared distance
 #pragma unroll
   for (int i = 0; i < 2 * SSAO_TERRAIN_AO_TAPS; ++i) {
-    const int offset = (i & 1) ? offsets[i >> 1] : -offsets[i >> 1];
-    const float g = SSAO_PASS_TAP(geometry, offset);
-    const float d = fmax(g, -g);
-    const int surface = SSAO_PASS_ON_IMAGE(offset) & ssao_is_surface(d, sky_depth);
-    const int tap_terrain = surface & (g > 0.0f);
-    const float m = ortho ? 1.0f : d;
-    const float e = (along_a * (pos + offset) + along_b) * m - e0, z = d - d0;
-    const float r2 = e * e + across2 * z * z;
+    TERRAIN_AO_TAP((i & 1) ? offsets[i >> 1] : -offsets[i >> 1]);
     object2 = (surface & !tap_terrain) ? fmin(object2, r2) : object2;
-    dist2[i] = tap_terrain ? r2 : 1e30f;
-    value[i] = SSAO_PASS_TAP(ao_in, offset);
   }
   const float radius = fmin(p.radius, p.object_scale * sqrt(object2));
   const float inv_r2 = 1.0f / fmax(radius * radius, 1e-30f);
   float sum = a0, weight_sum = 1.0f;
 #pragma unroll
   for (int i = 0; i < 2 * SSAO_TERRAIN_AO_TAPS; ++i) {
-    const float u = fmin(dist2[i] * inv_r2, 1.0f);
+    const int offset = (i & 1) ? offsets[i >> 1] : -offsets[i >> 1];
+    TERRAIN_AO_TAP(offset);
+    const float u = tap_terrain ? fmin(r2 * inv_r2, 1.0f) : 1.0f;
     const float w = shares[i >> 1] * (1.0f - u) * (1.0f - u);
-    sum += w * value[i];
+    sum += w * SSAO_PASS_TAP(ao_in, offset);
     weight_sum += w;
   }
 #ifdef HORIZONTAL
