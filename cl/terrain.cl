@@ -5,7 +5,7 @@
 // combined buffer feeds the SSAO passes. On terrain pixels the blur moved, the renderer's
 // normals belong to the facets, so they are marked unusable (NaN) and the normals pass
 // reconstructs them from the smoothed depth.
-#include "half.h"
+#include "half_resolution.h"
 #include "screen.h"
 
 #ifndef TAPS

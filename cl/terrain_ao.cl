@@ -11,7 +11,7 @@
 // Only terrain pixels are blurred or averaged, and an object near the pixel (a rock resting on
 // the terrain) shortens the radius to object_scale times its distance, so the contact
 // occlusion it casts on the terrain stays where it is.
-#include "half.h"
+#include "half_resolution.h"
 #include "screen.h"
 #include "terrain_ao.h"
 

@@ -331,9 +331,9 @@ void upsample(const ResampleParams& p, const float* half_ao, const float* half_d
 
 namespace {
 
-// cl/half.h's SSAO_HALF_NEIGHBOURS: the 2 x 2 half pixels full pixel (x, y) interpolates, with
-// their bilinear weights; odd pixels halfway to the next half pixel, or past the last one
-// extrapolated from the one before.
+// cl/half_resolution.h's SSAO_HALF_NEIGHBOURS: the 2 x 2 half pixels full pixel (x, y)
+// interpolates, with their bilinear weights; odd pixels halfway to the next half pixel, or past the
+// last one extrapolated from the one before.
 struct HalfTap {
   int hx, hy;
   float weight;

@@ -1,6 +1,6 @@
 // The half-resolution images of double depth: half pixel (hx, hy) is full pixel (2 hx, 2 hy).
-#ifndef SSAO_CL_HALF_H
-#define SSAO_CL_HALF_H
+#ifndef SSAO_CL_HALF_RESOLUTION_H
+#define SSAO_CL_HALF_RESOLUTION_H
 
 // The 2 x 2 half pixels a full pixel (x, y) interpolates bilinearly: (hx0 | hx1, hy0 | hy1) with
 // weights w00, w10, w01, w11 (those of hx1 and hy1 are 0 on even columns and rows). An odd
