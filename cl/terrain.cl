@@ -38,7 +38,7 @@ __kernel void ssao_combine_terrain(__global const float* depth, __global const f
   const float d = depth[idx], t = terrain[idx];
   // The pixel shows the terrain when the scene's depth is the terrain's (within epsilon); an
   // object in front of the terrain, or a pixel without terrain, keeps the scene's depth.
-  const int on_terrain = ssao_is_surface(t, sky_depth) && !(d < t * (1.0f - p.epsilon));
+  const int on_terrain = ssao_on_terrain(d, t, sky_depth, p.epsilon);
   SSAO_HALF_NEIGHBOURS(x, y, half_width, half_height);
   const float s00 = terrain_smooth[hy0 * half_width + hx0];
   const float s10 = terrain_smooth[hy0 * half_width + hx1];

@@ -18,11 +18,6 @@
 // The vertical pass's change where the pixel is not on the terrain.
 #define NOT_TERRAIN 1e30f
 
-// Whether a full pixel shows the terrain: the scene's depth is the terrain's (within epsilon).
-inline int terrain_ao_on_terrain(float d, float t, float sky_depth, float epsilon) {
-  return ssao_is_surface(t, sky_depth) && !(d < t * (1.0f - epsilon));
-}
-
 // Half pixel (hx, hy) from full pixel (2 hx, 2 hy): its AO, and its geometry, the depth where it
 // shows the terrain, minus the depth where it shows an object, and infinity elsewhere (the sky,
 // invalid depths).
@@ -36,7 +31,7 @@ __kernel void ssao_terrain_ao_down(__global const float* depth, __global const f
   const int hx = SSAO_COLUMN(gx, half_width), hy = min(gy, half_height - 1);
   const size_t i_full = (size_t)(2 * hy) * width + 2 * hx;
   const float d = depth[i_full], t = terrain[i_full];
-  const int on_terrain = terrain_ao_on_terrain(d, t, sky_depth, p.epsilon);
+  const int on_terrain = ssao_on_terrain(d, t, sky_depth, p.epsilon);
   const int surface = ssao_is_surface(d, sky_depth);
   const size_t i_half = (size_t)hy * half_width + hx;
   if (gx < half_width && gy < half_height) {
@@ -134,7 +129,7 @@ __kernel void ssao_terrain_ao_up(__global const float* depth, __global const flo
   const int complete =
       c00 < NOT_TERRAIN && c10 < NOT_TERRAIN && c01 < NOT_TERRAIN && c11 < NOT_TERRAIN;
   const float change = w00 * c00 + w10 * c10 + w01 * c01 + w11 * c11;
-  const int apply = complete && terrain_ao_on_terrain(d, t, sky_depth, p.epsilon);
+  const int apply = complete && ssao_on_terrain(d, t, sky_depth, p.epsilon);
   const float out = apply ? fmin(fmax(a + change, 0.0f), 1.0f) : a;
   if (gx < width && gy < height) ao_out[idx] = out;
 }

@@ -111,7 +111,7 @@ struct FramePlan {
   ScreenParams full{}, half{};
   bool upload_normals = false, upload_terrain = false;  // besides the depth
   std::vector<Pass> render;
-  std::vector<Pass> finish;  // after BlurSSAO's passes, at full resolution (double depth)
+  std::vector<Pass> finish;  // after BlurSSAO's passes and the upsample (double depth's AO blur)
   // The work resolution's AO, scratch and depth, and the full-resolution depth after the
   // double-depth combine: what the blur and the upsample read.
   Image ao = Image::Ao, scratch = Image::AoScratch, depth = Image::Depth;

@@ -437,12 +437,8 @@ void terrainBlur(const TerrainBlurParams& p, const float* in, float* out) {
 
 namespace {
 
-// cl/terrain_ao.cl's NOT_TERRAIN and terrain_ao_on_terrain.
+// cl/terrain_ao.cl's NOT_TERRAIN.
 constexpr float kNotTerrain = 1e30f;
-
-bool onTerrain(float d, float t, float sky_depth, float epsilon) {
-  return isSurface(t, sky_depth) && !(d < t * (1.0f - epsilon));
-}
 
 }  // namespace
 
@@ -453,7 +449,7 @@ void terrainAoDown(const TerrainAoParams& p, const float* depth, const float* te
       const size_t full = static_cast<size_t>(2 * hy) * p.full.width + 2 * hx;
       const size_t half = static_cast<size_t>(hy) * p.half_width + hx;
       const float d = depth[full];
-      const bool on_terrain = onTerrain(d, terrain[full], p.full.sky_depth, p.epsilon);
+      const bool on_terrain = ssao_on_terrain(d, terrain[full], p.full.sky_depth, p.epsilon);
       half_geometry[half] = on_terrain ? d
                             : isSurface(d, p.full.sky_depth)
                                 ? -d
@@ -474,6 +470,11 @@ void terrainAoBlur(const TerrainAoParams& p, const float* geometry, const float*
       horizontal ? s.scale_x * (1.0f / width - 1.0f) : s.scale_y * (1.0f - 1.0f / height);
   constexpr int offsets[SSAO_TERRAIN_AO_TAPS] = SSAO_TERRAIN_AO_OFFSETS;
   constexpr float shares[SSAO_TERRAIN_AO_TAPS] = SSAO_TERRAIN_AO_SHARES;
+  struct Tap {
+    float r2, ao, share;
+  };
+  std::vector<Tap> taps;
+  taps.reserve(2 * SSAO_TERRAIN_AO_TAPS);
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
       const size_t idx = static_cast<size_t>(y) * width + x;
@@ -493,10 +494,7 @@ void terrainAoBlur(const TerrainAoParams& p, const float* geometry, const float*
       const float across2 = ortho ? 1.0f : 1.0f + across_ndc * across_ndc;
       // The terrain taps (squared distance, AO, share); the nearest object among the taps
       // shortens the radius.
-      struct Tap {
-        float r2, ao, share;
-      };
-      std::vector<Tap> taps;
+      taps.clear();
       float object2 = 1e30f;
       for (int k = 0; k < SSAO_TERRAIN_AO_TAPS; ++k) {
         for (const int offset : {-offsets[k], offsets[k]}) {
@@ -534,7 +532,7 @@ void terrainAoUp(const TerrainAoParams& p, const float* depth, const float* terr
     for (int x = 0; x < s.width; ++x) {
       const size_t i = static_cast<size_t>(y) * s.width + x;
       ao_out[i] = ao_in[i];
-      if (!onTerrain(depth[i], terrain[i], s.sky_depth, p.epsilon)) continue;
+      if (!ssao_on_terrain(depth[i], terrain[i], s.sky_depth, p.epsilon)) continue;
       float change = 0.0f;
       bool complete = true;
       for (const HalfTap& tap : halfTaps(x, y, p.half_width, p.half_height)) {
@@ -558,7 +556,7 @@ void combineTerrain(const CombineTerrainParams& p, const float* depth, const flo
     for (int x = 0; x < s.width; ++x) {
       const int i = y * s.width + x;
       const float t = terrain[i];
-      const bool on_terrain = isSurface(t, s.sky_depth) && !(depth[i] < t * (1.0f - p.epsilon));
+      const bool on_terrain = ssao_on_terrain(depth[i], t, s.sky_depth, p.epsilon);
       // The smoothed terrain at half resolution (half pixel (hx, hy) = full pixel (2hx, 2hy)),
       // bilinear in value; with a neighbour on the sky, the pixel's own terrain.
       float v = 0.0f;
