@@ -1,4 +1,5 @@
 #pragma once
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -18,12 +19,18 @@ using Args = std::vector<std::string>;
 //   for (ArgCursor arg(args); arg.next();) if (arg.current() == "-o") out = arg.value(); ...
 class ArgCursor {
  public:
-  explicit ArgCursor(const Args& args) : args_(args) {}
+  // `repeatable`: the options that may take a value more than once (--set).
+  explicit ArgCursor(const Args& args, std::set<std::string> repeatable = {})
+      : args_(args), repeatable_(std::move(repeatable)) {}
   bool next() { return ++index_ < args_.size(); }
   const std::string& current() const { return args_[index_]; }
-  // The argument after the current option, consumed; a UsageError when there is none.
+  // The argument after the current option, consumed; a UsageError when there is none, or when
+  // the option was given before and is not repeatable (the last would silently win).
   const std::string& value() {
     if (index_ + 1 >= args_.size()) throw UsageError(current() + " needs a value");
+    const std::string option = current() == "-o" ? "--output" : current();
+    if (!repeatable_.count(option) && !given_.insert(option).second)
+      throw UsageError(option + " is given more than once");
     return args_[++index_];
   }
   // For a command with one positional argument: the current one, when it is not an option,
@@ -37,6 +44,7 @@ class ArgCursor {
 
  private:
   const Args& args_;
+  std::set<std::string> repeatable_, given_;
   size_t index_ = static_cast<size_t>(-1);  // next() moves to 0 first
 };
 

@@ -250,10 +250,14 @@ int compareCommand(const Args& args) {
     const std::vector<float> difference =
         aoDifference(w, h, cand[o.cand_channel], ref[ref_channel], depth_values, o.options);
     StagedOutputs outputs;
-    if (!o.diff.empty()) writeSingleChannelExr(outputs.stage(o.diff), w, h, difference, "Y");
+    if (!o.diff.empty())
+      outputs.write(o.diff, [&](const std::string& path) {
+        writeSingleChannelExr(path, w, h, difference, "Y");
+      });
     if (!o.diff_png.empty())
-      writeRgbPng(outputs.stage(o.diff_png), w, h,
-                  diffColours(w, h, difference, depth_values, o.options));
+      outputs.write(o.diff_png, [&](const std::string& path) {
+        writeRgbPng(path, w, h, diffColours(w, h, difference, depth_values, o.options));
+      });
     outputs.commit();
   }
 

@@ -113,11 +113,16 @@ FrameResult FrameRenderer::write(RenderedFrame& r) {
   const GBuffer& g = r.loaded.gbuffer;
   WallTimes& wall = r.loaded.wall;
   StagedOutputs outputs;
-  if (o.merge)
-    writeMergedExr(o.input, outputs.stage(o.output), r.ao, o.merge_options);
-  else
-    writeSingleChannelExr(outputs.stage(o.output), g.width, g.height, r.ao, "Y");
-  if (!o.png.empty()) writeGrayPng(outputs.stage(o.png), g.width, g.height, r.ao);
+  outputs.write(o.output, [&](const std::string& path) {
+    if (o.merge)
+      writeMergedExr(o.input, path, r.ao, o.merge_options);
+    else
+      writeSingleChannelExr(path, g.width, g.height, r.ao, "Y");
+  });
+  if (!o.png.empty())
+    outputs.write(o.png, [&](const std::string& path) {
+      writeGrayPng(path, g.width, g.height, r.ao);
+    });
   wall.mark("exr_write");
   if (!o.report.empty()) {
     const RenderRecord record{o,
@@ -129,7 +134,7 @@ FrameResult FrameRenderer::write(RenderedFrame& r) {
                               r.timings,
                               r.runs_before,
                               wall.phases()};
-    writeText(outputs.stage(o.report), reportJson(record));
+    outputs.write(o.report, [&](const std::string& path) { writeText(path, reportJson(record)); });
   }
   outputs.commit();
   wall.mark("commit");

@@ -36,15 +36,13 @@ Placeholder printfAt(const std::string& path, size_t at, const std::string& opti
   return p;
 }
 
+// The printf placeholders of `path` ("%%" is a literal '%'); when it has none, its runs of '#'.
+// So a name with %04d may hold a literal '#'.
 std::vector<Placeholder> placeholders(const std::string& path, const std::string& option) {
   std::vector<Placeholder> found;
   for (size_t i = 0; i < path.size();) {
-    if (path[i] == '#') {
-      size_t end = i;
-      while (end < path.size() && path[end] == '#') ++end;
-      if (end - i > 18) throw UsageError(option + ": more than 18 '#' in '" + path + "'");
-      found.push_back({i, end - i, static_cast<int>(end - i)});
-      i = end;
+    if (path.compare(i, 2, "%%") == 0) {
+      i += 2;
     } else if (path[i] == '%') {
       const Placeholder p = printfAt(path, i, option);
       if (p.length) found.push_back(p);
@@ -53,7 +51,43 @@ std::vector<Placeholder> placeholders(const std::string& path, const std::string
       ++i;
     }
   }
+  if (!found.empty()) return found;
+  for (size_t i = 0; i < path.size();) {
+    if (path[i] == '#') {
+      size_t end = i;
+      while (end < path.size() && path[end] == '#') ++end;
+      if (end - i > 18) throw UsageError(option + ": more than 18 '#' in '" + path + "'");
+      found.push_back({i, end - i, static_cast<int>(end - i)});
+      i = end;
+    } else {
+      ++i;
+    }
+  }
   return found;
+}
+
+// A pattern's literal text: "%%" stands for '%'.
+std::string literal(const std::string& text) {
+  std::string out;
+  for (size_t i = 0; i < text.size(); ++i) {
+    out += text[i];
+    if (text[i] == '%' && i + 1 < text.size() && text[i + 1] == '%') ++i;
+  }
+  return out;
+}
+
+// True when `path` would read as a pattern (a malformed placeholder counts).
+bool looksLikePattern(const std::string& path) {
+  try {
+    return FramePattern::hasPlaceholder(path, "input");
+  } catch (const UsageError&) {
+    return true;
+  }
+}
+
+bool isFile(const std::string& path) {
+  std::error_code ignored;
+  return std::filesystem::is_regular_file(path, ignored);
 }
 
 long frameNumber(const std::string& text, const std::string& whole) {
@@ -92,8 +126,8 @@ std::optional<FramePattern> FramePattern::parse(const std::string& path,
     throw UsageError(option + ": '" + path + "' has " + std::to_string(found.size()) +
                      " frame placeholders; one is allowed");
   FramePattern p;
-  p.before_ = path.substr(0, found[0].at);
-  p.after_ = path.substr(found[0].at + found[0].length);
+  p.before_ = literal(path.substr(0, found[0].at));
+  p.after_ = literal(path.substr(found[0].at + found[0].length));
   p.width_ = found[0].width;
   return p;
 }
@@ -144,6 +178,12 @@ std::optional<long> frameNumberOf(const std::string& path) {
 std::vector<FrameFiles> expandFrames(const SequenceRequest& r) {
   if (r.inputs.empty()) throw UsageError("render needs an input EXR");
   const bool frames_given = !r.frames.empty();
+  // One existing file and no --frames: every name is literal ('take#2.exr', '100%.exr'), but
+  // for a shell glob that matched one numbered file of a sequence with -o a pattern.
+  const bool one_file = !frames_given && r.inputs.size() == 1 && isFile(r.inputs[0]);
+  if (one_file && (looksLikePattern(r.inputs[0]) || !looksLikePattern(r.output) ||
+                   !frameNumberOf(r.inputs[0])))
+    return {{std::nullopt, r.inputs[0], r.output, r.png, r.report}};
   const auto input_pattern = FramePattern::parse(r.inputs[0], "input");
   for (size_t i = 1; i < r.inputs.size(); ++i)
     if (FramePattern::hasPlaceholder(r.inputs[i], "input") || input_pattern)

@@ -1,5 +1,6 @@
 #include "options.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -66,6 +67,10 @@ const std::string kCompareOptions =
     "  --diff-png FILE.png     the difference in colour: blue too dark, red too open\n"
     "  --json                  the metrics as JSON instead of a table\n";
 
+// OpenEXR's 255 bytes of a channel name, less the ".Y" of the AO channel (a Blender file's view
+// layer prefix is checked when the file is read).
+constexpr size_t kMaxLayerName = 253;
+
 const std::string kHelpOption = "  -h, --help              this text\n";
 
 }  // namespace
@@ -124,7 +129,7 @@ RenderOptions parseRenderOptions(const std::vector<std::string>& args) {
   std::vector<std::pair<std::string, std::string>> sets;
   std::string merge_option;  // the last of --layer, --half, --compression given
 
-  for (ArgCursor arg(args); arg.next();) {
+  for (ArgCursor arg(args, {"--set"}); arg.next();) {
     const std::string& a = arg.current();
     if (a == "-h" || a == "--help") {
       o.help = true;
@@ -191,8 +196,13 @@ RenderOptions parseRenderOptions(const std::vector<std::string>& args) {
       o.merge_options.layer = arg.value();
       merge_option = a;
       const std::string& l = o.merge_options.layer;
-      if (l.empty() || l.front() == '.' || l.back() == '.' || l.find("..") != std::string::npos)
-        throw UsageError("--layer needs a name like SSAO or AO.extra, not '" + l + "'");
+      if (l.empty() || l.front() == '.' || l.back() == '.' || l.find("..") != std::string::npos ||
+          std::any_of(l.begin(), l.end(), [](unsigned char c) { return c < 0x20 || c == 0x7f; }))
+        throw UsageError("--layer needs a name like SSAO or AO.extra (no control characters)");
+      if (l.size() > kMaxLayerName)
+        throw UsageError("--layer: at most " + std::to_string(kMaxLayerName) +
+                         " bytes (OpenEXR's limit on a channel name, with '.Y'), not " +
+                         std::to_string(l.size()));
     } else if (a == "--half") {
       o.merge_options.half = true;
       merge_option = a;

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "io/temporary_file.hpp"
 #include "ssao/error.hpp"
 
 namespace ssao::cli {
@@ -90,13 +91,19 @@ void checkDestination(const std::string& path) {
 }
 
 void writeText(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::trunc);
-  out << text;
-  if (!out) throw Error("cannot write '" + path + "'");
+  try {
+    TemporaryFile file(path);
+    file.write(text);
+    file.commit();
+  } catch (const Error& e) {
+    throw Error("cannot write '" + path + "': " + e.what());
+  }
 }
 
 StagedOutputs::~StagedOutputs() {
-  for (const Entry& e : entries_) std::remove(e.staged.c_str());
+  for (const Entry& e : entries_)
+    if (e.through) std::remove(e.staged.c_str());
+  entries_.clear();  // the reserved names of the others go with their TemporaryFile
   if (!directory_.empty()) ::rmdir(directory_.c_str());
 }
 
@@ -107,22 +114,42 @@ std::string StagedOutputs::temporaryDirectory() {
     if (ec || ::mkdtemp(pattern.data()) == nullptr)
       throw Error("cannot create a temporary directory: " + (ec ? ec.message() : reason()));
     directory_ = pattern;
+    directory_registration_ = RemovedOnSignal(directory_, true);
   }
   return directory_;
 }
 
-std::string StagedOutputs::stage(const std::string& target) {
+void StagedOutputs::write(const std::string& target,
+                          const std::function<void(const std::string&)>& write_to) {
   Entry e;
   e.target = target;
   e.through = writesThrough(target);
   if (e.through) {
-    e.staged = temporaryDirectory() + "/" + std::to_string(entries_.size()) + "-" +
-               fs::path(target).filename().string();
+    // A private directory: any short name will do, and the extension keeps it recognisable.
+    const std::string extension = fs::path(target).extension().string();
+    e.staged = temporaryDirectory() + "/" + std::to_string(entries_.size()) +
+               (extension.size() <= 16 ? extension : "");
+    e.registration = RemovedOnSignal(e.staged);
   } else {
-    e.staged = target + ".partial-" + std::to_string(::getpid());
+    // The name is reserved by creating the file; the writer replaces it with a rename.
+    try {
+      e.reserved = std::make_unique<TemporaryFile>(target);
+    } catch (const Error& error) {
+      throw Error("cannot write '" + target + "': " + error.what());
+    }
+    e.staged = e.reserved->path();
   }
-  entries_.push_back(e);
-  return entries_.back().staged;
+  entries_.push_back(std::move(e));
+  const std::string& staged = entries_.back().staged;
+  try {
+    write_to(staged);
+  } catch (const std::exception& error) {
+    std::string message = error.what();
+    for (size_t at = message.find(staged); at != std::string::npos;
+         at = message.find(staged, at + target.size()))
+      message.replace(at, staged.size(), target);
+    throw Error(oneLine(message));
+  }
 }
 
 void StagedOutputs::commit() {
@@ -130,9 +157,14 @@ void StagedOutputs::commit() {
   // Writing through first: when one fails, nothing has been renamed into place yet.
   for (const Entry& e : entries_)
     if (e.through) copyInto(e.staged, e.target);
-  for (const Entry& e : entries_)
-    if (!e.through && std::rename(e.staged.c_str(), e.target.c_str()) != 0)
-      throw Error("cannot move the output into place at '" + e.target + "'");
+  for (const Entry& e : entries_) {
+    if (e.through) continue;
+    try {
+      e.reserved->commit();
+    } catch (const Error& error) {
+      throw Error("cannot move the output into place at '" + e.target + "': " + error.what());
+    }
+  }
   for (const Entry& e : entries_)
     if (e.through) std::remove(e.staged.c_str());
   entries_.clear();

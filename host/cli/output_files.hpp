@@ -1,6 +1,10 @@
 #pragma once
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
+
+#include "io/temporary_file.hpp"
 
 namespace ssao::cli {
 
@@ -26,9 +30,10 @@ void writeText(const std::string& path, const std::string& text);
 
 // All outputs of a render are first written under temporary names, and put in place only once
 // every one of them was written: a failure leaves neither a partial set of outputs nor a
-// damaged earlier one. A regular (or new) target is written beside itself and renamed into
-// place; a target that writesThrough() is written to a private temporary directory and copied
-// into it at commit time.
+// damaged earlier one. A regular (or new) target is written beside itself (a TemporaryFile)
+// and renamed into place; a target that writesThrough() is written to a private temporary
+// directory and copied into it at commit time. Every temporary file goes when the object does,
+// or when a signal stops the process (io/temporary_file.hpp).
 class StagedOutputs {
  public:
   StagedOutputs() = default;
@@ -36,8 +41,9 @@ class StagedOutputs {
   StagedOutputs& operator=(const StagedOutputs&) = delete;
   ~StagedOutputs();
 
-  // The temporary path to write `target` to.
-  std::string stage(const std::string& target);
+  // Calls write_to(a temporary path) for `target`; an error's message names `target`, not the
+  // temporary path.
+  void write(const std::string& target, const std::function<void(const std::string&)>& write_to);
   // Checks every target (checkDestination), copies the staged files into the targets written
   // through, then renames the others: a target that cannot be used fails before any of them
   // is touched.
@@ -47,10 +53,13 @@ class StagedOutputs {
   struct Entry {
     std::string target, staged;
     bool through = false;
+    std::unique_ptr<TemporaryFile> reserved;  // the staged name beside a renamed target
+    RemovedOnSignal registration;             // the staged file of a target written through
   };
   std::string temporaryDirectory();
   std::vector<Entry> entries_;
   std::string directory_;  // for the targets written through; created on demand
+  RemovedOnSignal directory_registration_;
 };
 
 }  // namespace ssao::cli

@@ -16,7 +16,9 @@
 #include "sequence_progress.hpp"
 #include "ssao/camera_source.hpp"
 #include "ssao/error.hpp"
+#include "report.hpp"
 #include "ssao/exr_io.hpp"
+#include "ssao/png_io.hpp"
 
 namespace ssao::cli {
 namespace {
@@ -49,11 +51,34 @@ void checkAcrossFrames(const RenderOptions& o, const std::vector<FrameFiles>& fr
         throw Error("refusing to write over an input of the sequence: '" + *out + "'");
 }
 
-bool outputsExist(const FrameFiles& f) {
+// What --skip-existing finds of a frame's outputs: none of them, all of them complete (a whole
+// file of the input's size, a report that parses), or some missing or broken (the frame is
+// rendered again).
+enum class Existing { None, Complete, Incomplete };
+
+Existing existingOutputs(const FrameFiles& f) {
   std::error_code ignored;
-  for (const std::string* out : {&f.output, &f.png, &f.report})
-    if (!out->empty() && !std::filesystem::exists(*out, ignored)) return false;
-  return true;
+  bool any = false, all = true;
+  for (const std::string* out : {&f.output, &f.png, &f.report}) {
+    if (out->empty()) continue;
+    if (std::filesystem::exists(*out, ignored))
+      any = true;
+    else
+      all = false;
+  }
+  if (!any) return Existing::None;
+  if (!all) return Existing::Incomplete;
+  ImageSize size;
+  try {
+    size = exrImageSize(f.input);
+  } catch (const Error&) {
+    return Existing::Incomplete;  // the render says what is wrong with the input
+  }
+  const bool complete =
+      isCompleteExr(f.output, size) &&
+      (f.png.empty() || isCompletePng(f.png, size.width, size.height)) &&
+      (f.report.empty() || isCompleteReport(f.report, size));
+  return complete ? Existing::Complete : Existing::Incomplete;
 }
 
 std::string messageOf(const std::exception& e) {
@@ -74,10 +99,10 @@ int renderSequence(const RenderOptions& o, const std::vector<FrameFiles>& frames
   SequenceProgress progress(static_cast<int>(frames.size()));
 
   std::vector<size_t> to_render;
-  std::vector<bool> skip(frames.size(), false);
+  std::vector<Existing> existing(frames.size(), Existing::None);
   for (size_t i = 0; i < frames.size(); ++i) {
-    skip[i] = o.skip_existing && outputsExist(frames[i]);
-    if (!skip[i]) to_render.push_back(i);
+    if (o.skip_existing) existing[i] = existingOutputs(frames[i]);
+    if (existing[i] != Existing::Complete) to_render.push_back(i);
   }
   const auto loadAhead = [&](size_t i, WallTimes wall) {
     return std::async(std::launch::async, FrameRenderer::load, forFrame(o, frames[i]), wall);
@@ -110,11 +135,12 @@ int renderSequence(const RenderOptions& o, const std::vector<FrameFiles>& frames
   for (size_t i = 0; i < frames.size(); ++i) {
     const FrameFiles& f = frames[i];
     const long number = f.frame.value_or(0);
-    if (skip[i]) {
+    if (existing[i] == Existing::Complete) {
       if (!finishWriting()) return progress.finish(true), 1;
       progress.skipped(number, f.output);
       continue;
     }
+    if (existing[i] == Existing::Incomplete) progress.incomplete(number, f.output);
     try {
       std::future<LoadedFrame> current = std::move(next);
       if (++rendered < to_render.size()) next = loadAhead(to_render[rendered], {});
@@ -153,6 +179,16 @@ int renderCommand(const Args& args) {
   start.mark("options");
   if (frames.size() > 1 || frames.front().frame) return renderSequence(o, frames, start);
 
+  if (o.skip_existing) {
+    const Existing existing = existingOutputs(frames.front());
+    if (existing == Existing::Complete) {
+      std::cerr << "ssao: skipped: '" << o.output << "' exists\n";
+      return 0;
+    }
+    if (existing == Existing::Incomplete)
+      std::cerr << "ssao: '" << o.output << "' (or another output) is incomplete: rendering it "
+                   "again\n";
+  }
   FrameRenderer renderer(o);
   start.mark("device_open");
   RenderedFrame frame = renderer.compute(FrameRenderer::load(forFrame(o, frames.front()), start));

@@ -1,8 +1,19 @@
 #include "report.hpp"
 
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 namespace ssao::cli {
+
+bool isCompleteReport(const std::string& path, ImageSize size) {
+  std::ifstream in(path, std::ios::binary);
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  const auto holds = [&j](const char* key, int value) {
+    return j.contains(key) && j[key].is_number_integer() && j[key].get<long>() == value;
+  };
+  return j.is_object() && holds("width", size.width) && holds("height", size.height) &&
+         j.contains("total_device_ms");
+}
 
 std::string reportJson(const RenderRecord& r) {
   nlohmann::ordered_json j;

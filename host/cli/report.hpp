@@ -6,6 +6,7 @@
 #include "options.hpp"
 #include "ssao/camera_source.hpp"
 #include "ssao/effect.hpp"
+#include "ssao/exr_io.hpp"
 
 namespace ssao::cli {
 
@@ -25,5 +26,8 @@ struct RenderRecord {
 // channels, per-kernel device ms and their sum under "total_device_ms", whether those are a
 // first launch or steady state, and the wall-clock ms of each phase.
 std::string reportJson(const RenderRecord& record);
+
+// True when `path` holds a whole report of an image of that size (for --skip-existing).
+bool isCompleteReport(const std::string& path, ImageSize size);
 
 }  // namespace ssao::cli

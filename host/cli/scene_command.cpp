@@ -86,9 +86,11 @@ int sceneCommand(const Args& args) {
   const SceneRender render = renderScene(scene, o.render);
 
   StagedOutputs outputs;
-  writeSceneExr(outputs.stage(o.output), render);
+  outputs.write(o.output, [&](const std::string& path) { writeSceneExr(path, render); });
   // A device or a FIFO has no "beside": the camera is in the EXR's Note attribute anyway.
-  if (!isDeviceOrFifo(o.output)) writeText(outputs.stage(camera_path), sceneCameraJson(render));
+  if (!isDeviceOrFifo(o.output))
+    outputs.write(camera_path,
+                  [&](const std::string& path) { writeText(path, sceneCameraJson(render)); });
   outputs.commit();
 
   std::printf("%s: %dx%d, %d spp, %.2f s, %.1f Mrays/s -> %s\n", o.input.c_str(), render.width,

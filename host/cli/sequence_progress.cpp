@@ -61,6 +61,12 @@ void SequenceProgress::skipped(long frame, const std::string& output) {
   line("ssao: frame " + std::to_string(frame) + " skipped: '" + output + "' exists");
 }
 
+void SequenceProgress::incomplete(long frame, const std::string& output) {
+  ++totals_.incomplete;
+  line("ssao: frame " + std::to_string(frame) + ": '" + output +
+       "' (or another of its outputs) is missing or incomplete: rendering it again");
+}
+
 void SequenceProgress::failed(long frame, const std::string& message) {
   ++totals_.failed;
   line("ssao: frame " + std::to_string(frame) + ": " + message);
@@ -77,6 +83,8 @@ void SequenceProgress::finish(bool stopped) {
   if (t.done > 0)
     summary += " (" + fixed(seconds * 1e3 / t.done, 1) + " ms wall, " +
                fixed(t.device_ms / t.done, 1) + " ms device per frame done)";
+  if (t.incomplete > 0)
+    summary += "; " + std::to_string(t.incomplete) + " rendered again (incomplete outputs)";
   if (stopped) summary += "; stopped at the first failure (--keep-going goes on)";
   line(summary);
 }

@@ -9,6 +9,7 @@ namespace ssao::cli {
 
 struct SequenceTotals {
   int done = 0, failed = 0, skipped = 0;
+  int incomplete = 0;  // rendered again: an output was missing or broken (--skip-existing)
   double device_ms = 0.0;  // of the frames done
 };
 
@@ -17,6 +18,8 @@ class SequenceProgress {
   explicit SequenceProgress(int frames);
   void rendered(long frame, const std::string& output, double wall_ms, double device_ms);
   void skipped(long frame, const std::string& output);
+  // Before rendering a frame again whose outputs were there but not all whole.
+  void incomplete(long frame, const std::string& output);
   void failed(long frame, const std::string& message);
   // The summary line; `stopped` when the run ended at a failure before its last frame.
   void finish(bool stopped);

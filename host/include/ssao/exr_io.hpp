@@ -55,6 +55,16 @@ struct ExrChannels {
 // unreadable file throws ssao::Error listing the channels the file does have.
 ExrChannels readExrChannels(const std::string& path, const std::vector<std::string>& names);
 
+// The data window's size of an EXR (reads its header only). Throws ssao::Error.
+struct ImageSize {
+  int width = 0, height = 0;
+};
+ImageSize exrImageSize(const std::string& path);
+
+// True when `path` reads as a whole EXR of the expected size: its header, its offset table and
+// its last chunk (a file cut short by a crash or a full disk, or any other file, is not).
+bool isCompleteExr(const std::string& path, ImageSize expected);
+
 // All channel names of an EXR (sorted), for channel detection by callers.
 std::vector<std::string> exrChannelNames(const std::string& path);
 

@@ -12,4 +12,8 @@ void writeGrayPng(const std::string& path, int width, int height, const std::vec
 // 8-bit RGB PNG from 3 bytes per pixel (row 0 = top), written the same way.
 void writeRgbPng(const std::string& path, int width, int height, const std::vector<uint8_t>& rgb);
 
+// True when `path` is a whole PNG of that size: its signature and header, and the end chunk
+// (a file cut short, or any other file, is not).
+bool isCompletePng(const std::string& path, int width, int height);
+
 }  // namespace ssao

@@ -6,6 +6,7 @@
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfMatrixAttribute.h>
+#include <OpenEXR/ImfName.h>
 #include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfPartType.h>
 #include <OpenEXR/ImfStdIO.h>
@@ -17,7 +18,6 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cerrno>
 #include <cstdint>
 #include <cstdio>
@@ -31,18 +31,21 @@
 #include <string>
 #include <vector>
 
+#include "io/temporary_file.hpp"
 #include "ssao/error.hpp"
 
 namespace ssao {
 namespace {
 
-// A copy of `header` without its tile description, for writing a tiled input as scan lines.
-// Built anew rather than with Header::erase, which in OpenEXR 3.1 leaks the attribute it
-// removes.
-Imf::Header withoutTiles(const Imf::Header& header) {
+// A copy of `header` without its tile description and chunk count, for writing it as scan lines
+// of the output's own compression. Built anew rather than with Header::erase, which in
+// OpenEXR 3.1 leaks the attribute it removes.
+Imf::Header scanlineCopy(const Imf::Header& header) {
   Imf::Header copy;
-  for (auto it = header.begin(); it != header.end(); ++it)
-    if (std::string(it.name()) != "tiles") copy.insert(it.name(), it.attribute());
+  for (auto it = header.begin(); it != header.end(); ++it) {
+    const std::string name = it.name();
+    if (name != "tiles" && name != "chunkCount") copy.insert(name, it.attribute());
+  }
   return copy;
 }
 
@@ -52,14 +55,6 @@ constexpr int64_t kMaxPixels = int64_t{1} << 28;
 constexpr size_t kMaxListedChannels = 12;
 
 using ChannelSet = std::set<std::string>;
-
-// Messages name the file the user asked for, not the temporary one written first.
-std::string replaceAll(std::string text, const std::string& from, const std::string& to) {
-  for (size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) {
-    text.replace(at, from.size(), to);
-  }
-  return text;
-}
 
 std::string describe(const ChannelSet& channels) {
   if (channels.empty()) return "the file has no channels";
@@ -446,14 +441,40 @@ void readInto(const std::string& path, const ChannelRequest& request, GBuffer& g
   gbuffer.world_to_ndc = matrixAttribute(header, "worldToNDC");
 }
 
-// Unique per process and per call, in the target's directory so the rename stays on one
-// file system and is atomic.
-std::string temporaryPath(const std::string& path) {
-  static std::atomic<unsigned> counter{0};
-  return path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-}
+// OpenEXR's writer on the descriptor of a TemporaryFile, so that it never opens a path itself.
+// A failed write is also remembered: OpenEXR writes the offset table from its destructor,
+// which swallows the exception.
+class DescriptorStream : public Imf::OStream {
+ public:
+  DescriptorStream(int fd, const std::string& name) : Imf::OStream(name.c_str()), fd_(fd) {}
 
-void writeFile(const std::string& file_path, const ExrChannels& image, const std::string& note) {
+  void write(const char c[], int n) override {
+    for (int done = 0; done < n;) {
+      const ssize_t put = ::write(fd_, c + done, static_cast<size_t>(n - done));
+      if (put < 0 && errno == EINTR) continue;
+      if (put < 0) fail();
+      done += static_cast<int>(put);
+      position_ += static_cast<uint64_t>(put);
+    }
+  }
+  uint64_t tellp() override { return position_; }
+  void seekp(uint64_t position) override {
+    if (::lseek(fd_, static_cast<off_t>(position), SEEK_SET) < 0) fail();
+    position_ = position;
+  }
+  const std::string& failure() const { return failure_; }
+
+ private:
+  [[noreturn]] void fail() {
+    failure_ = std::strerror(errno);
+    throw Error(failure_);
+  }
+  int fd_;
+  uint64_t position_ = 0;
+  std::string failure_;
+};
+
+void writeFile(Imf::OStream& stream, const ExrChannels& image, const std::string& note) {
   Imf::Header header(image.width, image.height);
   header.compression() = Imf::ZIP_COMPRESSION;
   for (const std::string& name : image.names)
@@ -467,27 +488,23 @@ void writeFile(const std::string& file_path, const ExrChannels& image, const std
     frame.insert(image.names[c],
                  Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float) * image.width));
   }
-  Imf::OutputFile out(file_path.c_str(), header);
+  Imf::OutputFile out(stream, header);
   out.setFrameBuffer(frame);
   out.writePixels(image.height);
 }
 
-// Runs write(temporary) and renames the temporary file to `path`; on any failure nothing is
+// Runs write(stream) into a TemporaryFile and renames it to `path`; on any failure nothing is
 // left behind and the message names `path`.
 template <typename F>
 void writeViaTemporary(const std::string& path, F&& write) {
-  const std::string prefix = "cannot write EXR '" + path + "': ";
-  const std::string temporary = temporaryPath(path);
   try {
-    write(temporary);
+    TemporaryFile file(path);
+    DescriptorStream stream(file.fd(), path);
+    write(stream);
+    if (!stream.failure().empty()) throw Error(stream.failure());
+    file.commit();
   } catch (const std::exception& e) {
-    std::remove(temporary.c_str());
-    throw Error(prefix + oneLine(replaceAll(e.what(), temporary, path)));
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    const std::string reason = std::strerror(errno);
-    std::remove(temporary.c_str());
-    throw Error(prefix + reason);
+    throw Error("cannot write EXR '" + path + "': " + oneLine(e.what()));
   }
 }
 
@@ -526,6 +543,11 @@ std::string aoChannelFor(const std::string& path, const Imf::Header& header,
     if (name == layer || name.compare(0, layer.size() + 1, layer + ".") == 0)
       throw Error("EXR '" + path + "' has a layer '" + layer + "' already (channel '" + name +
                   "'): choose another name with --layer");
+  // OpenEXR cuts longer names short, which could make them collide.
+  if (layer.size() + 2 > size_t(Imf::Name::MAX_LENGTH))
+    throw Error("EXR '" + path + "': the AO channel '" + layer + ".Y' would be longer than " +
+                std::to_string(Imf::Name::MAX_LENGTH) +
+                " bytes, OpenEXR's limit: choose a shorter --layer");
   return layer + ".Y";
 }
 
@@ -560,7 +582,8 @@ void writeMerged(const std::string& input, Imf::InputFile& file, const std::stri
 
   for (const auto& [name, compression] : kCompressions)
     if (options.compression == name) header.compression() = compression;
-  if (header.hasTileDescription()) header = withoutTiles(header);
+  // The input's tiling and chunk count describe its own chunks, not the output's.
+  header = scanlineCopy(header);
   if (header.hasType()) header.setType(Imf::SCANLINEIMAGE);
   // OpenEXR writes a channel only from a slice of its own type. Its Slice takes a non-const
   // pointer for both directions; an output file only reads.
@@ -574,8 +597,8 @@ void writeMerged(const std::string& input, Imf::InputFile& file, const std::stri
     frame.insert(ao_channel, Imf::Slice::Make(Imf::FLOAT, const_cast<float*>(ao.data()), window,
                                               sizeof(float)));
   }
-  writeViaTemporary(output, [&](const std::string& temporary) {
-    Imf::OutputFile out(temporary.c_str(), header);
+  writeViaTemporary(output, [&](Imf::OStream& stream) {
+    Imf::OutputFile out(stream, header);
     out.setFrameBuffer(frame);
     out.writePixels(size.height);
   });
@@ -653,7 +676,7 @@ void writeExr(const std::string& path, const ExrChannels& image, const std::stri
                   std::to_string(image.width) + "x" + std::to_string(image.height) + " image");
     }
   }
-  writeViaTemporary(path, [&](const std::string& temporary) { writeFile(temporary, image, note); });
+  writeViaTemporary(path, [&](Imf::OStream& stream) { writeFile(stream, image, note); });
 }
 
 void writeSingleChannelExr(const std::string& path, int width, int height,
@@ -701,6 +724,40 @@ void writeMergedExr(const std::string& input, const std::string& output,
     writeMerged(input, file, output, ao, options);
     return 0;
   });
+}
+
+ImageSize exrImageSize(const std::string& path) {
+  return withReadErrors(path, [&] {
+    checkBeforeOpening(path);
+    Imf::InputFile file(path.c_str());
+    GBuffer size;
+    sizeFromDataWindow(path, file.header().dataWindow(), size);
+    return ImageSize{size.width, size.height};
+  });
+}
+
+bool isCompleteExr(const std::string& path, ImageSize expected) {
+  try {
+    checkBeforeOpening(path);
+    Imf::InputFile file(path.c_str());
+    const Imath::Box2i window = file.header().dataWindow();
+    GBuffer size;
+    sizeFromDataWindow(path, window, size);
+    if (size.width != expected.width || size.height != expected.height || !file.isComplete())
+      return false;
+    // The last chunk is the last one written: read its first channel's bottom row.
+    const Imf::ChannelList& channels = file.header().channels();
+    if (channels.begin() == channels.end()) return false;
+    std::vector<float> row(size_t(size.width));
+    Imf::FrameBuffer frame;
+    const Imath::Box2i bottom(Imath::V2i(window.min.x, window.max.y), window.max);
+    addSlice(frame, channels.begin().name(), row.data(), bottom, sizeof(float));
+    file.setFrameBuffer(frame);
+    file.readPixels(window.max.y, window.max.y);
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
 }
 
 void setExrThreadCount(int threads) {

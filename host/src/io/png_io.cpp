@@ -4,7 +4,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -12,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "io/temporary_file.hpp"
 #include "ssao/error.hpp"
 
 namespace ssao {
@@ -68,25 +68,6 @@ bool encode(std::FILE* file, int width, int height, int channels, const unsigned
   return true;
 }
 
-std::string temporaryPath(const std::string& path) {
-  static std::atomic<unsigned> counter{0};
-  return path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-}
-
-// Writes the whole file; returns an empty string or the reason it failed.
-std::string writeFile(const std::string& file_path, int width, int height, int channels,
-                      const std::vector<unsigned char>& pixels) {
-  std::FILE* file = std::fopen(file_path.c_str(), "wb");
-  if (file == nullptr) return std::strerror(errno);
-  char message[kMessageSize] = "";
-  const bool encoded = encode(file, width, height, channels, pixels.data(), message);
-  // Buffered write errors (a full disk) only show when the file is closed.
-  const bool closed = std::fclose(file) == 0;
-  if (!encoded) return message;
-  if (!closed) return std::strerror(errno);
-  return "";
-}
-
 // 8 bits per channel, `channels` (1: gray, 3: RGB) bytes per pixel, via a temporary file.
 void writePng(const std::string& path, int width, int height, int channels,
               const std::vector<unsigned char>& pixels) {
@@ -96,14 +77,19 @@ void writePng(const std::string& path, int width, int height, int channels,
     throw Error(prefix + std::to_string(pixels.size()) + " values for a " + std::to_string(width) +
                 "x" + std::to_string(height) + " image");
   }
-  const std::string temporary = temporaryPath(path);
-  std::string failure = writeFile(temporary, width, height, channels, pixels);
-  if (failure.empty() && std::rename(temporary.c_str(), path.c_str()) != 0) {
-    failure = std::strerror(errno);
-  }
-  if (!failure.empty()) {
-    std::remove(temporary.c_str());
-    throw Error(prefix + failure);
+  try {
+    TemporaryFile temporary(path);
+    std::FILE* file = ::fdopen(temporary.releaseFd(), "wb");
+    if (file == nullptr) throw Error(std::strerror(errno));
+    char message[kMessageSize] = "";
+    const bool encoded = encode(file, width, height, channels, pixels.data(), message);
+    // Buffered write errors (a full disk) only show when the file is closed.
+    const bool closed = std::fclose(file) == 0;
+    if (!encoded) throw Error(message);
+    if (!closed) throw Error(std::strerror(errno));
+    temporary.commit();
+  } catch (const Error& e) {
+    throw Error(prefix + e.what());
   }
 }
 
@@ -116,6 +102,25 @@ void writeGrayPng(const std::string& path, int width, int height,
   if (values.size() != size_t(std::max(width, 0)) * size_t(std::max(height, 0)))
     pixels.push_back(0);  // a size mismatch: let writePng report it
   writePng(path, width, height, 1, pixels);
+}
+
+bool isCompletePng(const std::string& path, int width, int height) {
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (file == nullptr) return false;
+  // The signature, then IHDR (length 13) with the size, big-endian; the file ends with IEND.
+  unsigned char head[24], tail[12];
+  const bool read = std::fread(head, 1, sizeof head, file) == sizeof head &&
+                    std::fseek(file, -long(sizeof tail), SEEK_END) == 0 &&
+                    std::fread(tail, 1, sizeof tail, file) == sizeof tail;
+  std::fclose(file);
+  const auto big_endian = [](const unsigned char* p) {
+    return uint32_t(p[0]) << 24 | uint32_t(p[1]) << 16 | uint32_t(p[2]) << 8 | uint32_t(p[3]);
+  };
+  static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  static const unsigned char kEnd[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xae, 0x42, 0x60, 0x82};
+  return read && std::memcmp(head, kSignature, 8) == 0 && std::memcmp(head + 12, "IHDR", 4) == 0 &&
+         big_endian(head + 16) == uint32_t(width) && big_endian(head + 20) == uint32_t(height) &&
+         std::memcmp(tail, kEnd, sizeof kEnd) == 0;
 }
 
 void writeRgbPng(const std::string& path, int width, int height, const std::vector<uint8_t>& rgb) {

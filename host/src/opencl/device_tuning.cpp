@@ -18,7 +18,6 @@
 #include <dlfcn.h>
 #include <link.h>
 
-#include <cstdio>
 #include <cstdlib>
 #include <mutex>
 #include <sstream>
@@ -42,15 +41,86 @@ const TuningRow kTuning[] = {
     {"Intel", "GPU", {32, 4, ""}},
 };
 
+// A number of 1 to 4 digits in [1, 1024], or 0.
+unsigned sideOf(const std::string& digits) {
+  if (digits.empty() || digits.size() > 4 || digits.find_first_not_of("0123456789") != std::string::npos)
+    return 0;
+  const unsigned side = static_cast<unsigned>(std::stoul(digits));
+  return side <= 1024 ? side : 0;
+}
+
 // "WxH" with both in [1, 1024], or an error naming the variable.
 void parseLocalSize(const std::string& text, DeviceTuning* t) {
-  unsigned w = 0, h = 0;
-  char x = 0, rest = 0;
-  if (std::sscanf(text.c_str(), "%u%c%u%c", &w, &x, &h, &rest) != 3 || (x != 'x' && x != 'X') ||
-      w < 1 || w > 1024 || h < 1 || h > 1024)
+  const size_t x = text.find_first_of("xX");
+  const unsigned w = x == std::string::npos ? 0 : sideOf(text.substr(0, x));
+  const unsigned h = x == std::string::npos ? 0 : sideOf(text.substr(x + 1));
+  if (w == 0 || h == 0)
     throw Error("SSAO_LOCAL_SIZE = '" + text + "': expected WxH, each in [1, 1024] (e.g. 64x4)");
   t->local_x = w;
   t->local_y = h;
+}
+
+// The LLVM options SSAO_LLVM_OPTIONS may set: those that steer PoCL's vectorisers and
+// unrolling. LLVM's own parser would print its help and exit for -help, and exit or go on
+// silently for an unknown or malformed option; so each word is checked here first.
+enum class OptionValue { Integer, Count, Flag };
+struct LLVMOption {
+  const char* name;
+  OptionValue value;
+};
+const LLVMOption kLLVMOptions[] = {
+    {"slp-threshold", OptionValue::Integer},
+    {"inline-threshold", OptionValue::Integer},
+    {"force-vector-width", OptionValue::Count},
+    {"force-vector-interleave", OptionValue::Count},
+    {"slp-max-vf", OptionValue::Count},
+    {"unroll-threshold", OptionValue::Count},
+    {"unroll-count", OptionValue::Count},
+    {"vectorize-loops", OptionValue::Flag},
+    {"vectorize-slp", OptionValue::Flag},
+    {"slp-vectorize-hor", OptionValue::Flag},
+    {"enable-interleaved-mem-accesses", OptionValue::Flag},
+    {"vectorizer-maximize-bandwidth", OptionValue::Flag},
+};
+
+bool validValue(OptionValue kind, const std::string& v, bool has_value) {
+  if (kind == OptionValue::Flag)
+    return !has_value || v == "true" || v == "false" || v == "1" || v == "0";
+  const size_t first = kind == OptionValue::Integer && !v.empty() && v[0] == '-' ? 1 : 0;
+  return has_value && v.size() > first && v.size() - first <= 9 &&
+         v.find_first_not_of("0123456789", first) == std::string::npos;
+}
+
+std::string knownLLVMOptions() {
+  std::string names;
+  for (const LLVMOption& o : kLLVMOptions)
+    names += (names.empty() ? "-" : ", -") + std::string(o.name) +
+             (o.value == OptionValue::Flag ? "[=true|false]" : "=N");
+  return names;
+}
+
+// Each word -NAME=VALUE (or --NAME=VALUE; -NAME alone for a flag) of the table above.
+void checkLLVMOptions(const std::string& text) {
+  const std::string prefix = "SSAO_LLVM_OPTIONS = '" + text + "': ";
+  std::istringstream in(text);
+  for (std::string word; in >> word;) {
+    const size_t dashes = word.compare(0, 2, "--") == 0 ? 2 : word.compare(0, 1, "-") == 0;
+    const size_t eq = word.find('=');
+    const std::string name = word.substr(dashes, eq == std::string::npos ? eq : eq - dashes);
+    const LLVMOption* option = nullptr;
+    for (const LLVMOption& o : kLLVMOptions)
+      if (dashes > 0 && name == o.name) option = &o;
+    if (option == nullptr)
+      throw Error(prefix + "unknown option '" + word + "' (known: " + knownLLVMOptions() +
+                  "; or 'none')");
+    const std::string value = eq == std::string::npos ? "" : word.substr(eq + 1);
+    if (!validValue(option->value, value, eq != std::string::npos))
+      throw Error(prefix + "'" + word + "' needs " +
+                  (option->value == OptionValue::Flag ? "true or false"
+                   : option->value == OptionValue::Count
+                       ? "a count (0 to 999999999)"
+                       : "an integer (-999999999 to 999999999)"));
+  }
 }
 
 // The path of the libLLVM already loaded into the process (by the driver), or "".
@@ -88,8 +158,11 @@ DeviceTuning tuningFor(const DeviceInfo& device) {
       break;
     }
   if (const char* env = std::getenv("SSAO_LOCAL_SIZE"); env && *env) parseLocalSize(env, &t);
-  if (const char* env = std::getenv("SSAO_LLVM_OPTIONS"))
-    t.llvm_options = std::string(env) == "none" ? std::string() : std::string(env);
+  if (const char* env = std::getenv("SSAO_LLVM_OPTIONS")) {
+    const std::string options = env;
+    if (options != "none") checkLLVMOptions(options);
+    t.llvm_options = options == "none" ? std::string() : options;
+  }
   return t;
 }
 

@@ -10,6 +10,9 @@
 #include <fstream>
 #include <iterator>
 
+#include "io/temporary_file.hpp"
+#include "ssao/error.hpp"
+
 namespace ssao {
 namespace {
 
@@ -79,24 +82,24 @@ void ProgramCache::store(const std::string& key, const std::vector<unsigned char
   std::error_code ec;
   std::filesystem::create_directories(directory_, ec);
   const std::string final_path = pathFor(key);
-  const std::string tmp = final_path + ".tmp" + std::to_string(getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    const uint64_t key_size = key.size(), size = binary.size();
-    const uint64_t sum = fnv1a(binary.data(), binary.size(), fnv1a(key.data(), key.size()));
-    out.write(kMagic, 8);
-    out.write(reinterpret_cast<const char*>(&key_size), 8);
-    out.write(key.data(), static_cast<std::streamsize>(key_size));
-    out.write(reinterpret_cast<const char*>(&size), 8);
-    out.write(reinterpret_cast<const char*>(&sum), 8);
-    out.write(reinterpret_cast<const char*>(binary.data()), static_cast<std::streamsize>(size));
-    if (!out) {
-      std::filesystem::remove(tmp, ec);
-      return;  // a cache that cannot be written only costs a rebuild next time
-    }
+  const uint64_t key_size = key.size(), size = binary.size();
+  const uint64_t sum = fnv1a(binary.data(), binary.size(), fnv1a(key.data(), key.size()));
+  std::string record(kMagic, 8);
+  const auto append = [&record](const void* data, size_t bytes) {
+    record.append(static_cast<const char*>(data), bytes);
+  };
+  append(&key_size, 8);
+  append(key.data(), key_size);
+  append(&size, 8);
+  append(&sum, 8);
+  append(binary.data(), size);
+  try {
+    TemporaryFile file(final_path);
+    file.write(record);
+    file.commit();
+  } catch (const Error&) {
+    // A cache that cannot be written only costs a rebuild next time.
   }
-  std::filesystem::rename(tmp, final_path, ec);
-  if (ec) std::filesystem::remove(tmp, ec);
 }
 
 }  // namespace ssao

@@ -21,9 +21,12 @@ using nlohmann::json;
 
 // Ids are written to a FLOAT channel, which holds every integer below 2^24 exactly.
 constexpr double kMaxId = 16777215.0;
-constexpr int kMaxTessellation = 4096;
-// The default fine grid stands for the smooth surface; past this it costs memory for nothing.
-constexpr int kMaxDefaultTruthTessellation = 2048;
+// Quads per side of a terrain's meshes: 2048 is 8.4 M triangles, about 1 GB with Embree's BVH
+// (4096 took 3.8 GB before Embree ran out of memory).
+constexpr int kMaxTessellation = 2048;
+// The sines of a terrain's height, each evaluated at every vertex of both meshes and at every
+// ground-truth hit.
+constexpr size_t kMaxSines = 32;
 
 // A JSON object and where it sits in the file, for messages such as
 // `primitives[2] (box): "size" must be 3 numbers in (0, 1e6]`.
@@ -215,6 +218,9 @@ std::vector<TerrainWave> parseHeight(const Node& terrain) {
   const json* sines = find(node, "sines");
   if (sines == nullptr) return waves;
   if (!sines->is_array()) fail(node, "\"sines\" must be an array of objects");
+  if (sines->size() > kMaxSines)
+    fail(node, "\"sines\" has " + std::to_string(sines->size()) + " entries; at most " +
+                   std::to_string(kMaxSines) + " are allowed");
   for (size_t i = 0; i < sines->size(); ++i) {
     const Node wave_node{(*sines)[i], node.where + ".sines[" + std::to_string(i) + "]"};
     if (!wave_node.object.is_object()) fail(wave_node, "must be an object");
@@ -243,7 +249,7 @@ SceneTerrain parseTerrain(const Node& node, int index) {
       integer(node, "tessellation", range.c_str(), 1, kMaxTessellation, terrain.tessellation);
   const int fallback =
       std::max(terrain.tessellation,
-               std::min(kMaxDefaultTruthTessellation, std::max(512, 8 * terrain.tessellation)));
+               std::min(kMaxTessellation, std::max(512, 8 * terrain.tessellation)));
   const std::string truth_range =
       "an integer in [\"tessellation\", " + std::to_string(kMaxTessellation) + "]";
   terrain.truth_tessellation = integer(node, "truth_tessellation", truth_range.c_str(),
