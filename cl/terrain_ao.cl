@@ -1,13 +1,13 @@
 // Double depth (r_double_depth_ssao), after the effect: the AO blurred along the terrain.
 //
-// Where a coarse terrain's facets are wider than the AO radius, the occlusion of its relief
-// gathers at the kinks between facets (too dark) and leaves the facets between them too open.
-// The smoothed depth (terrain.cl) cannot move it back without flattening the relief itself
-// (README), but the total is about right: averaged along the surface over the AO radius, it is
-// where the smooth terrain has it. The blur works at half resolution on the AO's change only:
-// ssao_terrain_ao_down takes every other pixel, ssao_terrain_ao_blur blurs them (h, then v),
-// and ssao_terrain_ao_up adds the blurred minus the unblurred, interpolated, to the full
-// resolution AO. What the half resolution cannot hold (noise, the AO's own fine detail) stays.
+// Where a coarse terrain's facets are wider than the AO radius, the occlusion of its relief gathers
+// at the kinks between facets (too dark) and leaves the facets between them too open. The smoothed
+// depth (terrain.cl) cannot move it back without flattening the relief itself (docs/ACCURACY.md),
+// but the total is about right: averaged along the surface over the AO radius, it is where the
+// smooth terrain has it. The blur works at half resolution on the AO's change only:
+// ssao_terrain_ao_down takes every other pixel, ssao_terrain_ao_blur blurs them (h, then v), and
+// ssao_terrain_ao_up adds the blurred minus the unblurred, interpolated, to the full resolution AO.
+// What the half resolution cannot hold (noise, the AO's own fine detail) stays.
 // Only terrain pixels are blurred or averaged, and an object near the pixel (a rock resting on
 // the terrain) shortens the radius to object_scale times its distance, so the contact
 // occlusion it casts on the terrain stays where it is.

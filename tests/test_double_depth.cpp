@@ -95,8 +95,8 @@ SceneFigures sceneFigures(const std::string& name, bool smooth_terrain) {
 // The targets on terrain pixels: (a) RMSE below double depth off, (b) RMSE at most 0.8x
 // that of no AO, (c) MAE_open at most 0.8x double depth off; and objects not worse. Each scene
 // holds the targets met today; the others are reported by the figures printed above and in
-// README.md's known limitations. Everywhere, double depth adds no false occlusion on open
-// terrain and does not make the objects worse.
+// docs/ACCURACY.md (double depth on coarse terrain). Everywhere, double depth adds no false
+// occlusion on open terrain and does not make the objects worse.
 struct TerrainCase {
   const char* scene;
   bool rmse_below_off, rmse_vs_no_ao, open_vs_off;

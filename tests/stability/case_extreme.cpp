@@ -1,6 +1,6 @@
 // Extreme settings on contact (320 x 180) and foreground_wall: a radius of 10^-4 and 10^4 of
 // the scene's, every blur tap and pass, zero strengths, DepthRange 0.01 and 100. Every output
-// must be valid (the validity row) and do what the README documents for it.
+// must be valid (the validity row) and do what README.md's settings table documents for it.
 #include <algorithm>
 #include <cmath>
 

@@ -39,7 +39,7 @@ Case angleCase(float angle_deg, bool from_depth, std::vector<Limit> limits, cons
 
 // Measured: 0 for the ray casting at every angle (the tangent-plane test), under 4e-5 for
 // SSM_GTAO; 0.005 at half scale at 89 degrees with normals from depth (the half-resolution
-// depth slopes). The README's floors are held to MAE_open <= 0.01 elsewhere
+// depth slopes). The floors of data/scenes are held to MAE_open <= 0.01 elsewhere
 // (tests/test_accuracy.cpp); 0.002 here would catch a tenth of that.
 std::vector<Case> grazingCases() {
   const std::vector<Limit> open = everyMode(0.002, 0.002, 0.002, 0.002, 0.002, 0.002);

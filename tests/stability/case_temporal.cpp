@@ -127,9 +127,9 @@ std::vector<Case> motionCases(const std::string& name, const Motion& m, const Mo
 
 }  // namespace
 
-// Thresholds about 15 % over the figures measured (README, known limitations). The truth's own
-// change at 64 spp is within 1 % of its change at 256 spp on stairs and 12 % above it on
-// bumpy_terrain (its noise), which lowers the terrain's ratios by as much.
+// Thresholds about 15 % over the figures measured (docs/ROBUSTNESS.md, the stability table). The
+// truth's own change at 64 spp is within 1 % of its change at 256 spp on stairs and 12 % above it
+// on bumpy_terrain (its noise), which lowers the terrain's ratios by as much.
 std::vector<Case> temporalCases() {
   std::vector<Case> cases;
   for (auto&& list :

@@ -83,7 +83,7 @@ struct Case {
   std::vector<Limit> limits;
   std::function<double(Context&, const Mode&)> measure;
   std::string note =
-      "";  // what the figures show, for the README (no numbers: they are the table's)
+      "";  // what the figures show, for docs/ROBUSTNESS.md (no numbers: they are the table's)
 };
 
 // Every case, grouped (each file of case_*.cpp adds one group).

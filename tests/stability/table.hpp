@@ -22,8 +22,8 @@ struct Row {
 // Measures every limit of `c` (NaN is a failure: the figure could not be measured).
 Row measure(Context& context, const Case& c);
 
-// Plain text for a terminal, or Markdown for the README: the cases' notes as a list, then the
-// table.
+// Plain text for a terminal, or Markdown for docs/ROBUSTNESS.md: the cases' notes as a list, then
+// the table.
 void printTable(std::ostream& out, const std::vector<Row>& rows, bool markdown);
 
 }  // namespace ssao::stability

@@ -14,10 +14,10 @@ constexpr float kUpsampleDepthTolerance = 0.05f;
 // Double depth: the terrain blur (cl/terrain.cl), at half resolution, reaches kTerrainBlurSpan
 // AO radii each side along the surface with kTerrainBlurTaps taps (h then v); a tap
 // farther from the centre than kTerrainBlurContinuity times its span lies on another surface.
-// The span was chosen on the terrain scenes (tests/test_double_depth.cpp): wider spans round
-// off more of a coarse mesh's facets but flatten valleys and contact with it, and darken the
-// terrain next to silhouettes (README, known limitations). An object must be in front of the
-// terrain by kTerrainEpsilon (relative) to keep its own depth.
+// The span was chosen on the terrain scenes (tests/test_double_depth.cpp): wider spans round off
+// more of a coarse mesh's facets but flatten valleys and contact with it, and darken the terrain
+// next to silhouettes (docs/ACCURACY.md, double depth on coarse terrain). An object must be in
+// front of the terrain by kTerrainEpsilon (relative) to keep its own depth.
 constexpr int kTerrainBlurTaps = 8;
 constexpr float kTerrainBlurSpan = 0.25f;
 constexpr float kTerrainBlurContinuity = 2.5f;
