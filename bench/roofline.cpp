@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "bench_frame.hpp"
+#include "frame/plan.hpp"
 #include "roofline_cl.hpp"  // kRooflineSource: bench/roofline.cl, embedded by CMake
 #include "ssao/error.hpp"
 
@@ -92,30 +93,27 @@ Roofline measureRoofline(Device& device, const std::vector<float>& depth, int wi
   return r;
 }
 
-PassBound passBound(const std::string& pass, const SweepConfig& config, int width, int height,
-                    const Roofline& roofline) {
-  const double full = static_cast<double>(width) * height;
-  const double work = config.vars.r_half_scale_ssao
-                          ? static_cast<double>((width + 1) / 2) * ((height + 1) / 2)
-                          : full;
-  auto memory = [&](double floats) {
-    return PassBound{"memory", floats * sizeof(float) / (roofline.bandwidth_gbps * 1e6)};
-  };
-  auto gather = [&](double count) {
-    return PassBound{"gather", count / (roofline.gather_rate_gps * 1e6)};
-  };
-  if (pass == "raycast" || pass == "gtao") return gather(work * config.gathers_per_pixel());
-  if (pass == "detail") {
-    const RayMarch d = detailRayMarchFor(config.vars);
-    return gather(work * d.ray_count * d.step_count);
+std::map<std::string, PassBound> passBounds(const FrameInput& frame, const SweepConfig& config,
+                                            const Roofline& roofline) {
+  const FramePlan plan =
+      planFrame(frame, config.settings, config.vars, frame.width, frame.height);
+  std::vector<Pass> passes = plan.render;
+  const std::vector<Pass> blur = planBlur(plan, config.settings, config.settings.BlurPassCount);
+  passes.insert(passes.end(), blur.begin(), blur.end());
+  // Each pass's bound from its descriptor's cost; passes of one name (the blur's) add up.
+  std::map<std::string, PassBound> bounds;
+  for (const Pass& pass : passes) {
+    const PassCost cost = passCost(pass.op);
+    PassBound& b = bounds[pass.name];
+    if (cost.gathers > 0.0) {
+      b.kind = "gather";
+      b.ms += cost.gathers / (roofline.gather_rate_gps * 1e6);
+    } else if (cost.floats > 0.0) {
+      b.kind = "memory";
+      b.ms += cost.floats * sizeof(float) / (roofline.bandwidth_gbps * 1e6);
+    }
   }
-  // Floats read and written per pixel, neighbourhoods counted once (they stay in cache).
-  if (pass == "normals") return memory(7 * work);  // depth, normals in -> normals
-  if (pass == "blur_h" || pass == "blur_v")        // ao, depth -> ao; summed over the passes
-    return memory(3 * work * config.settings.BlurPassCount);
-  if (pass == "downsample") return memory(4 * full + 4 * work);  // depth + normals, both sizes
-  if (pass == "upsample") return memory(2 * work + 2 * full);    // half ao + depth, depth -> ao
-  return {};
+  return bounds;
 }
 
 }  // namespace ssao::bench

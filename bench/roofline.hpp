@@ -2,10 +2,12 @@
 // Roofline bounds of the device, measured in the same run: memory bandwidth (a copy kernel) and
 // the rate of the Default preset's depth-buffer gathers (bench/roofline.cl), and the bound each
 // pass of the effect is held to: bytes moved / bandwidth, or gathers / gather rate.
+#include <map>
 #include <string>
 #include <vector>
 
 #include "ssao/device.hpp"
+#include "ssao/effect.hpp"
 #include "sweep_configs.hpp"
 
 namespace ssao::bench {
@@ -20,13 +22,15 @@ struct Roofline {
 Roofline measureRoofline(Device& device, const std::vector<float>& depth, int width, int height,
                          float fov_x_deg, int warmup, int repeat);
 
-// The lower bound on a pass's device time at a width x height frame; the kind names it:
-// "memory" or "gather" (kind empty and 0 for a pass without a model).
+// The lower bound on a pass's device time: bytes moved / bandwidth, or gathers / gather rate,
+// from the cost in the pass's descriptor (frame/passes.hpp); the kind names it: "memory" or
+// "gather" (kind empty and 0 for a pass without a model). By pass name, for the passes of
+// `config` on `frame`; passes of one name add up.
 struct PassBound {
   std::string kind;
   double ms = 0.0;
 };
-PassBound passBound(const std::string& pass, const SweepConfig& config, int width, int height,
-                    const Roofline& roofline);
+std::map<std::string, PassBound> passBounds(const FrameInput& frame, const SweepConfig& config,
+                                            const Roofline& roofline);
 
 }  // namespace ssao::bench

@@ -10,11 +10,13 @@ ConfigResult timeConfig(SSAOEffect& effect, const BenchFrame& frame, const Sweep
       timeEffect(effect, frame.input(), config.settings, config.vars, warmup, repeat);
   ConfigResult r;
   r.config = config;
+  const std::map<std::string, PassBound> bounds = passBounds(frame.input(), config, roofline);
   for (const std::string& name : s.pass_order) {
     const std::vector<double>& v = s.passes.at(name);
+    const auto bound = bounds.find(name);
     PassTime t{name, median(v), *std::min_element(v.begin(), v.end()),
                *std::max_element(v.begin(), v.end()),
-               passBound(name, config, frame.width, frame.height, roofline)};
+               bound == bounds.end() ? PassBound{} : bound->second};
     r.bound_ms += t.bound.ms;
     r.passes.push_back(t);
   }

@@ -92,7 +92,7 @@ SceneFigures sceneFigures(const std::string& name, bool smooth_terrain) {
   return f;
 }
 
-// The targets on terrain pixels: (a) RMSE below double depth off, (b) RMSE at most 0.8x
+// The targets on terrain pixels: (a) RMSE below double depth off, (b) RMSE at most 0.8x
 // that of no AO, (c) MAE_open at most 0.8x double depth off; and objects not worse. Each scene
 // holds the targets met today; the others are reported by the figures printed above and in
 // docs/ACCURACY.md (double depth on coarse terrain). Everywhere, double depth adds no false

@@ -37,30 +37,6 @@ struct Planner {
 
 }  // namespace
 
-ImageShape imageShape(Image image) {
-  switch (image) {
-    case Image::NormalsIn:
-    case Image::Normals:
-      return {false, 3};
-    case Image::HalfTerrain:
-    case Image::TerrainSmooth:
-    case Image::TerrainGeometry:
-    case Image::TerrainAo:
-    case Image::TerrainAoScratch:
-    case Image::TerrainAoChange:
-    case Image::TerrainScratch:
-    case Image::HalfDepth:
-    case Image::HalfAo:
-    case Image::HalfAoScratch:
-      return {true, 1};
-    case Image::HalfNormalsIn:
-    case Image::HalfNormals:
-      return {true, 3};
-    default:
-      return {false, 1};
-  }
-}
-
 FramePlan planFrame(const FrameInput& frame, const SSAOSettings& settings, const ConfigVars& vars,
                     int width, int height) {
   if (frame.width != width || frame.height != height)

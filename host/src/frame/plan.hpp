@@ -3,107 +3,13 @@
 // by one planner from the frame, the settings and the config variables. Both backends
 // (opencl/backend.cpp, reference/backend.cpp) run the same list; neither knows the chain.
 #include <string>
-#include <variant>
 #include <vector>
 
 #include "frame/params.hpp"
+#include "frame/passes.hpp"
 #include "ssao/effect.hpp"
 
 namespace ssao {
-
-// The images of a frame. Each has a fixed resolution (full, or the half of r_half_scale_ssao)
-// and channel count (normals: 3, as planes on OpenCL devices).
-enum class Image {
-  None,  // an optional input that is absent
-  Depth,
-  NormalsIn,
-  Terrain,  // r_double_depth_ssao: the terrain alone, then at half resolution, blurred
-  HalfTerrain,
-  TerrainSmooth,
-  TerrainScratch,
-  Combined,         // the scene laid over the smoothed terrain
-  TerrainGeometry,  // then, after the effect, at half resolution: terrain (+depth) or not (-depth)
-  TerrainAo,
-  TerrainAoScratch,
-  TerrainAoChange,
-  Normals,
-  Ao,  // the effect's output
-  AoScratch,
-  HalfDepth,
-  HalfNormalsIn,
-  HalfNormals,
-  HalfAo,
-  HalfAoScratch,
-  Count
-};
-
-struct ImageShape {
-  bool half;     // at the half-resolution screen
-  int channels;  // 1, or 3 for normals
-};
-ImageShape imageShape(Image image);
-
-// The operations, one per kernel, each with its parameter struct (cl/params.h) and its images.
-struct NormalsOp {
-  NormalsParams params;
-  Image depth, normals_in, out;  // normals_in may be None
-};
-struct RaycastOp {
-  RaycastParams params;
-  Image depth, normals, ao;
-};
-struct GtaoOp {
-  GtaoParams params;
-  Image depth, normals, ao;
-};
-struct DetailOp {  // multiplies ao in place
-  DetailParams params;
-  Image depth, normals, ao;
-};
-struct BlurOp {
-  BlurParams params;
-  Image ao_in, depth, ao_out;
-};
-struct DownsampleOp {
-  ResampleParams params;
-  Image depth, normals_in, half_depth, half_normals;  // normals_in may be None
-};
-struct UpsampleOp {
-  ResampleParams params;
-  Image half_ao, half_depth, depth, ao;
-};
-struct TerrainDownsampleOp {
-  ResampleParams params;
-  Image terrain, half_terrain;
-};
-struct TerrainBlurOp {
-  TerrainBlurParams params;
-  Image in, out;
-};
-struct CombineTerrainOp {  // also marks the input normals of terrain pixels the blur moved unusable
-  CombineTerrainParams params;
-  Image depth, terrain, terrain_smooth, combined, normals;  // normals may be None
-};
-struct TerrainAoDownOp {
-  TerrainAoParams params;
-  Image depth, terrain, ao, half_geometry, half_ao;
-};
-struct TerrainAoBlurOp {  // vertical: writes the change from ao_base
-  TerrainAoParams params;
-  Image geometry, ao_in, ao_base, out;
-};
-struct TerrainAoUpOp {  // ao_out = ao_in + the blur's change
-  TerrainAoParams params;
-  Image depth, terrain, half_change, ao_in, ao_out;
-};
-using Operation = std::variant<NormalsOp, RaycastOp, GtaoOp, DetailOp, BlurOp, DownsampleOp,
-                               UpsampleOp, TerrainDownsampleOp, TerrainBlurOp, CombineTerrainOp,
-                               TerrainAoDownOp, TerrainAoBlurOp, TerrainAoUpOp>;
-
-struct Pass {
-  const char* name;  // its name in timings and reports
-  Operation op;
-};
 
 // What RenderSSAOEffect runs, and where BlurSSAO picks up.
 struct FramePlan {

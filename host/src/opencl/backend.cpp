@@ -12,6 +12,36 @@
 namespace ssao {
 namespace {
 
+// The launcher of each pass; its buffers come in the order of the pass's descriptor.
+template <typename Op>
+constexpr auto kLauncher = nullptr;
+template <>
+constexpr auto kLauncher<NormalsOp> = &Kernels::normals;
+template <>
+constexpr auto kLauncher<RaycastOp> = &Kernels::raycast;
+template <>
+constexpr auto kLauncher<GtaoOp> = &Kernels::gtao;
+template <>
+constexpr auto kLauncher<DetailOp> = &Kernels::detail;
+template <>
+constexpr auto kLauncher<BlurOp> = &Kernels::blur;
+template <>
+constexpr auto kLauncher<DownsampleOp> = &Kernels::downsample;
+template <>
+constexpr auto kLauncher<UpsampleOp> = &Kernels::upsample;
+template <>
+constexpr auto kLauncher<TerrainDownsampleOp> = &Kernels::terrainDownsample;
+template <>
+constexpr auto kLauncher<TerrainBlurOp> = &Kernels::terrainBlur;
+template <>
+constexpr auto kLauncher<CombineTerrainOp> = &Kernels::combineTerrain;
+template <>
+constexpr auto kLauncher<TerrainAoDownOp> = &Kernels::terrainAoDown;
+template <>
+constexpr auto kLauncher<TerrainAoBlurOp> = &Kernels::terrainAoBlur;
+template <>
+constexpr auto kLauncher<TerrainAoUpOp> = &Kernels::terrainAoUp;
+
 class OpenCLBackend final : public Backend {
  public:
   explicit OpenCLBackend(Device& device) : device_(device), kernels_(device) {}
@@ -32,7 +62,16 @@ class OpenCLBackend final : public Backend {
   }
 
   void run(const Pass& pass) override {
-    events_.push_back(std::visit([this](const auto& op) { return launch(op); }, pass.op));
+    events_.push_back(std::visit(
+        [this](const auto& op) {
+          using Op = std::decay_t<decltype(op)>;
+          return std::apply(
+              [&](const auto&... use) {
+                return (kernels_.*kLauncher<Op>)(op.params, bind(use)...);
+              },
+              PassInfo<Op>::images(op));
+        },
+        pass.op));
   }
 
   std::vector<float> download(Image image) override {
@@ -54,52 +93,20 @@ class OpenCLBackend final : public Backend {
   bool deviceTiming() const override { return true; }
 
  private:
-  cl::Event launch(const NormalsOp& op) {
-    return kernels_.normals(op.params, buffer(op.depth), optional(op.normals_in), buffer(op.out));
-  }
-  cl::Event launch(const RaycastOp& op) {
-    return kernels_.raycast(op.params, buffer(op.depth), buffer(op.normals), buffer(op.ao));
-  }
-  cl::Event launch(const GtaoOp& op) {
-    return kernels_.gtao(op.params, buffer(op.depth), buffer(op.normals), buffer(op.ao));
-  }
-  cl::Event launch(const DetailOp& op) {
-    return kernels_.detail(op.params, buffer(op.depth), buffer(op.normals), buffer(op.ao));
-  }
-  cl::Event launch(const BlurOp& op) {
-    return kernels_.blur(op.params, buffer(op.ao_in), buffer(op.depth), buffer(op.ao_out));
-  }
-  cl::Event launch(const DownsampleOp& op) {
-    return kernels_.downsample(op.params, buffer(op.depth), optional(op.normals_in),
-                               buffer(op.half_depth), buffer(op.half_normals));
-  }
-  cl::Event launch(const UpsampleOp& op) {
-    return kernels_.upsample(op.params, buffer(op.half_ao), buffer(op.half_depth), buffer(op.depth),
-                             buffer(op.ao));
-  }
-  cl::Event launch(const TerrainDownsampleOp& op) {
-    return kernels_.terrainDownsample(op.params, buffer(op.terrain), buffer(op.half_terrain));
-  }
-  cl::Event launch(const TerrainBlurOp& op) {
-    return kernels_.terrainBlur(op.params, buffer(op.in), buffer(op.out));
-  }
-  cl::Event launch(const TerrainAoDownOp& op) {
-    return kernels_.terrainAoDown(op.params, buffer(op.depth), buffer(op.terrain), buffer(op.ao),
-                                  buffer(op.half_geometry), buffer(op.half_ao));
-  }
-  cl::Event launch(const TerrainAoBlurOp& op) {
-    return kernels_.terrainAoBlur(op.params, buffer(op.geometry), buffer(op.ao_in),
-                                  buffer(op.ao_base), buffer(op.out));
-  }
-  cl::Event launch(const TerrainAoUpOp& op) {
-    return kernels_.terrainAoUp(op.params, buffer(op.depth), buffer(op.terrain),
-                                buffer(op.half_change), buffer(op.ao_in), buffer(op.ao_out));
-  }
-  cl::Event launch(const CombineTerrainOp& op) {
-    return kernels_.combineTerrain(op.params, buffer(op.depth), buffer(op.terrain),
-                                   buffer(op.terrain_smooth), buffer(op.combined),
-                                   optional(op.normals));
-  }
+  // An image as a launcher's argument: its buffer, or for an optional image a pointer to it
+  // (null for Image::None).
+  struct Required {
+    OpenCLBackend* backend;
+    Image image;
+    operator cl::Buffer&() const { return backend->buffer(image); }
+  };
+  struct Optional {
+    OpenCLBackend* backend;
+    Image image;
+    operator cl::Buffer*() const { return backend->optional(image); }
+  };
+  Required bind(const ImageUse& use) { return {this, use.image}; }
+  Optional bind(const OptionalImageUse& use) { return {this, use.image}; }
 
   size_t pixels(Image image) const { return imageShape(image).half ? half_pixels_ : full_pixels_; }
   size_t bytes(Image image) const {

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <string>
 
+#include "frame/passes.hpp"
 #include "ssao/error.hpp"
 #include "ssao/method.hpp"
 #include "ssao/settings.hpp"
@@ -53,15 +54,14 @@ std::string raycastDefines(const RaycastParams& p) {
 Kernels::Kernels(Device& device)
     : device_(device), dummy_normals_(device.context(), CL_MEM_READ_ONLY, 3 * sizeof(float)) {}
 
-cl::Kernel& Kernels::kernel(const std::string& file, const char* name, std::string defines,
-                            int launch_width) {
+cl::Kernel& Kernels::kernel(const KernelName& name, std::string defines, int launch_width) {
   // Rows of whole work-groups need no clamp of the column: the EXACT_WIDTH variant's loads
   // stay affine in the work-item id (see cl/screen.h).
   if (launch_width % device_.tuning().local_x == 0) defines += " -D EXACT_WIDTH";
-  const std::string key = file + "|" + name + "|" + defines;
+  const std::string key = std::string(name.file) + "|" + name.entry + "|" + defines;
   auto it = kernels_.find(key);
   if (it == kernels_.end())
-    it = kernels_.emplace(key, cl::Kernel(device_.program(file, defines), name)).first;
+    it = kernels_.emplace(key, cl::Kernel(device_.program(name.file, defines), name.entry)).first;
   return it->second;
 }
 
@@ -109,7 +109,7 @@ cl::Event Kernels::normals(const NormalsParams& p, const cl::Buffer& depth,
   NormalsParams args = p;
   args.has_input = p.has_input && normals_in;
   cl::Kernel& k =
-      kernel("normals", "ssao_normals", args.has_input ? " -D HAS_INPUT" : "", p.screen.width);
+      kernel(PassInfo<NormalsOp>::kernel, args.has_input ? " -D HAS_INPUT" : "", p.screen.width);
   setArgs(k, depth, args.has_input ? *normals_in : dummy_normals_, out, args);
   return launch(k, p.screen.width, p.screen.height);
 }
@@ -118,7 +118,7 @@ cl::Event Kernels::raycast(const RaycastParams& p, const cl::Buffer& depth,
                            const cl::Buffer& normals, cl::Buffer& ao) {
   // Ray and step counts are compile-time constants so the loops unroll; each variant is built
   // once per process and cached on disk.
-  cl::Kernel& k = kernel("raycast", "ssao_raycast", raycastDefines(p), p.screen.width);
+  cl::Kernel& k = kernel(PassInfo<RaycastOp>::kernel, raycastDefines(p), p.screen.width);
   setArgs(k, depth, normals, table("tone", toneTable(p.ray_count, p.brightness, p.contrast)), ao,
           p);
   return launch(k, p.screen.width, p.screen.height);
@@ -131,7 +131,7 @@ cl::Event Kernels::gtao(const GtaoParams& p, const cl::Buffer& depth, const cl::
                               define("STEP_COUNT", p.step_count) +
                               (p.tiled ? " -D TILED_RANDOMIZATION" : "") +
                               defineFloats("SLICE_ROTATIONS", sliceRotations(p.slice_count));
-  cl::Kernel& k = kernel("gtao", "ssao_gtao", defines, p.screen.width);
+  cl::Kernel& k = kernel(PassInfo<GtaoOp>::kernel, defines, p.screen.width);
   setArgs(k, depth, normals,
           table("gtao_tone", toneTable(kGtaoToneSteps, p.brightness, p.contrast)), ao, p);
   return launch(k, p.screen.width, p.screen.height);
@@ -141,7 +141,7 @@ cl::Event Kernels::detail(const DetailParams& p, const cl::Buffer& depth, const 
                           cl::Buffer& ao) {
   const RaycastParams& r = p.rays;
   cl::Kernel& k =
-      kernel("raycast", "ssao_detail", " -D DETAIL_PATH" + raycastDefines(r), r.screen.width);
+      kernel(PassInfo<DetailOp>::kernel, " -D DETAIL_PATH" + raycastDefines(r), r.screen.width);
   setArgs(k, depth, normals, ao, p);
   return launch(k, r.screen.width, r.screen.height);
 }
@@ -152,8 +152,8 @@ cl::Event Kernels::blur(const BlurParams& p, const cl::Buffer& ao_in, const cl::
     throw Error("blur: taps must be in [1, " + std::to_string(kMaxBlurTapCount) + "]");
   // The tap count is a compile-time constant so the loop unrolls (one variant per count).
   cl::Kernel& k =
-      kernel("blur", "ssao_blur", define("TAPS", p.taps) + (p.horizontal ? " -D HORIZONTAL" : ""),
-             p.screen.width);
+      kernel(PassInfo<BlurOp>::kernel,
+             define("TAPS", p.taps) + (p.horizontal ? " -D HORIZONTAL" : ""), p.screen.width);
   setArgs(k, ao_in, depth, ao_out, p);
   return launch(k, p.screen.width, p.screen.height);
 }
@@ -165,27 +165,27 @@ cl::Event Kernels::downsample(const ResampleParams& p, const cl::Buffer& depth,
   args.has_normals = p.has_normals && normals;
   const std::string defines = std::string(args.has_normals ? " -D HAS_NORMALS" : "") +
                               (p.full.width % 2 ? " -D ODD_WIDTH" : "");
-  cl::Kernel& k = kernel("resample", "ssao_downsample", defines, p.half_width);
+  cl::Kernel& k = kernel(PassInfo<DownsampleOp>::kernel, defines, p.half_width);
   setArgs(k, depth, args.has_normals ? *normals : dummy_normals_, half_depth, half_normals, args);
   return launch(k, p.half_width, p.half_height);
 }
 
 cl::Event Kernels::upsample(const ResampleParams& p, const cl::Buffer& half_ao,
                             const cl::Buffer& half_depth, const cl::Buffer& depth, cl::Buffer& ao) {
-  cl::Kernel& k = kernel("resample", "ssao_upsample", "", p.full.width);
+  cl::Kernel& k = kernel(PassInfo<UpsampleOp>::kernel, "", p.full.width);
   setArgs(k, half_ao, half_depth, depth, ao, p);
   return launch(k, p.full.width, p.full.height);
 }
 
 cl::Event Kernels::terrainDownsample(const ResampleParams& p, const cl::Buffer& terrain,
                                      cl::Buffer& half_terrain) {
-  cl::Kernel& k = kernel("terrain", "ssao_terrain_downsample", "", p.half_width);
+  cl::Kernel& k = kernel(PassInfo<TerrainDownsampleOp>::kernel, "", p.half_width);
   setArgs(k, terrain, half_terrain, p);
   return launch(k, p.half_width, p.half_height);
 }
 
 cl::Event Kernels::terrainBlur(const TerrainBlurParams& p, const cl::Buffer& in, cl::Buffer& out) {
-  cl::Kernel& k = kernel("terrain", "ssao_terrain_blur", define("TAPS", p.taps), p.screen.width);
+  cl::Kernel& k = kernel(PassInfo<TerrainBlurOp>::kernel, define("TAPS", p.taps), p.screen.width);
   setArgs(k, in, out, p);
   return launch(k, p.screen.width, p.screen.height);
 }
@@ -193,7 +193,7 @@ cl::Event Kernels::terrainBlur(const TerrainBlurParams& p, const cl::Buffer& in,
 cl::Event Kernels::terrainAoDown(const TerrainAoParams& p, const cl::Buffer& depth,
                                  const cl::Buffer& terrain, const cl::Buffer& ao,
                                  cl::Buffer& half_geometry, cl::Buffer& half_ao) {
-  cl::Kernel& k = kernel("terrain_ao", "ssao_terrain_ao_down", "", p.half_width);
+  cl::Kernel& k = kernel(PassInfo<TerrainAoDownOp>::kernel, "", p.half_width);
   setArgs(k, depth, terrain, ao, half_geometry, half_ao, p);
   return launch(k, p.half_width, p.half_height);
 }
@@ -201,8 +201,8 @@ cl::Event Kernels::terrainAoDown(const TerrainAoParams& p, const cl::Buffer& dep
 cl::Event Kernels::terrainAoBlur(const TerrainAoParams& p, const cl::Buffer& geometry,
                                  const cl::Buffer& ao_in, const cl::Buffer& ao_base,
                                  cl::Buffer& out) {
-  cl::Kernel& k = kernel("terrain_ao", "ssao_terrain_ao_blur", p.horizontal ? "-D HORIZONTAL" : "",
-                         p.half_width);
+  cl::Kernel& k =
+      kernel(PassInfo<TerrainAoBlurOp>::kernel, p.horizontal ? "-D HORIZONTAL" : "", p.half_width);
   setArgs(k, geometry, ao_in, ao_base, out, p);
   return launch(k, p.half_width, p.half_height);
 }
@@ -210,7 +210,7 @@ cl::Event Kernels::terrainAoBlur(const TerrainAoParams& p, const cl::Buffer& geo
 cl::Event Kernels::terrainAoUp(const TerrainAoParams& p, const cl::Buffer& depth,
                                const cl::Buffer& terrain, const cl::Buffer& half_change,
                                const cl::Buffer& ao_in, cl::Buffer& ao_out) {
-  cl::Kernel& k = kernel("terrain_ao", "ssao_terrain_ao_up", "", p.full.width);
+  cl::Kernel& k = kernel(PassInfo<TerrainAoUpOp>::kernel, "", p.full.width);
   setArgs(k, depth, terrain, half_change, ao_in, ao_out, p);
   return launch(k, p.full.width, p.full.height);
 }
@@ -220,7 +220,7 @@ cl::Event Kernels::combineTerrain(const CombineTerrainParams& p, const cl::Buffe
                                   cl::Buffer& combined, cl::Buffer* normals) {
   CombineTerrainParams args = p;
   args.has_normals = p.has_normals && normals;
-  cl::Kernel& k = kernel("terrain", "ssao_combine_terrain", "", p.screen.width);
+  cl::Kernel& k = kernel(PassInfo<CombineTerrainOp>::kernel, "", p.screen.width);
   setArgs(k, depth, terrain, terrain_smooth, combined, normals ? *normals : dummy_normals_, args);
   return launch(k, p.screen.width, p.screen.height);
 }

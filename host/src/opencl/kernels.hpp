@@ -15,6 +15,8 @@
 
 namespace ssao {
 
+struct KernelName;
+
 std::vector<float> planarNormals(const glm::vec3* normals, size_t count);
 std::vector<glm::vec3> interleavedNormals(const std::vector<float>& planar);
 
@@ -67,10 +69,9 @@ class Kernels {
                            cl::Buffer& combined, cl::Buffer* normals);
 
  private:
-  // The kernel `name` of cl/<file>.cl built with `defines` (plus EXACT_WIDTH when the launch
-  // screen's rows are whole work-groups), created once and reused.
-  cl::Kernel& kernel(const std::string& file, const char* name, std::string defines,
-                     int launch_width);
+  // The kernel `name` (a pass descriptor's, frame/passes.hpp) built with `defines` (plus
+  // EXACT_WIDTH when the launch screen's rows are whole work-groups), created once and reused.
+  cl::Kernel& kernel(const KernelName& name, std::string defines, int launch_width);
   cl::Event launch(cl::Kernel& kernel, int width, int height);
   // A read-only table, uploaded again only when its contents change.
   template <typename T>

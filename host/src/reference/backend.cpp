@@ -6,9 +6,40 @@
 #include <vector>
 
 #include "reference/kernels.hpp"
+#include "ssao/error.hpp"
 
 namespace ssao {
 namespace {
+
+// The reference function of each pass; its images come in the order of the pass's descriptor.
+template <typename Op>
+constexpr auto kCompute = nullptr;
+template <>
+constexpr auto kCompute<NormalsOp> = &reference::normals;
+template <>
+constexpr auto kCompute<RaycastOp> = &reference::raycast;
+template <>
+constexpr auto kCompute<GtaoOp> = &reference::gtao;
+template <>
+constexpr auto kCompute<DetailOp> = &reference::detail;
+template <>
+constexpr auto kCompute<BlurOp> = &reference::blur;
+template <>
+constexpr auto kCompute<DownsampleOp> = &reference::downsample;
+template <>
+constexpr auto kCompute<UpsampleOp> = &reference::upsample;
+template <>
+constexpr auto kCompute<TerrainDownsampleOp> = &reference::terrainDownsample;
+template <>
+constexpr auto kCompute<TerrainBlurOp> = &reference::terrainBlur;
+template <>
+constexpr auto kCompute<CombineTerrainOp> = &reference::combineTerrain;
+template <>
+constexpr auto kCompute<TerrainAoDownOp> = &reference::terrainAoDown;
+template <>
+constexpr auto kCompute<TerrainAoBlurOp> = &reference::terrainAoBlur;
+template <>
+constexpr auto kCompute<TerrainAoUpOp> = &reference::terrainAoUp;
 
 class ReferenceBackend final : public Backend {
  public:
@@ -28,7 +59,13 @@ class ReferenceBackend final : public Backend {
 
   void run(const Pass& pass) override {
     const auto start = std::chrono::steady_clock::now();
-    std::visit([this](const auto& op) { compute(op); }, pass.op);
+    std::visit(
+        [this](const auto& op) {
+          using Op = std::decay_t<decltype(op)>;
+          std::apply([&](const auto&... use) { kCompute<Op>(op.params, bind(use)...); },
+                     PassInfo<Op>::images(op));
+        },
+        pass.op);
     const std::chrono::duration<double, std::milli> ms = std::chrono::steady_clock::now() - start;
     ms_.push_back(ms.count());
   }
@@ -39,47 +76,21 @@ class ReferenceBackend final : public Backend {
   bool deviceTiming() const override { return false; }
 
  private:
-  void compute(const NormalsOp& op) {
-    reference::normals(op.params, f(op.depth), optionalVectors(op.normals_in), v(op.out));
-  }
-  void compute(const RaycastOp& op) {
-    reference::raycast(op.params, f(op.depth), v(op.normals), f(op.ao));
-  }
-  void compute(const GtaoOp& op) {
-    reference::gtao(op.params, f(op.depth), v(op.normals), f(op.ao));
-  }
-  void compute(const DetailOp& op) {
-    reference::detail(op.params, f(op.depth), v(op.normals), f(op.ao));
-  }
-  void compute(const BlurOp& op) {
-    reference::blur(op.params, f(op.ao_in), f(op.depth), f(op.ao_out));
-  }
-  void compute(const DownsampleOp& op) {
-    reference::downsample(op.params, f(op.depth), optionalVectors(op.normals_in), f(op.half_depth),
-                          v(op.half_normals));
-  }
-  void compute(const UpsampleOp& op) {
-    reference::upsample(op.params, f(op.half_ao), f(op.half_depth), f(op.depth), f(op.ao));
-  }
-  void compute(const TerrainDownsampleOp& op) {
-    reference::terrainDownsample(op.params, f(op.terrain), f(op.half_terrain));
-  }
-  void compute(const TerrainBlurOp& op) { reference::terrainBlur(op.params, f(op.in), f(op.out)); }
-  void compute(const TerrainAoDownOp& op) {
-    reference::terrainAoDown(op.params, f(op.depth), f(op.terrain), f(op.ao), f(op.half_geometry),
-                             f(op.half_ao));
-  }
-  void compute(const TerrainAoBlurOp& op) {
-    reference::terrainAoBlur(op.params, f(op.geometry), f(op.ao_in), f(op.ao_base), f(op.out));
-  }
-  void compute(const TerrainAoUpOp& op) {
-    reference::terrainAoUp(op.params, f(op.depth), f(op.terrain), f(op.half_change), f(op.ao_in),
-                           f(op.ao_out));
-  }
-  void compute(const CombineTerrainOp& op) {
-    reference::combineTerrain(op.params, f(op.depth), f(op.terrain), f(op.terrain_smooth),
-                              f(op.combined), optionalVectors(op.normals));
-  }
+  // An image as a reference function's argument: floats, or vectors for a 3-channel image; for
+  // an optional image null when it is Image::None.
+  struct Required {
+    ReferenceBackend* backend;
+    Image image;
+    operator float*() const { return backend->f(image); }
+    operator glm::vec3*() const { return backend->v(image); }
+  };
+  struct Optional {
+    ReferenceBackend* backend;
+    Image image;
+    operator glm::vec3*() const { return image == Image::None ? nullptr : backend->v(image); }
+  };
+  Required bind(const ImageUse& use) { return {this, use.image}; }
+  Optional bind(const OptionalImageUse& use) { return {this, use.image}; }
 
   size_t pixels(Image image) const { return imageShape(image).half ? half_pixels_ : full_pixels_; }
   // The image's storage at its current size (new images start as 0, or as zero vectors).
@@ -93,9 +104,20 @@ class ReferenceBackend final : public Backend {
     data.resize(pixels(image));
     return data;
   }
-  float* f(Image image) { return floats(image).data(); }
-  glm::vec3* v(Image image) { return vectors(image).data(); }
-  glm::vec3* optionalVectors(Image image) { return image == Image::None ? nullptr : v(image); }
+  float* f(Image image) {
+    checkChannels(image, 1);
+    return floats(image).data();
+  }
+  glm::vec3* v(Image image) {
+    checkChannels(image, 3);
+    return vectors(image).data();
+  }
+  // A descriptor that binds an image of the wrong kind is a bug of the plan.
+  static void checkChannels(Image image, int channels) {
+    if (imageShape(image).channels != channels)
+      throw Error("internal error: image " + std::to_string(static_cast<int>(image)) +
+                  " bound as " + std::to_string(channels) + " channels");
+  }
 
   size_t full_pixels_ = 0, half_pixels_ = 0;
   std::vector<float> floats_[static_cast<size_t>(Image::Count)];

@@ -1,0 +1,68 @@
+#pragma once
+// The images of a frame and their shapes. Each has a fixed resolution (full, or the half of
+// r_half_scale_ssao) and channel count (normals: 3, as planes on OpenCL devices).
+#include <cstddef>
+#include <iterator>
+
+namespace ssao {
+
+enum class Image {
+  None,  // an optional input that is absent
+  Depth,
+  NormalsIn,
+  Terrain,  // r_double_depth_ssao: the terrain alone, then at half resolution, blurred
+  HalfTerrain,
+  TerrainSmooth,
+  TerrainScratch,
+  Combined,         // the scene laid over the smoothed terrain
+  TerrainGeometry,  // then, after the effect, at half resolution: terrain (+depth) or not (-depth)
+  TerrainAo,
+  TerrainAoScratch,
+  TerrainAoChange,
+  Normals,
+  Ao,  // the effect's output
+  AoScratch,
+  HalfDepth,
+  HalfNormalsIn,
+  HalfNormals,
+  HalfAo,
+  HalfAoScratch,
+  Count
+};
+
+struct ImageShape {
+  bool half;     // at the half-resolution screen
+  int channels;  // 1, or 3 for normals
+};
+
+// One row per image, in the enum's order: a new image without its row does not build.
+constexpr ImageShape kImageShapes[] = {
+    {false, 1},  // None
+    {false, 1},  // Depth
+    {false, 3},  // NormalsIn
+    {false, 1},  // Terrain
+    {true, 1},   // HalfTerrain
+    {true, 1},   // TerrainSmooth
+    {true, 1},   // TerrainScratch
+    {false, 1},  // Combined
+    {true, 1},   // TerrainGeometry
+    {true, 1},   // TerrainAo
+    {true, 1},   // TerrainAoScratch
+    {true, 1},   // TerrainAoChange
+    {false, 3},  // Normals
+    {false, 1},  // Ao
+    {false, 1},  // AoScratch
+    {true, 1},   // HalfDepth
+    {true, 3},   // HalfNormalsIn
+    {true, 3},   // HalfNormals
+    {true, 1},   // HalfAo
+    {true, 1},   // HalfAoScratch
+};
+static_assert(std::size(kImageShapes) == static_cast<size_t>(Image::Count),
+              "kImageShapes has one row per Image");
+
+constexpr ImageShape imageShape(Image image) {
+  return kImageShapes[static_cast<size_t>(image)];
+}
+
+}  // namespace ssao

@@ -1,0 +1,262 @@
+#pragma once
+// The passes a frame is made of, one descriptor each: the kernel it runs (cl/FILE.cl, its entry
+// point), its parameter struct (cl/params.h), its images in the kernel's argument order with
+// their roles, and what it costs (the bench's roofline bounds). Both backends dispatch through
+// the descriptor and the kernel launchers name their kernel from it, so a pass's argument list
+// is written here alone. Adding a pass: its kernel and C++ reference, an Op struct and a
+// PassInfo below, one line in each backend's launcher table, the planner's line, a test.
+#include <tuple>
+#include <variant>
+
+#include "frame/images.hpp"
+#include "frame/params.hpp"
+
+namespace ssao {
+
+struct KernelName {
+  const char* file;   // cl/<file>.cl
+  const char* entry;  // its __kernel function
+};
+
+// How a pass uses one of its images: read, written, or both (in place). An optional image
+// (its own type, so that launchers take it by pointer) may be Image::None: an input the frame
+// does not have, or (Update) normals a pass marks when the frame has them.
+enum class Access { Read, Write, Update };
+struct ImageUse {
+  Image image;
+  Access access;
+};
+struct OptionalImageUse : ImageUse {};
+constexpr ImageUse in(Image i) {
+  return {i, Access::Read};
+}
+constexpr ImageUse out(Image i) {
+  return {i, Access::Write};
+}
+constexpr ImageUse inOut(Image i) {
+  return {i, Access::Update};
+}
+constexpr OptionalImageUse optional(Image i, Access a = Access::Read) {
+  return {{i, a}};
+}
+
+// Floats moved (neighbourhoods counted once: they stay in cache) and depth-buffer gathers; a
+// pass without a model costs 0 of both.
+struct PassCost {
+  double floats = 0.0, gathers = 0.0;
+};
+
+inline double pixels(const ScreenParams& s) {
+  return static_cast<double>(s.width) * s.height;
+}
+inline double pixels(int width, int height) {
+  return static_cast<double>(width) * height;
+}
+
+template <typename Op>
+struct PassInfo;
+
+struct NormalsOp {
+  NormalsParams params;
+  Image depth, normals_in, out;
+};
+template <>
+struct PassInfo<NormalsOp> {
+  static constexpr KernelName kernel{"normals", "ssao_normals"};
+  static auto images(const NormalsOp& o) {
+    return std::tuple(in(o.depth), optional(o.normals_in), out(o.out));
+  }
+  static PassCost cost(const NormalsOp& o) { return {7 * pixels(o.params.screen)}; }
+};
+
+struct RaycastOp {
+  RaycastParams params;
+  Image depth, normals, ao;
+};
+template <>
+struct PassInfo<RaycastOp> {
+  static constexpr KernelName kernel{"raycast", "ssao_raycast"};
+  static auto images(const RaycastOp& o) {
+    return std::tuple(in(o.depth), in(o.normals), out(o.ao));
+  }
+  static PassCost cost(const RaycastOp& o) {
+    return {0.0, pixels(o.params.screen) * o.params.ray_count * o.params.step_count};
+  }
+};
+
+struct GtaoOp {
+  GtaoParams params;
+  Image depth, normals, ao;
+};
+template <>
+struct PassInfo<GtaoOp> {
+  static constexpr KernelName kernel{"gtao", "ssao_gtao"};
+  static auto images(const GtaoOp& o) { return std::tuple(in(o.depth), in(o.normals), out(o.ao)); }
+  static PassCost cost(const GtaoOp& o) {  // both sides of each slice
+    return {0.0, pixels(o.params.screen) * 2 * o.params.slice_count * o.params.step_count};
+  }
+};
+
+struct DetailOp {  // multiplies ao in place
+  DetailParams params;
+  Image depth, normals, ao;
+};
+template <>
+struct PassInfo<DetailOp> {
+  static constexpr KernelName kernel{"raycast", "ssao_detail"};  // built with DETAIL_PATH
+  static auto images(const DetailOp& o) {
+    return std::tuple(in(o.depth), in(o.normals), inOut(o.ao));
+  }
+  static PassCost cost(const DetailOp& o) {
+    const RaycastParams& r = o.params.rays;
+    return {0.0, pixels(r.screen) * r.ray_count * r.step_count};
+  }
+};
+
+struct BlurOp {
+  BlurParams params;
+  Image ao_in, depth, ao_out;
+};
+template <>
+struct PassInfo<BlurOp> {
+  static constexpr KernelName kernel{"blur", "ssao_blur"};
+  static auto images(const BlurOp& o) {
+    return std::tuple(in(o.ao_in), in(o.depth), out(o.ao_out));
+  }
+  static PassCost cost(const BlurOp& o) { return {3 * pixels(o.params.screen)}; }
+};
+
+struct DownsampleOp {
+  ResampleParams params;
+  Image depth, normals_in, half_depth, half_normals;
+};
+template <>
+struct PassInfo<DownsampleOp> {
+  static constexpr KernelName kernel{"resample", "ssao_downsample"};
+  static auto images(const DownsampleOp& o) {
+    return std::tuple(in(o.depth), optional(o.normals_in), out(o.half_depth), out(o.half_normals));
+  }
+  static PassCost cost(const DownsampleOp& o) {  // depth + normals at both sizes
+    return {4 * pixels(o.params.full) + 4 * pixels(o.params.half_width, o.params.half_height)};
+  }
+};
+
+struct UpsampleOp {
+  ResampleParams params;
+  Image half_ao, half_depth, depth, ao;
+};
+template <>
+struct PassInfo<UpsampleOp> {
+  static constexpr KernelName kernel{"resample", "ssao_upsample"};
+  static auto images(const UpsampleOp& o) {
+    return std::tuple(in(o.half_ao), in(o.half_depth), in(o.depth), out(o.ao));
+  }
+  static PassCost cost(const UpsampleOp& o) {  // half ao + depth, depth -> ao
+    return {2 * pixels(o.params.half_width, o.params.half_height) + 2 * pixels(o.params.full)};
+  }
+};
+
+// The double-depth passes (r_double_depth_ssao) have no cost model yet.
+struct TerrainDownsampleOp {
+  ResampleParams params;
+  Image terrain, half_terrain;
+};
+template <>
+struct PassInfo<TerrainDownsampleOp> {
+  static constexpr KernelName kernel{"terrain", "ssao_terrain_downsample"};
+  static auto images(const TerrainDownsampleOp& o) {
+    return std::tuple(in(o.terrain), out(o.half_terrain));
+  }
+  static PassCost cost(const TerrainDownsampleOp&) { return {}; }
+};
+
+struct TerrainBlurOp {
+  TerrainBlurParams params;
+  Image in, out;
+};
+template <>
+struct PassInfo<TerrainBlurOp> {
+  static constexpr KernelName kernel{"terrain", "ssao_terrain_blur"};
+  static auto images(const TerrainBlurOp& o) { return std::tuple(in(o.in), out(o.out)); }
+  static PassCost cost(const TerrainBlurOp&) { return {}; }
+};
+
+// Also marks the input normals of terrain pixels the blur moved unusable.
+struct CombineTerrainOp {
+  CombineTerrainParams params;
+  Image depth, terrain, terrain_smooth, combined, normals;
+};
+template <>
+struct PassInfo<CombineTerrainOp> {
+  static constexpr KernelName kernel{"terrain", "ssao_combine_terrain"};
+  static auto images(const CombineTerrainOp& o) {
+    return std::tuple(in(o.depth), in(o.terrain), in(o.terrain_smooth), out(o.combined),
+                      optional(o.normals, Access::Update));
+  }
+  static PassCost cost(const CombineTerrainOp&) { return {}; }
+};
+
+struct TerrainAoDownOp {
+  TerrainAoParams params;
+  Image depth, terrain, ao, half_geometry, half_ao;
+};
+template <>
+struct PassInfo<TerrainAoDownOp> {
+  static constexpr KernelName kernel{"terrain_ao", "ssao_terrain_ao_down"};
+  static auto images(const TerrainAoDownOp& o) {
+    return std::tuple(in(o.depth), in(o.terrain), in(o.ao), out(o.half_geometry), out(o.half_ao));
+  }
+  static PassCost cost(const TerrainAoDownOp&) { return {}; }
+};
+
+struct TerrainAoBlurOp {  // the vertical pass writes the change from ao_base
+  TerrainAoParams params;
+  Image geometry, ao_in, ao_base, out;
+};
+template <>
+struct PassInfo<TerrainAoBlurOp> {
+  static constexpr KernelName kernel{"terrain_ao", "ssao_terrain_ao_blur"};
+  static auto images(const TerrainAoBlurOp& o) {
+    return std::tuple(in(o.geometry), in(o.ao_in), in(o.ao_base), out(o.out));
+  }
+  static PassCost cost(const TerrainAoBlurOp&) { return {}; }
+};
+
+struct TerrainAoUpOp {  // ao_out = ao_in + the blur's change
+  TerrainAoParams params;
+  Image depth, terrain, half_change, ao_in, ao_out;
+};
+template <>
+struct PassInfo<TerrainAoUpOp> {
+  static constexpr KernelName kernel{"terrain_ao", "ssao_terrain_ao_up"};
+  static auto images(const TerrainAoUpOp& o) {
+    return std::tuple(in(o.depth), in(o.terrain), in(o.half_change), in(o.ao_in), out(o.ao_out));
+  }
+  static PassCost cost(const TerrainAoUpOp&) { return {}; }
+};
+
+// Every pass; a backend that cannot run one of them does not build.
+using Operation = std::variant<NormalsOp, RaycastOp, GtaoOp, DetailOp, BlurOp, DownsampleOp,
+                               UpsampleOp, TerrainDownsampleOp, TerrainBlurOp, CombineTerrainOp,
+                               TerrainAoDownOp, TerrainAoBlurOp, TerrainAoUpOp>;
+
+struct Pass {
+  const char* name;  // its name in timings and reports
+  Operation op;
+};
+
+// The descriptor's images of any pass, and its cost.
+template <typename F>
+void forEachImage(const Operation& op, F&& f) {
+  std::visit(
+      [&](const auto& o) {
+        using Info = PassInfo<std::decay_t<decltype(o)>>;
+        std::apply([&](const auto&... use) { (f(use), ...); }, Info::images(o));
+      },
+      op);
+}
+inline PassCost passCost(const Operation& op) {
+  return std::visit([](const auto& o) { return PassInfo<std::decay_t<decltype(o)>>::cost(o); }, op);
+}
+
+}  // namespace ssao

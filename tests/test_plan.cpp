@@ -1,0 +1,103 @@
+// The frame plan as data: in every mode, each pass reads only images that were uploaded or
+// written before it, binds each image as its shape says, and writes none that it reads; the
+// result lands in plan.output. A pass descriptor with two images swapped, or a planner line
+// with a wrong image, breaks one of these.
+#include <gtest/gtest.h>
+
+#include <set>
+#include <string>
+
+#include "frame/plan.hpp"
+#include "ssao/method.hpp"
+
+namespace ssao {
+namespace {
+
+struct PlanCase {
+  int method, half, optimized, double_depth, normals;
+};
+
+std::string caseName(const ::testing::TestParamInfo<PlanCase>& info) {
+  const PlanCase& c = info.param;
+  return std::string(methodFor(c.method).spec_name) + (c.half ? "_Half" : "") +
+         (c.optimized ? "_Optimized" : "") + (c.double_depth ? "_DoubleDepth" : "") +
+         (c.normals ? "_Normals" : "");
+}
+
+std::vector<PlanCase> allCases() {
+  std::vector<PlanCase> cases;
+  for (const Method& method : methods())
+    for (int half : {0, 1})
+      for (int optimized : {0, 1})
+        for (int dd : {0, 1})
+          for (int normals : {0, 1}) cases.push_back({method.id, half, optimized, dd, normals});
+  return cases;
+}
+
+class EveryPlan : public ::testing::TestWithParam<PlanCase> {};
+
+TEST_P(EveryPlan, PassesReadOnlyWhatIsThereAndNeverTheirOwnOutput) {
+  const PlanCase& c = GetParam();
+  constexpr int kWidth = 33, kHeight = 17;
+  const std::vector<float> depth(kWidth * kHeight, 5.0f);
+  const std::vector<glm::vec3> normals(kWidth * kHeight, glm::vec3(0, 0, 1));
+  FrameInput frame;
+  frame.width = kWidth;
+  frame.height = kHeight;
+  frame.depth = depth.data();
+  frame.terrain_depth = c.double_depth ? depth.data() : nullptr;
+  frame.normals = c.normals ? normals.data() : nullptr;
+  frame.normal_space = NormalSpace::Camera;
+  ConfigVars vars;
+  vars.r_ssao_method = c.method;
+  vars.r_half_scale_ssao = c.half;
+  vars.r_optimized_ssao = c.optimized;
+  vars.r_double_depth_ssao = c.double_depth;
+  const SSAOSettings& settings = settingsFor(vars);
+  const FramePlan plan = planFrame(frame, settings, vars, kWidth, kHeight);
+  std::vector<Pass> passes = plan.render;
+  for (const Pass& p : planBlur(plan, settings, settings.BlurPassCount)) passes.push_back(p);
+
+  std::set<Image> present = {Image::Depth};
+  if (plan.upload_normals) present.insert(Image::NormalsIn);
+  if (plan.upload_terrain) present.insert(Image::Terrain);
+  EXPECT_EQ(plan.upload_normals, c.normals != 0);
+  EXPECT_EQ(plan.upload_terrain, c.double_depth != 0);
+  for (const Pass& pass : passes) {
+    std::set<Image> read, written, updated;
+    forEachImage(pass.op, [&](const ImageUse& use) {
+      if (use.image == Image::None) return;
+      if (use.access != Access::Write) {
+        EXPECT_TRUE(present.count(use.image))
+            << pass.name << " reads image " << static_cast<int>(use.image) << " before it is made";
+        read.insert(use.image);
+      }
+      if (use.access != Access::Read) written.insert(use.image);
+      if (use.access == Access::Update) updated.insert(use.image);
+    });
+    for (Image w : written) {
+      if (!updated.count(w)) {
+        EXPECT_FALSE(read.count(w)) << pass.name << " reads what it writes";
+      }
+      present.insert(w);
+    }
+    EXPECT_FALSE(written.empty()) << pass.name << " writes nothing";
+  }
+  EXPECT_TRUE(present.count(plan.output));
+  EXPECT_FALSE(passes.empty());
+}
+
+INSTANTIATE_TEST_SUITE_P(Plan, EveryPlan, ::testing::ValuesIn(allCases()), caseName);
+
+// Every image has its row, and the half-resolution ones are the Half* and terrain images.
+TEST(ImageShapes, NormalsHaveThreeChannelsAndTheRestOne) {
+  for (int i = 0; i < static_cast<int>(Image::Count); ++i) {
+    const Image image = static_cast<Image>(i);
+    const bool normals = image == Image::NormalsIn || image == Image::Normals ||
+                         image == Image::HalfNormalsIn || image == Image::HalfNormals;
+    EXPECT_EQ(imageShape(image).channels, normals ? 3 : 1) << i;
+  }
+}
+
+}  // namespace
+}  // namespace ssao
