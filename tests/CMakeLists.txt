@@ -3,13 +3,17 @@ include(GoogleTest)
 
 add_library(ssao_test_support STATIC support/cl_test_env.cpp support/test_inputs.cpp
                                      support/effect_runner.cpp support/scene_frame.cpp
-                                     support/cli_runner.cpp)
+                                     support/cli_runner.cpp support/bytes.cpp
+                                     support/temp_dir.cpp support/cli_fixture.cpp)
 target_include_directories(ssao_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(ssao_test_support PUBLIC ssao_internal ssao_analytic_scene ssao_scene GTest::gtest)
+target_link_libraries(ssao_test_support PUBLIC ssao_internal ssao_analytic_scene ssao_scene GTest::gtest
+                                               nlohmann_json::nlohmann_json
+                                        PRIVATE OpenEXR::OpenEXR)
 target_compile_definitions(ssao_test_support PRIVATE SSAO_DATA_DIR="${CMAKE_SOURCE_DIR}/data"
                                                       SSAO_CLI="$<TARGET_FILE:ssao_cli>")
 
-file(GLOB SSAO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+file(GLOB SSAO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_*.cpp)
 add_executable(ssao_tests ${SSAO_TEST_SOURCES})
 target_link_libraries(ssao_tests PRIVATE ssao_test_support ssao_scene GTest::gtest_main OpenEXR::OpenEXR
                                          PNG::PNG nlohmann_json::nlohmann_json)

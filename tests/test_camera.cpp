@@ -1,17 +1,16 @@
 #include <gtest/gtest.h>
-#include <unistd.h>
 
-#include <atomic>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "bytes.hpp"
 #include "ssao/camera.hpp"
 #include "ssao/camera_source.hpp"
 #include "ssao/error.hpp"
+#include "temp_dir.hpp"
 
 namespace ssao {
 namespace {
@@ -208,17 +207,9 @@ TEST(CameraMath, ScreenScaleOrthographic) {
 
 class ResolveCamera : public ::testing::Test {
  protected:
-  void SetUp() override {
-    static std::atomic<int> counter{0};
-    dir_ = fs::temp_directory_path() /
-           ("ssao_test_camera_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
   void write(const std::string& name, const std::string& text) const {
-    std::ofstream(path(name)) << text;
+    testing::writeBytes(path(name), text);
   }
   static std::string cameraWithFov(float fov) {
     return R"({"fov_x_deg": )" + std::to_string(fov) + R"(, "cam_to_world": )" + kIdentityRows +
@@ -234,7 +225,7 @@ class ResolveCamera : public ::testing::Test {
     return "(no error)";
   }
 
-  fs::path dir_;
+  testing::TempDir dir_;
 };
 
 TEST_F(ResolveCamera, CameraOptionComesFirst) {

@@ -8,15 +8,12 @@
 #include <OpenEXR/ImfTiledOutputFile.h>
 #include <gtest/gtest.h>
 #include <png.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <iterator>
 #include <limits>
@@ -25,14 +22,18 @@
 #include <utility>
 #include <vector>
 
+#include "bytes.hpp"
 #include "ssao/error.hpp"
 #include "ssao/exr_io.hpp"
 #include "ssao/png_io.hpp"
+#include "temp_dir.hpp"
 
 namespace ssao {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::readBytes;
+using testing::writeBytes;
 
 // --- writing test files ------------------------------------------------------------------
 
@@ -89,17 +90,9 @@ void writeExr(const std::string& path, const TestImage& image) {
 
 class ExrIo : public ::testing::Test {
  protected:
-  void SetUp() override {
-    static std::atomic<int> counter{0};
-    dir_ = fs::temp_directory_path() /
-           ("ssao_test_exr_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
   size_t filesInDir() const {
-    return size_t(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()));
+    return size_t(std::distance(fs::directory_iterator(dir_.path()), fs::directory_iterator()));
   }
   std::string readError(const std::string& file, const ChannelRequest& request = {}) const {
     try {
@@ -114,7 +107,7 @@ class ExrIo : public ::testing::Test {
     return readGBuffer(path("in.exr"), request);
   }
 
-  fs::path dir_;
+  testing::TempDir dir_;
 };
 
 void expectNormalsFrom(const GBuffer& g, float x_id, float y_id, float z_id) {
@@ -341,15 +334,6 @@ TEST_F(ExrIo, NoteAndCameraAttributes) {
 
 // --- unreadable files --------------------------------------------------------------------
 
-void writeBytes(const std::string& path, const std::vector<char>& bytes) {
-  std::ofstream(path, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
-}
-
-std::vector<char> readBytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 void expectReadFails(const std::string& file) {
   const std::string message = [&] {
     try {
@@ -374,7 +358,7 @@ TEST_F(ExrIo, EmptyFile) {
 
 TEST_F(ExrIo, RandomBytes) {
   std::mt19937 rng(7);
-  std::vector<char> bytes(4096);
+  std::string bytes(4096, '\0');
   for (char& b : bytes) b = char(rng());
   writeBytes(path("noise.exr"), bytes);
   expectReadFails(path("noise.exr"));
@@ -427,10 +411,10 @@ TEST_F(ExrIo, TruncatedFiles) {
   for (Imf::Compression compression : {Imf::NO_COMPRESSION, Imf::ZIP_COMPRESSION}) {
     image.compression = compression;
     writeExr(path("whole.exr"), image);
-    const std::vector<char> bytes = readBytes(path("whole.exr"));
+    const std::string bytes = readBytes(path("whole.exr"));
     for (size_t keep : {size_t(20), size_t(300), bytes.size() / 2, bytes.size() - 1}) {
       SCOPED_TRACE(std::to_string(compression) + " keep " + std::to_string(keep));
-      writeBytes(path("cut.exr"), std::vector<char>(bytes.begin(), bytes.begin() + keep));
+      writeBytes(path("cut.exr"), bytes.substr(0, keep));
       expectReadFails(path("cut.exr"));
     }
   }
@@ -439,7 +423,7 @@ TEST_F(ExrIo, TruncatedFiles) {
 // Rewrites the dataWindow attribute of an EXR in place (name, type "box2i", size 16, then
 // xMin, yMin, xMax, yMax as little-endian int32).
 void patchDataWindow(const std::string& file, int32_t width, int32_t height) {
-  std::vector<char> bytes = readBytes(file);
+  std::string bytes = readBytes(file);
   const std::string tag("dataWindow\0box2i\0", 17);
   const auto at = std::search(bytes.begin(), bytes.end(), tag.begin(), tag.end());
   ASSERT_NE(at, bytes.end()) << file << " has no dataWindow attribute";
@@ -544,7 +528,7 @@ TEST_F(ExrIo, GrayPng) {
   writeGrayPng(path("ao.png"), 4, 2, values);
   EXPECT_EQ(filesInDir(), 1u);
 
-  const std::vector<char> bytes = readBytes(path("ao.png"));
+  const std::string bytes = readBytes(path("ao.png"));
   ASSERT_GE(bytes.size(), 8u);
   EXPECT_EQ(png_sig_cmp(reinterpret_cast<png_const_bytep>(bytes.data()), 0, 8), 0);
 

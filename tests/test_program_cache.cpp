@@ -2,30 +2,18 @@
 
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 
+#include "bytes.hpp"
 #include "cl_test_env.hpp"
 #include "opencl/program_cache.hpp"
+#include "temp_dir.hpp"
 
 namespace ssao {
 namespace {
 
 namespace fs = std::filesystem;
-
-class TempDir {
- public:
-  TempDir()
-      : path_(fs::temp_directory_path() /
-              ("ssao_cache_" + std::to_string(::getpid()) + "_" + std::to_string(counter_++))) {
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  std::string str() const { return path_.string(); }
-
- private:
-  static inline int counter_ = 0;
-  fs::path path_;
-};
+using testing::readBytes;
+using testing::TempDir;
 
 TEST(ProgramCache, KeyChangesWithEveryPart) {
   const std::string k = ProgramCache::key("src", "-O", "dev", "drv");
@@ -126,10 +114,6 @@ class DeviceCache : public ::testing::Test {
     EXPECT_EQ(entries.size(), 1u);
     return entries.empty() ? fs::path() : entries[0];
   }
-  static std::string bytes(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
   // Both kernels can be created, in a fresh device (no in-process memo).
   static void expectUsable() {
     Device device;
@@ -145,13 +129,13 @@ class DeviceCache : public ::testing::Test {
 // entries are then used as they are.
 TEST_F(DeviceCache, SwappedEntriesAreRebuilt) {
   ASSERT_FALSE(normals_.empty());
-  const std::string blur = bytes(blur_), normals = bytes(normals_);
+  const std::string blur = readBytes(blur_), normals = readBytes(normals_);
   fs::rename(blur_, dir_.str() + "/swap");
   fs::rename(normals_, blur_);
   fs::rename(dir_.str() + "/swap", normals_);
   expectUsable();
-  EXPECT_NE(bytes(blur_), normals);  // rewritten
-  EXPECT_NE(bytes(normals_), blur);
+  EXPECT_NE(readBytes(blur_), normals);  // rewritten
+  EXPECT_NE(readBytes(normals_), blur);
   const auto written = fs::last_write_time(blur_);
   expectUsable();
   EXPECT_EQ(fs::last_write_time(blur_), written);  // a hit now: not rewritten again

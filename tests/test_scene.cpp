@@ -1,59 +1,32 @@
 // The ground-truth scene renderer: scene JSON parsing, the G-buffer against the exact caster of
 // the test support, the reference AO against closed forms, determinism, the terrain layers, the
-// EXR it writes, every committed scene, and `ssao scene` end to end.
+// EXR it writes and every committed scene (`ssao scene` end to end: cli/test_scene.cpp).
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "analytic_scene.hpp"
-#include "cli_runner.hpp"
+#include "bytes.hpp"
 #include "scene/scene.hpp"
 #include "ssao/effect.hpp"
 #include "ssao/error.hpp"
 #include "ssao/exr_io.hpp"
-
-extern char** environ;
+#include "temp_dir.hpp"
 
 namespace ssao {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::readBytes;
+using testing::TempDir;
 
 const fs::path kScenes = fs::path(SSAO_DATA_DIR) / "scenes";
-
-// A fresh directory for one test's files, removed afterwards.
-class TempDir {
- public:
-  TempDir() {
-    static int counter = 0;
-    path_ = fs::temp_directory_path() /
-            ("ssao_scene_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  fs::path operator/(const std::string& name) const { return path_ / name; }
-
- private:
-  fs::path path_;
-};
-
-std::string readText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
 
 // A scene JSON with the given primitives (a JSON array's contents) and camera fields.
 std::string sceneJson(const std::string& primitives,
@@ -275,7 +248,6 @@ SceneRender render(const Scene& scene, int width, int height, int spp, unsigned 
   options.threads = threads;
   return renderScene(scene, options);
 }
-
 
 TEST(SceneRender, OpenFloorIsUnoccluded) {
   const Scene scene = loadScene((kScenes / "open_floor.json").string());
@@ -505,7 +477,7 @@ TEST(SceneRender, TerrainAoIsThatOfTheFineSurface) {
 void expectCyclesAgreement(const std::string& name, Scene scene, double max_bias, double max_rmse) {
   SCOPED_TRACE(name);
   const fs::path dir = fs::path(SSAO_DATA_DIR) / "blender";
-  scene.camera = cameraFromJson(readText(dir / (name + ".json")));
+  scene.camera = cameraFromJson(readBytes(dir / (name + ".json")));
   scene.ao_distance = 1.0f;
   const ExrChannels cycles =
       readExrChannels((dir / (name + ".exr")).string(), {"ViewLayer.Depth.Z", "ViewLayer.AO.R"});
@@ -620,81 +592,6 @@ TEST(SceneFiles, EveryCommittedSceneRenders) {
     EXPECT_GT(hits, static_cast<int>(r.depth.size()) / 4);
   }
   EXPECT_GE(count, 12);
-}
-
-// --- the command line ---------------------------------------------------------------------
-
-using CliResult = testing::CliRun;
-
-// Runs `ssao scene ARGS...`, output captured in `dir`.
-CliResult runCli(const TempDir& dir, const std::vector<std::string>& args) {
-  std::vector<std::string> all = {"scene"};
-  all.insert(all.end(), args.begin(), args.end());
-  return testing::runSsao(all, dir / ".");
-}
-
-TEST(SceneCli, WritesTheExrAndTheCameraBesideIt) {
-  TempDir dir;
-  const std::string exr = (dir / "floor.exr").string();
-  const CliResult r = runCli(dir, {(kScenes / "contact.json").string(), "-o", exr, "--width", "40",
-                                   "--height", "24", "--spp", "4", "--seed", "3"});
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("40x24, 4 spp"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("Mrays/s"), std::string::npos) << r.out;
-  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
-  EXPECT_EQ(r.err, "");
-  const Camera camera = cameraFromJson(readText(dir / "floor.json"));
-  EXPECT_FLOAT_EQ(camera.fov_x_deg, 55.0f);
-  const ExrChannels image = readExrChannels(exr, {"Z", "AO.Y", "terrain.Z"});
-  EXPECT_EQ(image.width, 40);
-  EXPECT_EQ(image.height, 24);
-  for (const auto& entry : fs::directory_iterator(dir / "")) {
-    EXPECT_EQ(entry.path().string().find(".partial"), std::string::npos) << entry.path();
-  }
-}
-
-TEST(SceneCli, RefusesBadOptionsAndOverwritingTheScene) {
-  TempDir dir;
-  const std::string scene = (dir / "s.json").string();
-  fs::copy_file(kScenes / "open_floor.json", scene);
-  const std::string before = readText(scene);
-  const std::string out = (dir / "out.exr").string();
-
-  // The camera JSON of s.exr would be s.json, the scene itself.
-  CliResult r = runCli(dir, {scene, "-o", (dir / "s.exr").string(), "--spp", "1"});
-  EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("scene file"), std::string::npos) << r.err;
-  r = runCli(dir, {scene, "-o", scene});
-  EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("refusing to write over the scene file"), std::string::npos) << r.err;
-  EXPECT_EQ(readText(scene), before);
-  EXPECT_FALSE(fs::exists(dir / "s.exr"));
-
-  for (const std::vector<std::string>& args : {std::vector<std::string>{scene},
-                                               {"-o", out},
-                                               {scene, "-o", out, "--spp", "0"},
-                                               {scene, "-o", out, "--width", "abc"},
-                                               {scene, "-o", out, "--seed", "-1"},
-                                               {scene, "-o", out, "--frobnicate"},
-                                               {scene, "-o", out, "--threads"}}) {
-    r = runCli(dir, args);
-    EXPECT_EQ(r.exit_code, 2) << args.back() << ": " << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  }
-  // A finite number far out of range: the message gives the range.
-  std::string text = before;
-  const size_t at = text.find("\"ao_distance\"");
-  ASSERT_NE(at, std::string::npos);
-  text.replace(at, text.find_first_of(",}", at) - at, "\"ao_distance\": 1e308");
-  std::ofstream((dir / "far.json").string()) << text;
-  r = runCli(dir, {(dir / "far.json").string(), "-o", out});
-  EXPECT_EQ(r.exit_code, 1);
-  EXPECT_EQ(r.err, "ssao: scene '" + (dir / "far.json").string() +
-                       "': \"ao_distance\" must be a number in (0, 1e6]\n");
-  r = runCli(dir, {(dir / "nope.json").string(), "-o", out});
-  EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("nope.json"), std::string::npos) << r.err;
-  EXPECT_FALSE(fs::exists(out));
 }
 
 }  // namespace

@@ -8,20 +8,12 @@
 
 #include <cerrno>
 #include <cstring>
-#include <fstream>
-#include <iterator>
+
+#include "bytes.hpp"
 
 extern char** environ;
 
 namespace ssao::testing {
-namespace {
-
-std::string readFile(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-}  // namespace
 
 std::ostream& operator<<(std::ostream& os, const CliRun& r) {
   if (r.exited) return os << "exit " << r.exit_code << ", stderr \"" << r.err << "\"";
@@ -68,8 +60,8 @@ CliRun runSsao(const std::vector<std::string>& args, const std::filesystem::path
   r.exited = WIFEXITED(status);
   if (r.exited) r.exit_code = WEXITSTATUS(status);
   if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
-  r.out = readFile(out);
-  if (stderr_to.empty()) r.err = readFile(err);
+  r.out = readBytes(out);
+  if (stderr_to.empty()) r.err = readBytes(err);
   return r;
 }
 

@@ -1,5 +1,6 @@
 #include "test_inputs.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -47,6 +48,14 @@ std::vector<glm::vec3> randomNormals(int width, int height, unsigned seed) {
       v = glm::vec3(std::numeric_limits<float>::quiet_NaN());
   }
   return n;
+}
+
+std::vector<float> noisy(const std::vector<float>& v, float sigma, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<float> noise(0.0f, sigma);
+  std::vector<float> out(v);
+  for (float& x : out) x = std::clamp(x + noise(rng), 0.0f, 1.0f);
+  return out;
 }
 
 ScreenParams testScreen(int width, int height) {

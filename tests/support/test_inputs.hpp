@@ -13,6 +13,10 @@ std::vector<float> structuredRandomDepth(int width, int height, unsigned seed);
 // Reproducible random unit-or-invalid normals (some zero or NaN, to hit the fallback).
 std::vector<glm::vec3> randomNormals(int width, int height, unsigned seed);
 
+// `v` with Gaussian noise of deviation `sigma` added (reproducible for a seed), clamped to
+// [0, 1]: a candidate AO image to compare with `v`.
+std::vector<float> noisy(const std::vector<float>& v, float sigma, unsigned seed);
+
 // Perspective screen with a 60 degree horizontal field of view.
 ScreenParams testScreen(int width, int height);
 
