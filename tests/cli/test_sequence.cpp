@@ -4,6 +4,7 @@
 // bar).
 #include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -190,14 +191,22 @@ TEST_F(CliSequence, CorruptFrameIsNamedAndTheOthersRender) {
 TEST_F(CliSequence, SkipExistingLeavesRenderedFramesAndRendersTheRest) {
   for (const char* f : {"shot.0001.exr", "shot.0002.exr", "shot.0003.exr"}) addFrame(f);
   expectSuccess(ssao({"render", p("shot.####.exr"), "-o", p("ao.####.exr"), "--frames", "1-2"}));
-  // A frame the first chunk wrote is not touched again: mark it to tell.
-  writeBytes(path("ao.0002.exr"), "rendered earlier");
+  // A frame the first chunk wrote is not touched again: its file (renamed into place) is the
+  // same inode with the same bytes.
+  const std::string earlier = readBytes(path("ao.0002.exr"));
+  const auto inode = [&](const char* name) {
+    struct stat st {};
+    ::stat(p(name).c_str(), &st);
+    return st.st_ino;
+  };
+  const ino_t earlier_inode = inode("ao.0002.exr");
   const std::vector<std::string> args = {
       "render", p("shot.####.exr"), "-o", p("ao.####.exr"), "--frames", "1-3", "--skip-existing"};
   const RunResult r = ssao(args);
   expectSuccess(r);
   EXPECT_TRUE(Contains(r.err, "1 done, 0 failed, 2 skipped of 3 frames")) << r;
-  EXPECT_EQ(readBytes(path("ao.0002.exr")), "rendered earlier");
+  EXPECT_EQ(readBytes(path("ao.0002.exr")), earlier);
+  EXPECT_EQ(inode("ao.0002.exr"), earlier_inode);
   expectAo("ao.0003.exr");
   // Idempotent: the same chunk again does nothing.
   const RunResult again = ssao(args);

@@ -40,7 +40,9 @@ TEST_F(CliUsage, NoArgumentsIsUsageError) {
   const RunResult r = ssao({});
   EXPECT_TRUE(r.exited) << r;
   EXPECT_EQ(r.exit_code, 2) << r;
-  EXPECT_TRUE(Contains(capturedStdout(), "usage"));
+  // A usage error: the usage goes to stderr, nothing to stdout.
+  EXPECT_TRUE(Contains(r.err, "usage")) << r;
+  EXPECT_EQ(capturedStdout(), "");
 }
 
 // `ssao COMMAND --help` prints that command's usage on stdout and exits 0; that usage, the

@@ -20,38 +20,49 @@ std::ostream& operator<<(std::ostream& os, const CliRun& r) {
   return os << "signal " << r.signal << ", stderr \"" << r.err << "\"";
 }
 
-CliRun runSsao(const std::vector<std::string>& args, const std::filesystem::path& capture_dir,
-               const std::vector<std::string>& extra_env, const std::filesystem::path& stderr_to) {
-  std::vector<std::string> strings = {SSAO_CLI};
+CliProcess startSsao(const std::vector<std::string>& args, const std::filesystem::path& capture_dir,
+                     const std::vector<std::string>& extra_env, const CliStreams& streams) {
+  std::vector<std::string> strings = streams.program;
+  if (strings.empty()) strings.push_back(SSAO_CLI);
   strings.insert(strings.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (std::string& s : strings) argv.push_back(s.data());
   argv.push_back(nullptr);
   std::vector<std::string> env_strings(extra_env);
+  env_strings.push_back(std::string("SSAO=") + SSAO_CLI);
   for (char** e = environ; *e; ++e) env_strings.emplace_back(*e);  // the first wins
   std::vector<char*> envp;
   for (std::string& e : env_strings) envp.push_back(e.data());
   envp.push_back(nullptr);
 
   const std::filesystem::path out = capture_dir / "stdout", err = capture_dir / "stderr";
+  const auto to = [](const std::filesystem::path& given, const std::filesystem::path& captured) {
+    return given.empty() ? captured : given;
+  };
+  const int created = O_WRONLY | O_CREAT | O_TRUNC;
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (stderr_to.empty())
-    posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  else
-    posix_spawn_file_actions_addopen(&actions, 2, stderr_to.c_str(), O_WRONLY | O_NOCTTY, 0);
-  pid_t pid = 0;
-  const int spawn_error = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), envp.data());
+  posix_spawn_file_actions_addopen(&actions, 1, to(streams.stdout_to, out).c_str(),
+                                   streams.stdout_to.empty() ? created : O_WRONLY, 0644);
+  posix_spawn_file_actions_addopen(&actions, 2, to(streams.stderr_to, err).c_str(),
+                                   streams.stderr_to.empty() ? created : O_WRONLY | O_NOCTTY, 0644);
+  CliProcess process{-1, capture_dir, streams};
+  const int spawn_error =
+      posix_spawn(&process.pid, argv[0], &actions, nullptr, argv.data(), envp.data());
   posix_spawn_file_actions_destroy(&actions);
-  CliRun r;
   if (spawn_error != 0) {
-    ADD_FAILURE() << "cannot start " << SSAO_CLI << ": " << std::strerror(spawn_error);
-    return r;
+    ADD_FAILURE() << "cannot start " << argv[0] << ": " << std::strerror(spawn_error);
+    process.pid = -1;
   }
+  return process;
+}
+
+CliRun waitSsao(const CliProcess& process) {
+  CliRun r;
+  if (process.pid < 0) return r;
   int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
+  while (waitpid(process.pid, &status, 0) < 0) {
     if (errno != EINTR) {
       ADD_FAILURE() << "waitpid: " << std::strerror(errno);
       return r;
@@ -60,9 +71,16 @@ CliRun runSsao(const std::vector<std::string>& args, const std::filesystem::path
   r.exited = WIFEXITED(status);
   if (r.exited) r.exit_code = WEXITSTATUS(status);
   if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
-  r.out = readBytes(out);
-  if (stderr_to.empty()) r.err = readBytes(err);
+  if (process.streams.stdout_to.empty()) r.out = readBytes(process.capture_dir / "stdout");
+  if (process.streams.stderr_to.empty()) r.err = readBytes(process.capture_dir / "stderr");
   return r;
+}
+
+CliRun runSsao(const std::vector<std::string>& args, const std::filesystem::path& capture_dir,
+               const std::vector<std::string>& extra_env, const std::filesystem::path& stderr_to) {
+  CliStreams streams;
+  streams.stderr_to = stderr_to;
+  return waitSsao(startSsao(args, capture_dir, extra_env, streams));
 }
 
 }  // namespace ssao::testing
