@@ -59,49 +59,62 @@ file(GLOB SSAO_LIB_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/host/src/config/*.cpp ${CMAKE_SOURCE_DIR}/host/src/frame/*.cpp
      ${CMAKE_SOURCE_DIR}/host/src/opencl/*.cpp ${CMAKE_SOURCE_DIR}/host/src/reference/*.cpp
      ${CMAKE_SOURCE_DIR}/host/src/io/*.cpp ${CMAKE_SOURCE_DIR}/host/src/metrics/*.cpp)
-# Static or shared by BUILD_SHARED_LIBS. Position-independent either way, so that the static
-# archive links into an engine's own shared modules too.
-add_library(ssao ${SSAO_LIB_SOURCES} ${SSAO_EMBEDDED})
-add_library(ssao::ssao ALIAS ssao)
-set_target_properties(ssao PROPERTIES POSITION_INDEPENDENT_CODE ON VERSION ${PROJECT_VERSION}
-                                      SOVERSION ${PROJECT_VERSION_MAJOR})
-target_include_directories(ssao PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/host/include>
-                                       $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-                                PRIVATE ${CMAKE_SOURCE_DIR}/host/src ${CMAKE_SOURCE_DIR}/cl)
+# The library's objects, compiled once with hidden visibility: only what the public headers
+# declare between SSAO_PUBLIC_BEGIN and SSAO_PUBLIC_END (ssao/export.hpp) is exported from a
+# shared libssao. Position-independent either way, so that the static archive links into an
+# engine's own shared modules too.
+add_library(ssao_objects OBJECT ${SSAO_LIB_SOURCES} ${SSAO_EMBEDDED})
+set_target_properties(ssao_objects PROPERTIES POSITION_INDEPENDENT_CODE ON
+                                              CXX_VISIBILITY_PRESET hidden
+                                              VISIBILITY_INLINES_HIDDEN ON)
+target_include_directories(ssao_objects PUBLIC ${CMAKE_SOURCE_DIR}/host/include
+                                        PRIVATE ${CMAKE_SOURCE_DIR}/host/src ${CMAKE_SOURCE_DIR}/cl)
+set(SSAO_CL_HPP_DEFINITIONS CL_HPP_TARGET_OPENCL_VERSION=120 CL_HPP_MINIMUM_OPENCL_VERSION=120
+                            CL_HPP_ENABLE_EXCEPTIONS)
+target_compile_definitions(ssao_objects PUBLIC ${SSAO_CL_HPP_DEFINITIONS})
+target_link_libraries(ssao_objects PUBLIC OpenCL::OpenCL glm::glm OpenEXR::OpenEXR PNG::PNG
+                                          nlohmann_json::nlohmann_json Threads::Threads)
 
-# The private headers, for the project's own tools and tests (kernel launchers, the reference,
-# the planner); not part of what a library user includes.
-add_library(ssao_internal INTERFACE)
-target_include_directories(ssao_internal INTERFACE ${CMAKE_SOURCE_DIR}/host/src
-                                                   ${CMAKE_SOURCE_DIR}/cl)
-target_link_libraries(ssao_internal INTERFACE ssao)
-target_compile_definitions(ssao PUBLIC CL_HPP_TARGET_OPENCL_VERSION=120
-                                       CL_HPP_MINIMUM_OPENCL_VERSION=120 CL_HPP_ENABLE_EXCEPTIONS)
+# What a library user links: static or shared by BUILD_SHARED_LIBS.
+add_library(ssao $<TARGET_OBJECTS:ssao_objects>)
+add_library(ssao::ssao ALIAS ssao)
+set_target_properties(ssao PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+target_include_directories(ssao PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/host/include>
+                                       $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_definitions(ssao PUBLIC ${SSAO_CL_HPP_DEFINITIONS})
 # nlohmann_json is header-only and used inside the library alone: the installed package does
 # not ask its users for it.
 target_link_libraries(ssao PUBLIC OpenCL::OpenCL glm::glm
-                           PRIVATE OpenEXR::OpenEXR PNG::PNG
-                                   $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> Threads::Threads
-                                   ${CMAKE_DL_LIBS})
+                           PRIVATE OpenEXR::OpenEXR PNG::PNG Threads::Threads ${CMAKE_DL_LIBS})
+
+# The same objects as a static library with the private headers, for the project's own tools
+# and tests (the CLI, kernel launchers, the reference, the planner): every symbol, whatever
+# BUILD_SHARED_LIBS is.
+add_library(ssao_internal STATIC $<TARGET_OBJECTS:ssao_objects>)
+target_include_directories(ssao_internal PUBLIC ${CMAKE_SOURCE_DIR}/host/include
+                                                ${CMAKE_SOURCE_DIR}/host/src ${CMAKE_SOURCE_DIR}/cl)
+target_compile_definitions(ssao_internal PUBLIC ${SSAO_CL_HPP_DEFINITIONS})
+target_link_libraries(ssao_internal PUBLIC OpenCL::OpenCL glm::glm OpenEXR::OpenEXR PNG::PNG
+                                           Threads::Threads ${CMAKE_DL_LIBS})
 
 # Analytic scenes and their ray-traced ground truth (Embree): ssao scene, the accuracy tests.
 file(GLOB SSAO_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/host/src/scene/*.cpp)
 add_library(ssao_scene STATIC ${SSAO_SCENE_SOURCES})
 target_include_directories(ssao_scene PUBLIC ${CMAKE_SOURCE_DIR}/host/include
                                       PRIVATE ${CMAKE_SOURCE_DIR}/host/src)
-target_link_libraries(ssao_scene PUBLIC ssao glm::glm PRIVATE ssao_internal embree
+target_link_libraries(ssao_scene PUBLIC ssao_internal glm::glm PRIVATE embree
                                         nlohmann_json::nlohmann_json Threads::Threads)
 
 # Analytic G-buffers (planes, spheres) rasterised exactly: the bench's frame and the tests'.
 add_library(ssao_analytic_scene STATIC ${CMAKE_SOURCE_DIR}/host/src/scene/analytic/analytic_scene.cpp)
 target_include_directories(ssao_analytic_scene PUBLIC ${CMAKE_SOURCE_DIR}/host/src/scene/analytic)
-target_link_libraries(ssao_analytic_scene PUBLIC ssao)
+target_link_libraries(ssao_analytic_scene PUBLIC ssao_internal)
 
 file(GLOB SSAO_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/host/cli/*.cpp)
 add_executable(ssao_cli ${SSAO_CLI_SOURCES})
 set_target_properties(ssao_cli PROPERTIES OUTPUT_NAME ssao)
 target_include_directories(ssao_cli PRIVATE ${CMAKE_SOURCE_DIR}/host/cli)
-target_link_libraries(ssao_cli PRIVATE ssao ssao_internal ssao_scene nlohmann_json::nlohmann_json)
+target_link_libraries(ssao_cli PRIVATE ssao_internal ssao_scene nlohmann_json::nlohmann_json)
 
 include(cmake/Install.cmake)
 

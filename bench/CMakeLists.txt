@@ -1,15 +1,15 @@
 # Speed: per-kernel device time of the effect (median after warm-up, OpenCL profiling events).
 add_executable(ssao_bench bench_effect.cpp)
-target_link_libraries(ssao_bench PRIVATE ssao ssao_bench_frame)
+target_link_libraries(ssao_bench PRIVATE ssao_internal ssao_bench_frame)
 
 # Accuracy: error against ground truth per scene and mode, as Markdown tables.
 add_executable(ssao_accuracy accuracy.cpp)
-target_link_libraries(ssao_accuracy PRIVATE ssao ssao_internal ssao_scene nlohmann_json::nlohmann_json)
+target_link_libraries(ssao_accuracy PRIVATE ssao_internal ssao_scene nlohmann_json::nlohmann_json)
 
 # The bench's analytic frame and its timing, shared by ssao_bench and ssao_sweep.
 add_library(ssao_bench_frame STATIC bench_frame.cpp)
 target_include_directories(ssao_bench_frame PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ssao_bench_frame PUBLIC ssao ssao_analytic_scene)
+target_link_libraries(ssao_bench_frame PUBLIC ssao_internal ssao_analytic_scene)
 
 # Speed against accuracy of every configuration, with the roofline and the charts (gnuplot).
 # bench/roofline.cl is embedded as a string, after the kernels' own hash and sky predicate
@@ -27,7 +27,7 @@ add_executable(ssao_sweep sweep.cpp sweep_configs.cpp sweep_timing.cpp sweep_acc
                           ground_truth.cpp roofline.cpp sweep_result.cpp sweep_output.cpp
                           sweep_charts.cpp progress.cpp)
 target_include_directories(ssao_sweep PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(ssao_sweep PRIVATE ssao_bench_frame ssao ssao_internal ssao_scene
+target_link_libraries(ssao_sweep PRIVATE ssao_bench_frame ssao_internal ssao_scene
                                          nlohmann_json::nlohmann_json)
 target_compile_definitions(ssao_sweep PRIVATE SSAO_DATA_DIR="${CMAKE_SOURCE_DIR}/data"
                            SSAO_BENCH_OUT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/out"

@@ -165,6 +165,7 @@ TEST_F(CliMerge, TiledOffsetWindowAndEveryPixelType) {
   header.channels().insert("id", Imf::Channel(Imf::UINT));
   header.setTileDescription(Imf::TileDescription(16, 16, Imf::ONE_LEVEL));
   header.compression() = Imf::PIZ_COMPRESSION;
+  header.setChunkCount(12);  // 4 x 3 tiles, as exrmaketiled writes it
   const size_t pixels = 64 * 48;
   std::vector<float> z(pixels);
   std::vector<half> c(pixels);
@@ -200,6 +201,8 @@ TEST_F(CliMerge, TiledOffsetWindowAndEveryPixelType) {
   EXPECT_EQ(out.header().displayWindow(), header.displayWindow());
   EXPECT_EQ(out.header().compression(), Imf::PIZ_COMPRESSION);
   EXPECT_FALSE(out.header().hasTileDescription());
+  // Not the input's chunk count (a stale one makes the file invalid to OpenEXR's core library).
+  EXPECT_FALSE(out.header().hasChunkCount());
   // The AO sits where the plain render's does.
   expectSuccess(ssao({"render", p("tiled.exr"), "-o", p("plain.exr"), "--fov-x", "60"}));
   ChannelRequest request;

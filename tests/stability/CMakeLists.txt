@@ -3,7 +3,7 @@
 # A group is a file case_GROUP.cpp, its cases tagged with SSAO_STABILITY_GROUP.
 file(GLOB SSAO_STABILITY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(ssao_stability ${SSAO_STABILITY_SOURCES})
-target_link_libraries(ssao_stability PRIVATE ssao ssao_internal ssao_scene ssao_test_support)
+target_link_libraries(ssao_stability PRIVATE ssao_internal ssao_scene ssao_test_support)
 target_compile_definitions(ssao_stability PRIVATE SSAO_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 
 # Every group needs the kernels of every mode: built once, before them.

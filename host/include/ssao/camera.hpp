@@ -2,6 +2,9 @@
 #include <glm/glm.hpp>
 #include <string>
 
+#include "ssao/export.hpp"
+
+SSAO_PUBLIC_BEGIN
 namespace ssao {
 
 // The space a renderer wrote its normals in: world (Blender) or camera.
@@ -35,3 +38,4 @@ glm::mat3 worldToCameraRotation(const Camera& camera);
 glm::vec2 screenScale(const Camera& camera, int width, int height);
 
 }  // namespace ssao
+SSAO_PUBLIC_END

@@ -3,8 +3,10 @@
 #include <string>
 
 #include "ssao/camera.hpp"
+#include "ssao/export.hpp"
 #include "ssao/exr_io.hpp"
 
+SSAO_PUBLIC_BEGIN
 namespace ssao {
 
 struct CameraOptions {
@@ -31,3 +33,4 @@ ResolvedCamera resolveCamera(const CameraOptions& options, const std::string& in
                              const GBuffer& gbuffer);
 
 }  // namespace ssao
+SSAO_PUBLIC_END

@@ -6,7 +6,9 @@
 #include <vector>
 
 #include "ssao/effect.hpp"
+#include "ssao/export.hpp"
 
+SSAO_PUBLIC_BEGIN
 namespace ssao {
 
 // Accuracy of an AO image (the candidate) against a ground truth (the reference), both with
@@ -109,3 +111,4 @@ std::vector<uint8_t> diffColours(int width, int height, const std::vector<float>
 std::string comparisonJson(const Comparison& comparison);
 
 }  // namespace ssao
+SSAO_PUBLIC_END

@@ -4,6 +4,9 @@
 #include <string>
 #include <vector>
 
+#include "ssao/export.hpp"
+
+SSAO_PUBLIC_BEGIN
 namespace ssao {
 
 // One OpenCL device as `ssao devices` lists it, with the capabilities the effect relies on.
@@ -64,3 +67,4 @@ class Device {
 double eventMilliseconds(const cl::Event& event);
 
 }  // namespace ssao
+SSAO_PUBLIC_END

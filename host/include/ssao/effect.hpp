@@ -8,10 +8,12 @@
 #include <vector>
 
 #include "ssao/camera.hpp"
+#include "ssao/export.hpp"
 #include "ssao/method.hpp"
 #include "ssao/settings.hpp"
 #include "ssao/vars.hpp"
 
+SSAO_PUBLIC_BEGIN
 namespace ssao {
 
 class Device;
@@ -72,3 +74,4 @@ std::unique_ptr<SSAOEffect> makeOpenCLEffect(Device& device, int width, int heig
 std::unique_ptr<SSAOEffect> makeReferenceEffect(int width, int height);
 
 }  // namespace ssao
+SSAO_PUBLIC_END

@@ -2,6 +2,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "ssao/export.hpp"
+
+SSAO_PUBLIC_BEGIN
 namespace ssao {
 
 // Every failure inside the library is an ssao::Error with a one-line, user-facing message;
@@ -20,3 +23,4 @@ inline std::string oneLine(std::string text) {
 }
 
 }  // namespace ssao
+SSAO_PUBLIC_END

@@ -4,6 +4,9 @@
 #include <string>
 #include <vector>
 
+#include "ssao/export.hpp"
+
+SSAO_PUBLIC_BEGIN
 namespace ssao {
 
 // Which channels to read. Empty strings mean "detect" (see readGBuffer).
@@ -111,3 +114,4 @@ void writeMergedExr(const std::string& input, const std::string& output,
 void setExrThreadCount(int threads);
 
 }  // namespace ssao
+SSAO_PUBLIC_END

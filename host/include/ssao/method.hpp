@@ -3,9 +3,11 @@
 #include <utility>
 #include <vector>
 
+#include "ssao/export.hpp"
 #include "ssao/settings.hpp"
 #include "ssao/vars.hpp"
 
+SSAO_PUBLIC_BEGIN
 namespace ssao {
 
 // How a ray-casting pass samples. Not part of SSAOSettings: the specification ties ray counts
@@ -103,3 +105,4 @@ EffectConfig configure(const std::string& preset,
                        const std::vector<std::pair<std::string, std::string>>& sets);
 
 }  // namespace ssao
+SSAO_PUBLIC_END

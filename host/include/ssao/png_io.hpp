@@ -3,6 +3,9 @@
 #include <string>
 #include <vector>
 
+#include "ssao/export.hpp"
+
+SSAO_PUBLIC_BEGIN
 namespace ssao {
 
 // 8-bit grayscale PNG preview of values in [0, 1] (clamped; non-finite -> 0), written to a
@@ -17,3 +20,4 @@ void writeRgbPng(const std::string& path, int width, int height, const std::vect
 bool isCompletePng(const std::string& path, int width, int height);
 
 }  // namespace ssao
+SSAO_PUBLIC_END

@@ -2,6 +2,9 @@
 #include <string>
 #include <vector>
 
+#include "ssao/export.hpp"
+
+SSAO_PUBLIC_BEGIN
 namespace ssao {
 
 // Parameters of the SSAO effect, one set per rendering method (see r_ssao_method).
@@ -52,3 +55,4 @@ struct SettingsFieldValue {
 std::vector<SettingsFieldValue> settingsFields(const SSAOSettings& settings);
 
 }  // namespace ssao
+SSAO_PUBLIC_END

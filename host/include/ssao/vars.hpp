@@ -2,6 +2,9 @@
 #include <string>
 #include <vector>
 
+#include "ssao/export.hpp"
+
+SSAO_PUBLIC_BEGIN
 namespace ssao {
 
 // r_ssao_method values (the method table, ssao/method.hpp, has one row each).
@@ -52,3 +55,4 @@ struct ConfigVarValue {
 std::vector<ConfigVarValue> configVarValues(const ConfigVars& vars);
 
 }  // namespace ssao
+SSAO_PUBLIC_END
