@@ -55,39 +55,30 @@ std::string fmt(const std::optional<double>& v) {
 
 struct Frame {
   std::string name;
-  int width, height;
-  std::vector<float> depth, terrain, truth;
-  std::vector<glm::vec3> normals;
+  ssao::GBuffer g;
+  std::vector<float> truth;
   ssao::Camera camera;
   float radius;
 };
 
-ssao::FrameInput input(const Frame& f, bool terrain) {
-  ssao::FrameInput in;
-  in.width = f.width;
-  in.height = f.height;
-  in.depth = f.depth.data();
-  in.normals = f.normals.data();
-  in.camera = f.camera;
-  if (terrain && !f.terrain.empty()) in.terrain_depth = f.terrain.data();
-  return in;
-}
-
 void report(ssao::Device& device, const Frame& f, bool blur) {
+  const ssao::GBuffer& g = f.g;
   ssao::SSAOSettings settings = ssao::neutralSSAOSettings(f.radius);
   if (blur) settings.BlurPassCount = 1;
-  const std::vector<float> open(f.depth.size(), 1.0f);
-  const auto base = ssao::compareAO(f.width, f.height, open, f.truth, f.depth).interior;
+  const std::vector<float> open(g.depth.size(), 1.0f);
+  const auto base = ssao::compareAO(g.width, g.height, open, f.truth, g.depth).interior;
   std::cout << "| " << f.name << " | no AO | " << fmt(base.rmse) << " | " << fmt(base.mae_open)
             << " | " << fmt(base.mae_occluded) << " |\n";
-  auto effect = ssao::makeOpenCLEffect(device, f.width, f.height);
+  auto effect = ssao::makeOpenCLEffect(device, g.width, g.height);
   for (const Mode& m : modes()) {
-    if (m.needs_terrain && f.terrain.empty()) continue;
+    if (m.needs_terrain && g.terrain_depth.empty()) continue;
     ssao::SSAOSettings s = ssao::neutralSSAOSettings(f.radius, ssao::settingsFor(m.vars));
     s.BlurPassCount = settings.BlurPassCount;
-    effect->RenderSSAOEffect(input(f, m.needs_terrain), s, m.vars);
+    ssao::FrameOptions options;
+    options.terrain = m.needs_terrain;
+    effect->RenderSSAOEffect(g.view(f.camera, options), s, m.vars);
     effect->BlurSSAO(s);
-    const auto c = ssao::compareAO(f.width, f.height, effect->ao(), f.truth, f.depth).interior;
+    const auto c = ssao::compareAO(g.width, g.height, effect->ao(), f.truth, g.depth).interior;
     std::cout << "| " << f.name << " | " << m.name << " | " << fmt(c.rmse) << " | "
               << fmt(c.mae_open) << " | " << fmt(c.mae_occluded) << " |\n";
   }
@@ -135,28 +126,20 @@ int main(int argc, char** argv) {
       options.height = height;
       options.spp = spp;
       const ssao::SceneRender r = ssao::renderScene(ssao::loadScene(path.string()), options);
-      Frame f{path.stem().string(), r.width, r.height, r.depth, r.terrain_depth, r.ao, {}, r.camera,
-              r.ao_distance};
-      for (size_t i = 0; i < r.depth.size(); ++i) f.normals.emplace_back(r.nx[i], r.ny[i], r.nz[i]);
-      report(device, f, blur);
+      report(device, {path.stem().string(), ssao::sceneGBuffer(r), r.ao, r.camera, r.ao_distance},
+             blur);
     }
     for (const char* name : {"sphere_on_floor", "crease_box", "pillars_wall"}) {
       const std::string base = (data / "blender" / name).string();
       std::ifstream json_file(base + ".json");
       std::stringstream text;
       text << json_file.rdbuf();
-      const ssao::GBuffer g = ssao::readGBuffer(base + ".exr", {});
       const auto truth = ssao::readExrChannels(base + ".exr", {"ViewLayer.AO.R"});
-      Frame f{std::string("blender/") + name,
-              g.width,
-              g.height,
-              g.depth,
-              {},
-              truth.values[0],
-              g.normals,
+      report(device,
+             {std::string("blender/") + name, ssao::readGBuffer(base + ".exr", {}), truth.values[0],
               ssao::cameraFromJson(text.str()),
-              nlohmann::json::parse(text.str()).at("ao_distance").get<float>()};
-      report(device, f, blur);
+              nlohmann::json::parse(text.str()).at("ao_distance").get<float>()},
+             blur);
     }
   } catch (const std::exception& e) {
     std::cerr << "ssao_accuracy: " << e.what() << "\n";

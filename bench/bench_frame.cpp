@@ -25,20 +25,13 @@ BenchFrame benchFrame(int width, int height) {
   f.width = width;
   f.height = height;
   f.camera = testing::lookAt({2.5f, 2.5f, 6.0f}, {0, 0.8f, 0}, 70.0f);
-  f.scene = testing::renderGBuffer(benchScene(false), f.camera, width, height);
-  f.terrain = testing::renderGBuffer(benchScene(true), f.camera, width, height);
+  f.gbuffer = testing::renderGBuffer(benchScene(false), f.camera, width, height);
+  f.gbuffer.terrain_depth = testing::renderGBuffer(benchScene(true), f.camera, width, height).depth;
   return f;
 }
 
 FrameInput BenchFrame::input() const {
-  FrameInput in;
-  in.width = width;
-  in.height = height;
-  in.depth = scene.depth.data();
-  in.normals = scene.normals.data();
-  in.camera = camera;
-  in.terrain_depth = terrain.depth.data();
-  return in;
+  return gbuffer.view(camera);
 }
 
 double median(std::vector<double> v) {

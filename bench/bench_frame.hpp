@@ -10,11 +10,12 @@
 
 namespace ssao::bench {
 
-// The G-buffers of the frame at one size; input() points into them.
+// The G-buffer of the frame at one size (the floor alone as its terrain depth); input() points
+// into it.
 struct BenchFrame {
   int width = 0, height = 0;
   Camera camera;
-  testing::RenderedGBuffer scene, terrain;
+  GBuffer gbuffer;
   FrameInput input() const;
 };
 BenchFrame benchFrame(int width, int height);

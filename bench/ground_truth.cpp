@@ -3,21 +3,15 @@
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
-#include "ssao/exr_io.hpp"
 #include "scene/scene.hpp"
+#include "ssao/exr_io.hpp"
 
 namespace ssao::bench {
 
 namespace fs = std::filesystem;
 
 FrameInput TruthFrame::input() const {
-  FrameInput in;
-  in.width = width;
-  in.height = height;
-  in.depth = depth.data();
-  in.normals = normals.data();
-  in.camera = camera;
-  return in;
+  return gbuffer.view(camera);
 }
 
 std::vector<fs::path> sceneFiles(const fs::path& scenes_dir) {
@@ -44,16 +38,12 @@ TruthFrame truthFrame(const fs::path& scene, const fs::path& cache_dir, int widt
   ChannelRequest channels;
   channels.depth = "Z";
   channels.normal_prefix = "N";
-  const GBuffer g = readGBuffer(cached.string(), channels);
   TruthFrame f;
   f.name = scene.stem().string();
-  f.width = g.width;
-  f.height = g.height;
-  f.depth = g.depth;
-  f.normals = g.normals;
+  f.gbuffer = readGBuffer(cached.string(), channels);
   f.truth = readExrChannels(cached.string(), {"AO.Y"}).values[0];
-  f.camera = cameraFromJson(g.note);
-  f.ao_distance = nlohmann::json::parse(g.note).at("ao_distance").get<float>();
+  f.camera = cameraFromJson(f.gbuffer.note);
+  f.ao_distance = nlohmann::json::parse(f.gbuffer.note).at("ao_distance").get<float>();
   return f;
 }
 

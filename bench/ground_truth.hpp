@@ -3,20 +3,19 @@
 // AO, cached as EXR files (writeSceneExr) so that a later run reads them instead.
 #include <filesystem>
 #include <functional>
-#include <glm/glm.hpp>
 #include <string>
 #include <vector>
 
 #include "ssao/camera.hpp"
 #include "ssao/effect.hpp"
+#include "ssao/gbuffer.hpp"
 
 namespace ssao::bench {
 
 struct TruthFrame {
   std::string name;  // the scene file's stem
-  int width = 0, height = 0;
-  std::vector<float> depth, truth;
-  std::vector<glm::vec3> normals;  // world space
+  GBuffer gbuffer;   // world-space normals
+  std::vector<float> truth;
   Camera camera;
   float ao_distance = 1.0f;
   FrameInput input() const;

@@ -227,8 +227,8 @@ int sweep(const Options& o) {
 
   const BenchFrame frame = benchFrame(r.width, r.height);
   progress.step("roofline");
-  r.roofline = measureRoofline(device, frame.scene.depth, r.width, r.height, frame.camera.fov_x_deg,
-                               plan.warmup, plan.repeat);
+  r.roofline = measureRoofline(device, frame.gbuffer.depth, r.width, r.height,
+                               frame.camera.fov_x_deg, plan.warmup, plan.repeat);
   auto effect = ssao::makeOpenCLEffect(device, r.width, r.height);
   for (const SweepConfig& c : configs) {
     progress.step("timing " + c.name);

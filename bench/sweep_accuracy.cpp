@@ -9,7 +9,8 @@ namespace ssao::bench {
 namespace {
 
 void add(Accuracy& a, const TruthFrame& f, const std::vector<float>& ao) {
-  const AOMetrics m = compareAO(f.width, f.height, ao, f.truth, f.depth).interior;
+  const GBuffer& g = f.gbuffer;
+  const AOMetrics m = compareAO(g.width, g.height, ao, f.truth, g.depth).interior;
   a.rmse.push_back(m.rmse.value_or(std::numeric_limits<double>::quiet_NaN()));
   a.mae_open.push_back(m.mae_open.value_or(std::numeric_limits<double>::quiet_NaN()));
 }
@@ -45,7 +46,7 @@ Accuracy measureAccuracy(SSAOEffect& effect, const std::vector<TruthFrame>& fram
 
 Accuracy noAoAccuracy(const std::vector<TruthFrame>& frames) {
   Accuracy a;
-  for (const TruthFrame& f : frames) add(a, f, std::vector<float>(f.depth.size(), 1.0f));
+  for (const TruthFrame& f : frames) add(a, f, std::vector<float>(f.gbuffer.depth.size(), 1.0f));
   finish(a);
   return a;
 }

@@ -22,7 +22,7 @@ bool interior(int x, int y) {
   return x >= kBorder && x < kW - kBorder && y >= kBorder && y < kH - kBorder;
 }
 
-float minInterior(const std::vector<float>& ao, const RenderedGBuffer& g) {
+float minInterior(const std::vector<float>& ao, const GBuffer& g) {
   float m = 1.0f;
   for (int y = 0; y < kH; ++y)
     for (int x = 0; x < kW; ++x)

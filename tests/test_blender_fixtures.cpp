@@ -35,9 +35,8 @@ Errors compareWithCycles(const std::string& name, const ConfigVars& vars = {}) {
   ao_channel.depth = "ViewLayer.AO.R";  // read the AO pass through the depth slot
   const std::vector<float> cycles = readGBuffer(base + ".exr", ao_channel).depth;
 
-  RenderedGBuffer input{g.width, g.height, g.depth, g.normals};
   const SSAOSettings settings = neutralSSAOSettings(radius, settingsFor(vars));
-  const auto ao = runEffect(input, cam, settings, vars);
+  const auto ao = runEffect(g, cam, settings, vars);
   double se = 0, se_base = 0;
   size_t n = 0;
   for (size_t i = 0; i < ao.size(); ++i) {

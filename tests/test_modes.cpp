@@ -72,17 +72,16 @@ INSTANTIATE_TEST_SUITE_P(Modes, EveryMode, ::testing::ValuesIn(allModes()),
 TEST(HalfScale, TinyAndOddSizes) {
   for (const auto& [w, h] :
        {std::pair{1, 1}, std::pair{2, 1}, std::pair{1, 2}, std::pair{3, 3}, std::pair{5, 2}}) {
-    std::vector<float> depth(w * h);
-    for (int i = 0; i < w * h; ++i) depth[i] = 2.0f + 0.1f * i;
-    FrameInput f;
-    f.width = w;
-    f.height = h;
-    f.depth = depth.data();
+    GBuffer g;
+    g.width = w;
+    g.height = h;
+    g.depth.resize(w * h);
+    for (int i = 0; i < w * h; ++i) g.depth[i] = 2.0f + 0.1f * i;
     ConfigVars vars;
     vars.r_half_scale_ssao = 1;
     for (bool reference : {false, true}) {
-      const auto ao = runEffect(f, kDefaultSSAOSettings, vars, reference);
-      ASSERT_EQ(ao.size(), depth.size());
+      const auto ao = runEffect(g.view(Camera{}), kDefaultSSAOSettings, vars, reference);
+      ASSERT_EQ(ao.size(), g.depth.size());
       for (float v : ao) EXPECT_TRUE(v >= 0.0f && v <= 1.0f) << w << "x" << h;
     }
   }

@@ -276,7 +276,6 @@ SceneRender render(const Scene& scene, int width, int height, int spp, unsigned 
   return renderScene(scene, options);
 }
 
-
 TEST(SceneRender, OpenFloorIsUnoccluded) {
   const Scene scene = loadScene((kScenes / "open_floor.json").string());
   const SceneRender r = render(scene, 160, 90, 64);
@@ -359,7 +358,7 @@ TEST(SceneRender, PlaneAndSphereMatchTheAnalyticGBuffer) {
   testing::AnalyticScene analytic;
   analytic.planes.push_back({{0, 0, 0}, {0, 1, 0}});
   analytic.spheres.push_back({{0, 1, 0}, 1.0f});
-  const testing::RenderedGBuffer g = testing::renderGBuffer(analytic, r.camera, w, h);
+  const GBuffer g = testing::renderGBuffer(analytic, r.camera, w, h);
 
   int sphere_pixels = 0;
   for (size_t i = 0; i < r.depth.size(); ++i) {

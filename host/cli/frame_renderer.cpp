@@ -5,6 +5,7 @@
 #include "ssao/camera_source.hpp"
 #include "ssao/error.hpp"
 #include "ssao/exr_io.hpp"
+#include "ssao/frame_io.hpp"
 #include "ssao/png_io.hpp"
 
 namespace ssao::cli {
@@ -53,7 +54,7 @@ LoadedFrame FrameRenderer::load(const RenderOptions& o, WallTimes wall) {
   checkOutputs(o);
   // A merge fails on a layer collision before any work.
   if (o.merge) mergedAoChannel(o.input, o.merge_options);
-  LoadedFrame loaded{o, readGBuffer(o.input, o.channels), {}, false, {}};
+  LoadedFrame loaded{o, readFrame(o.input, o.channels), {}, false, {}};
   wall.mark("exr_read");
   loaded.camera = resolveCamera(o.camera, o.input, loaded.gbuffer);
   loaded.use_normals = !o.ignore_normals && !loaded.gbuffer.normals.empty();
@@ -74,16 +75,12 @@ RenderedFrame FrameRenderer::compute(LoadedFrame loaded) {
   WallTimes& wall = rendered.loaded.wall;
   wall.restart();  // a frame loaded ahead waited for the one before
 
-  FrameInput frame;
-  frame.width = g.width;
-  frame.height = g.height;
-  frame.depth = g.depth.data();
-  frame.camera = rendered.loaded.camera.camera;
-  frame.sky_depth = o.sky_depth;
-  frame.seed = o.seed;
-  if (!g.terrain_depth.empty()) frame.terrain_depth = g.terrain_depth.data();
-  frame.normal_space = o.normal_space.value_or(NormalSpace::World);
-  if (rendered.loaded.use_normals) frame.normals = g.normals.data();
+  FrameOptions frame_options;
+  frame_options.normal_space = o.normal_space.value_or(NormalSpace::World);
+  frame_options.sky_depth = o.sky_depth;
+  frame_options.seed = o.seed;
+  frame_options.normals = rendered.loaded.use_normals;
+  const FrameInput frame = g.view(rendered.loaded.camera.camera, frame_options);
 
   SSAOEffect& effect = effectFor(g.width, g.height);
   wall.mark("effect_setup");  // the program cache (or compilation) and the buffers
@@ -120,9 +117,8 @@ FrameResult FrameRenderer::write(RenderedFrame& r) {
       writeSingleChannelExr(path, g.width, g.height, r.ao, "Y");
   });
   if (!o.png.empty())
-    outputs.write(o.png, [&](const std::string& path) {
-      writeGrayPng(path, g.width, g.height, r.ao);
-    });
+    outputs.write(o.png,
+                  [&](const std::string& path) { writeGrayPng(path, g.width, g.height, r.ao); });
   wall.mark("exr_write");
   if (!o.report.empty()) {
     const RenderRecord record{o,

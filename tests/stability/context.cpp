@@ -16,10 +16,8 @@ Frame renderFrame(const Scene& scene, int width, int height, int spp) {
   options.spp = spp;
   Frame f;
   f.render = renderScene(scene, options);
-  const SceneRender& r = f.render;
-  f.normals.reserve(r.depth.size());
-  for (size_t i = 0; i < r.depth.size(); ++i) f.normals.emplace_back(r.nx[i], r.ny[i], r.nz[i]);
-  // Kept in `normals`, or not used: the temporal cases keep 128 frames.
+  f.gbuffer = sceneGBuffer(f.render);
+  // Kept in `gbuffer`, or not used: the temporal cases keep 128 frames.
   f.render.nx = f.render.ny = f.render.nz = f.render.ao_stderr = {};
   return f;
 }
@@ -49,10 +47,11 @@ std::vector<float> Context::run(const Frame& frame, const Mode& mode, const RunO
   if (options.vars) options.vars(vars);
   for (const auto& [name, value] : overrides_)
     if (!setConfigVar(vars, name, value)) setSettingsField(settings, name, value);
-  FrameInput in = frame.input(mode.terrain);
-  if (options.reconstruct_normals) in.normals = nullptr;
-  in.seed = options.seed;
-  effect->RenderSSAOEffect(in, settings, vars);
+  FrameOptions frame_options;
+  frame_options.seed = options.seed;
+  frame_options.normals = !options.reconstruct_normals;
+  frame_options.terrain = mode.terrain;
+  effect->RenderSSAOEffect(frame.gbuffer.view(frame.render.camera, frame_options), settings, vars);
   effect->BlurSSAO(settings);
   std::vector<float> ao = effect->ao();
   size_t invalid = 0;

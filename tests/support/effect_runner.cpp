@@ -13,16 +13,9 @@ std::vector<float> runEffect(const FrameInput& frame, const SSAOSettings& settin
   return effect->ao();
 }
 
-std::vector<float> runEffect(const RenderedGBuffer& g, const Camera& camera,
-                             const SSAOSettings& settings, const ConfigVars& vars) {
-  FrameInput frame;
-  frame.width = g.width;
-  frame.height = g.height;
-  frame.depth = g.depth.data();
-  frame.normals = g.normals.empty() ? nullptr : g.normals.data();
-  frame.normal_space = NormalSpace::World;
-  frame.camera = camera;
-  return runEffect(frame, settings, vars);
+std::vector<float> runEffect(const GBuffer& g, const Camera& camera, const SSAOSettings& settings,
+                             const ConfigVars& vars) {
+  return runEffect(g.view(camera), settings, vars);
 }
 
 }  // namespace ssao::testing

@@ -3,6 +3,7 @@
 
 #include "analytic_scene.hpp"
 #include "ssao/effect.hpp"
+#include "ssao/gbuffer.hpp"
 
 namespace ssao::testing {
 
@@ -11,9 +12,9 @@ namespace ssao::testing {
 std::vector<float> runEffect(const FrameInput& frame, const SSAOSettings& settings,
                              const ConfigVars& vars = {}, bool reference = false);
 
-// The same on an analytic G-buffer with its world normals (reconstructed from depth when
-// g.normals is empty), on OpenCL.
-std::vector<float> runEffect(const RenderedGBuffer& g, const Camera& camera,
-                             const SSAOSettings& settings, const ConfigVars& vars = {});
+// The same on a G-buffer with its world normals (reconstructed from depth when g.normals is
+// empty) and its terrain depth if any, on OpenCL.
+std::vector<float> runEffect(const GBuffer& g, const Camera& camera, const SSAOSettings& settings,
+                             const ConfigVars& vars = {});
 
 }  // namespace ssao::testing

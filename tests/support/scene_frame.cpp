@@ -7,15 +7,9 @@
 namespace ssao::testing {
 
 FrameInput SceneFrame::input(bool with_terrain) const {
-  FrameInput f;
-  f.width = render.width;
-  f.height = render.height;
-  f.depth = render.depth.data();
-  f.normals = normals.data();
-  f.normal_space = NormalSpace::World;
-  f.camera = render.camera;
-  if (with_terrain) f.terrain_depth = render.terrain_depth.data();
-  return f;
+  FrameOptions options;
+  options.terrain = with_terrain;
+  return gbuffer.view(render.camera, options);
 }
 
 const SceneFrame& sceneFrame(const std::string& name, int width, int height, int spp,
@@ -33,9 +27,7 @@ const SceneFrame& sceneFrame(const std::string& name, int width, int height, int
     options.spp = spp;
     slot = std::make_unique<SceneFrame>();
     slot->render = renderScene(scene, options);
-    const SceneRender& r = slot->render;
-    for (size_t i = 0; i < r.depth.size(); ++i)
-      slot->normals.emplace_back(r.nx[i], r.ny[i], r.nz[i]);
+    slot->gbuffer = sceneGBuffer(slot->render);
   }
   return *slot;
 }

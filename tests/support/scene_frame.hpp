@@ -6,6 +6,7 @@
 #include "effect_runner.hpp"
 #include "scene/scene.hpp"
 #include "ssao/effect.hpp"
+#include "ssao/gbuffer.hpp"
 
 namespace ssao::testing {
 
@@ -15,7 +16,7 @@ namespace ssao::testing {
 // for, without facets.
 struct SceneFrame {
   SceneRender render;
-  std::vector<glm::vec3> normals;  // world space, interleaved
+  GBuffer gbuffer;  // sceneGBuffer(render): world-space normals
   FrameInput input(bool with_terrain = false) const;
 };
 

@@ -1,6 +1,5 @@
 #include "ssao/camera_source.hpp"
 
-#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -13,6 +12,7 @@
 #include <vector>
 
 #include "ssao/error.hpp"
+#include "ssao/frame_io.hpp"
 
 namespace ssao {
 namespace {
@@ -48,12 +48,8 @@ ResolvedCamera fromFovOption(float fov_x_deg) {
   return resolved;
 }
 
-// IN.json then IN.camera.json, where IN is the input path without a final ".exr" (any case).
-std::vector<std::string> besideCandidates(const std::string& input_path) {
-  std::string stem = input_path;
-  std::string extension = std::filesystem::path(input_path).extension().string();
-  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (extension == ".exr") stem.resize(stem.size() - extension.size());
+// STEM.json then STEM.camera.json.
+std::vector<std::string> besideCandidates(const std::string& stem) {
   return {stem + ".json", stem + ".camera.json"};
 }
 
@@ -122,51 +118,66 @@ void projectionFromNdc(const glm::mat4& exr_world_to_camera, const glm::mat4& wo
   }
 }
 
-ResolvedCamera fromExrAttributes(const std::string& input_path, const GBuffer& gbuffer) {
-  const glm::mat4 world_to_camera = flipCameraZ(*gbuffer.world_to_camera);
+ResolvedCamera fromExrAttributes(const CameraClues& clues) {
+  const glm::mat4 world_to_camera = flipCameraZ(*clues.world_to_camera);
   if (!isRigid(world_to_camera)) {
-    throw Error("EXR '" + input_path +
+    throw Error("EXR '" + clues.input_path +
                 "' worldToCamera attribute is not a rotation and translation: pass --camera "
                 "FILE.json");
   }
-  if (!gbuffer.world_to_ndc) {
-    throw Error("EXR '" + input_path +
+  if (!clues.world_to_ndc) {
+    throw Error("EXR '" + clues.input_path +
                 "' has a worldToCamera attribute but no worldToNDC for the field of view: pass "
                 "--camera FILE.json, or --fov-x DEG for depth-only use");
   }
   ResolvedCamera resolved;
   resolved.camera.cam_to_world = glm::inverse(world_to_camera);
-  projectionFromNdc(*gbuffer.world_to_camera, *gbuffer.world_to_ndc, resolved.camera);
+  projectionFromNdc(*clues.world_to_camera, *clues.world_to_ndc, resolved.camera);
   resolved.source = "EXR worldToCamera/worldToNDC attributes";
   resolved.has_rotation = true;
   return resolved;
 }
 
-}  // namespace
-
-std::string cameraFileFor(const CameraOptions& options, const std::string& input_path) {
+// --camera, else the first of STEM.json and STEM.camera.json that exists unless --fov-x is
+// given, else "".
+std::string cameraFileBeside(const CameraOptions& options, const std::string& stem) {
   if (!options.camera_file.empty()) return options.camera_file;
   if (options.fov_x) return "";
-  for (const std::string& candidate : besideCandidates(input_path)) {
+  for (const std::string& candidate : besideCandidates(stem)) {
     if (fileExists(candidate)) return candidate;
   }
   return "";
 }
 
-ResolvedCamera resolveCamera(const CameraOptions& options, const std::string& input_path,
-                             const GBuffer& gbuffer) {
-  const std::string file = cameraFileFor(options, input_path);
+}  // namespace
+
+std::string cameraFileFor(const CameraOptions& options, const std::string& input_path) {
+  return cameraFileBeside(options, frameStem(input_path));
+}
+
+CameraClues cameraClues(const std::string& input_path, const GBuffer& gbuffer) {
+  return {input_path, frameStem(input_path), gbuffer.note, gbuffer.world_to_camera,
+          gbuffer.world_to_ndc};
+}
+
+ResolvedCamera resolveCamera(const CameraOptions& options, const CameraClues& clues) {
+  const std::string file = cameraFileBeside(options, clues.stem);
   if (!options.camera_file.empty()) {
     return {cameraFromFile(file), "--camera " + file, true, file};
   }
   if (options.fov_x) return fromFovOption(*options.fov_x);
   if (!file.empty()) return {cameraFromFile(file), file, true, file};
-  const std::vector<std::string> beside = besideCandidates(input_path);
-  if (auto camera = cameraFromNote(gbuffer.note, input_path))
+  const std::vector<std::string> beside = besideCandidates(clues.stem);
+  if (auto camera = cameraFromNote(clues.note, clues.input_path))
     return {*camera, "EXR Note attribute", true, ""};
-  if (gbuffer.world_to_camera) return fromExrAttributes(input_path, gbuffer);
+  if (clues.world_to_camera) return fromExrAttributes(clues);
   throw Error("no camera: pass --camera FILE.json or --fov-x DEG, or put " +
               std::filesystem::path(beside.front()).filename().string() + " beside the input");
+}
+
+ResolvedCamera resolveCamera(const CameraOptions& options, const std::string& input_path,
+                             const GBuffer& gbuffer) {
+  return resolveCamera(options, cameraClues(input_path, gbuffer));
 }
 
 }  // namespace ssao

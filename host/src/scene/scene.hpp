@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "ssao/camera.hpp"
+#include "ssao/gbuffer.hpp"
 
 // Minimal analytic scenes and their ray-traced ground truth: the G-buffer an SSAO pass gets
 // (planar depth, world-space normals, object ids, terrain-only depth) and the cosine-weighted
@@ -115,6 +116,10 @@ SceneRender renderScene(const Scene& scene, const SceneRenderOptions& options);
 // The camera JSON of the CLI contract (cameraToJson's fields) plus "ao_distance", "spp" and
 // "seed": what `ssao render` reads beside the EXR or from its Note attribute.
 std::string sceneCameraJson(const SceneRender& render);
+
+// The render's G-buffer for the effect: its depth, its normals (interleaved) and its terrain
+// depth; the camera is render.camera.
+GBuffer sceneGBuffer(const SceneRender& render);
 
 // Writes the render as FLOAT channels Z, N.X, N.Y, N.Z, id, terrain.Z, AO.Y, AO.stderr, with
 // sceneCameraJson in the Note attribute, via a temporary file renamed into place.

@@ -18,6 +18,18 @@ std::string sceneCameraJson(const SceneRender& render) {
   return object.dump(2) + "\n";
 }
 
+GBuffer sceneGBuffer(const SceneRender& render) {
+  GBuffer g;
+  g.width = render.width;
+  g.height = render.height;
+  g.depth = render.depth;
+  g.normals.reserve(render.depth.size());
+  for (size_t i = 0; i < render.depth.size(); ++i)
+    g.normals.emplace_back(render.nx[i], render.ny[i], render.nz[i]);
+  g.terrain_depth = render.terrain_depth;
+  return g;
+}
+
 void writeSceneExr(const std::string& path, const SceneRender& render) {
   ExrChannels image;
   image.width = render.width;

@@ -33,8 +33,8 @@ glm::vec3 worldPosition(const Camera& c, int width, int height, int x, int y, fl
   return glm::vec3(c.cam_to_world * glm::vec4(v, 1.0f));
 }
 
-RenderedGBuffer renderGBuffer(const AnalyticScene& scene, const Camera& c, int width, int height) {
-  RenderedGBuffer g;
+GBuffer renderGBuffer(const AnalyticScene& scene, const Camera& c, int width, int height) {
+  GBuffer g;
   g.width = width;
   g.height = height;
   g.depth.assign(static_cast<size_t>(width) * height, 1e10f);

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "ssao/camera.hpp"
+#include "ssao/gbuffer.hpp"
 
 // Tiny analytic G-buffers for the tests and the bench: planes (optionally clipped to a
 // half-space) and spheres, ray cast exactly per pixel centre. Not a renderer: just enough
@@ -25,17 +26,12 @@ struct AnalyticScene {
   std::vector<Sphere> spheres;
 };
 
-struct RenderedGBuffer {
-  int width = 0, height = 0;
-  std::vector<float> depth;        // planar; 1e10 where nothing is hit (Cycles' sky)
-  std::vector<glm::vec3> normals;  // world space, facing the camera
-};
-
 // Camera at `eye` looking at `target`, +Y up (Blender convention: looks down -Z).
 Camera lookAt(const glm::vec3& eye, const glm::vec3& target, float fov_x_deg);
 
-RenderedGBuffer renderGBuffer(const AnalyticScene& scene, const Camera& camera, int width,
-                              int height);
+// Depth (planar; 1e10 where nothing is hit, Cycles' sky) and world-space normals facing the
+// camera.
+GBuffer renderGBuffer(const AnalyticScene& scene, const Camera& camera, int width, int height);
 
 // World position seen at pixel centre (x, y) with planar depth d.
 glm::vec3 worldPosition(const Camera& camera, int width, int height, int x, int y, float d);
