@@ -331,7 +331,7 @@ TEST(SceneRender, PlaneAndSphereMatchTheAnalyticGBuffer) {
   testing::AnalyticScene analytic;
   analytic.planes.push_back({{0, 0, 0}, {0, 1, 0}});
   analytic.spheres.push_back({{0, 1, 0}, 1.0f});
-  const testing::RenderedGBuffer g = testing::renderGBuffer(analytic, r.camera, w, h);
+  const GBuffer g = testing::renderGBuffer(analytic, r.camera, w, h);
 
   int sphere_pixels = 0;
   for (size_t i = 0; i < r.depth.size(); ++i) {
