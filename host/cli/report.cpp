@@ -29,8 +29,9 @@ std::string reportJson(const RenderRecord& r) {
   j["normal_channels"] = r.normals_used ? r.gbuffer.normal_channels : "reconstructed from depth";
   j["preset"] = r.options.preset;
   for (const auto& f : settingsFields(r.options.settings)) j["settings"][f.name] = f.value;
-  for (const auto& v : configVarValues(r.options.vars)) j["config_vars"][v.name] = v.value;
-  const Method& method = methodFor(r.options.vars.r_ssao_method);
+  const ConfigVars vars = resolved(r.options.vars);  // as the frame used them
+  for (const auto& v : configVarValues(vars)) j["config_vars"][v.name] = v.value;
+  const Method& method = methodFor(vars.r_ssao_method);
   j["method"] = {
       {"r_ssao_method", method.id}, {"name", method.spec_name}, {"summary", method.summary}};
   auto march = [](const RayMarch& m) {
@@ -42,17 +43,17 @@ std::string reportJson(const RenderRecord& r) {
                                   {"tiled", m.tiled}};
   };
   if (method.algorithm == Algorithm::Horizon) {
-    const HorizonSearch h = horizonSearchFor(r.options.vars);
+    const HorizonSearch h = horizonSearchFor(vars);
     j["horizon_search"] = {{"slice_count", h.slice_count},
                            {"step_count", h.step_count},
                            {"falloff", h.falloff},
                            {"thin_occluder", h.thin_occluder},
                            {"depth_epsilon", h.depth_epsilon},
-                           {"tiled", r.options.vars.r_optimized_ssao != 0}};
+                           {"tiled", vars.r_optimized_ssao != 0}};
   } else {
-    j["ray_march"] = march(rayMarchFor(r.options.vars));
-    if (usesDetailPath(r.options.vars, r.options.settings))
-      j["detail_ray_march"] = march(detailRayMarchFor(r.options.vars));
+    j["ray_march"] = march(rayMarchFor(vars));
+    if (usesDetailPath(vars, r.options.settings))
+      j["detail_ray_march"] = march(detailRayMarchFor(vars));
   }
   j["seed"] = r.options.seed;
   double total = 0.0;

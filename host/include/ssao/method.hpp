@@ -73,6 +73,8 @@ const Method* methodNamed(const std::string& name);
 // "default|hq|...": the preset names, for usage texts and errors.
 std::string presetNames();
 
+// The helpers below read resolved(vars) (ssao/vars.hpp): a quality level assigned by hand counts.
+
 // The settings instance of the frame's method (r_ssao_method).
 const SSAOSettings& settingsFor(const ConfigVars& vars);
 

@@ -82,10 +82,11 @@ std::string presetNames() {
 }
 
 const SSAOSettings& settingsFor(const ConfigVars& vars) {
-  return *methodFor(vars.r_ssao_method).settings;
+  return *methodFor(resolved(vars).r_ssao_method).settings;
 }
 
-RayMarch rayMarchFor(const ConfigVars& vars) {
+RayMarch rayMarchFor(const ConfigVars& user_vars) {
+  const ConfigVars vars = resolved(user_vars);
   const Method& method = methodFor(vars.r_ssao_method);
   RayMarch m = method.rays;
   if (method.algorithm == Algorithm::RayCast) {
@@ -97,16 +98,19 @@ RayMarch rayMarchFor(const ConfigVars& vars) {
   return vars.r_optimized_ssao && method.algorithm == Algorithm::RayCast ? optimized(m) : m;
 }
 
-RayMarch detailRayMarchFor(const ConfigVars& vars) {
+RayMarch detailRayMarchFor(const ConfigVars& user_vars) {
+  const ConfigVars vars = resolved(user_vars);
   const RayMarch& m = methodFor(vars.r_ssao_method).detail;
   return vars.r_optimized_ssao && m.ray_count > 0 ? optimized(m) : m;
 }
 
 bool usesDetailPath(const ConfigVars& vars, const SSAOSettings& settings) {
-  return methodFor(vars.r_ssao_method).detail.ray_count > 0 && settings.DetailPathEnable != 0;
+  return methodFor(resolved(vars).r_ssao_method).detail.ray_count > 0 &&
+         settings.DetailPathEnable != 0;
 }
 
-HorizonSearch horizonSearchFor(const ConfigVars& vars) {
+HorizonSearch horizonSearchFor(const ConfigVars& user_vars) {
+  const ConfigVars vars = resolved(user_vars);
   HorizonSearch h = methodFor(vars.r_ssao_method).horizon;
   const int q = vars.r_gtao_quality;
   if (q < 0 || q >= kGtaoQualityCount)
@@ -147,7 +151,8 @@ EffectConfig configure(const std::string& preset,
   std::vector<std::pair<std::string, std::string>> field_sets;
   for (const auto& set : sets)
     if (!setConfigVar(c.vars, set.first, set.second)) field_sets.push_back(set);
-  const Method* chosen = preset.empty() ? &methodFor(c.vars.r_ssao_method) : methodNamed(preset);
+  const Method* chosen =
+      preset.empty() ? &methodFor(resolved(c.vars).r_ssao_method) : methodNamed(preset);
   if (!chosen) throw Error("preset must be one of " + presetNames() + ", not '" + preset + "'");
   c.preset = chosen->name;
   c.settings = *chosen->settings;

@@ -22,12 +22,12 @@ constexpr int kTerrainBlurTaps = 8;
 constexpr float kTerrainBlurSpan = 0.25f;
 constexpr float kTerrainBlurContinuity = 2.5f;
 constexpr float kTerrainEpsilon = 1e-3f;
-// Then the AO is blurred along the terrain over one AO radius (kTerrainAoTaps taps each side,
-// reaching two radii); an object within reach shortens that to kTerrainAoObjectScale times its
-// distance (cl/terrain.cl, ssao_terrain_ao_blur). Both chosen on the terrain scenes: a wider
-// blur brings the valley's RMSE further down but adds false occlusion on its open slopes and
-// loses contact occlusion around objects, and a larger scale loses more of that contact.
-constexpr int kTerrainAoTaps = 8;
+// Then the AO is blurred along the terrain over one AO radius (the fixed taps of
+// cl/terrain_ao.h each side, reaching two radii); an object within reach shortens that to
+// kTerrainAoObjectScale times its distance (cl/terrain_ao.cl, ssao_terrain_ao_blur). Both chosen
+// on the terrain scenes: a wider blur brings the valley's RMSE further down but adds false
+// occlusion on its open slopes and loses contact occlusion around objects, and a larger scale
+// loses more of that contact.
 constexpr float kTerrainAoObjectScale = 0.25f;
 
 struct Planner {
@@ -61,8 +61,8 @@ ImageShape imageShape(Image image) {
   }
 }
 
-FramePlan planFrame(const FrameInput& frame, const SSAOSettings& settings, const ConfigVars& vars,
-                    int width, int height) {
+FramePlan planFrame(const FrameInput& frame, const SSAOSettings& settings,
+                    const ConfigVars& user_vars, int width, int height) {
   if (frame.width != width || frame.height != height)
     throw Error("frame is " + std::to_string(frame.width) + "x" + std::to_string(frame.height) +
                 " but the effect was made for " + std::to_string(width) + "x" +
@@ -70,6 +70,8 @@ FramePlan planFrame(const FrameInput& frame, const SSAOSettings& settings, const
   if (!frame.depth) throw Error("frame has no depth buffer");
   if (!(frame.sky_depth > 0.0f)) throw Error("sky depth threshold must be > 0");
   validate(settings);
+  // The variables resolved once (r_ssao_quality's row, ssao/vars.hpp): all below reads these.
+  const ConfigVars vars = resolved(user_vars);
   if (vars.r_double_depth_ssao && !frame.terrain_depth)
     throw Error("r_double_depth_ssao needs a terrain depth buffer (--terrain-depth CH)");
   const Method& method = methodFor(vars.r_ssao_method);
@@ -279,10 +281,6 @@ TerrainAoParams terrainAoParams(const ScreenParams& full, float radius, bool hor
 glm::mat3 normalsToView(const FrameInput& frame) {
   return frame.normal_space == NormalSpace::World ? worldToCameraRotation(frame.camera)
                                                   : glm::mat3(1.0f);
-}
-
-bool isSky(float depth, float sky_depth) {
-  return !ssao_is_surface(depth, sky_depth);
 }
 
 }  // namespace ssao
