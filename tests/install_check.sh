@@ -64,4 +64,22 @@ for header in "$prefix"/include/ssao/*.hpp; do
     "$cxx" -std=c++17 -fsyntax-only -Wall -Wextra -Werror -x c++ - $cflags ||
     { echo "ssao/$(basename "$header") does not compile alone from the install" >&2; exit 1; }
 done
+if [ -f "$libdir/libssao.so" ]; then
+  step "a shared libssao exports the public API alone"
+  # Every ssao:: function or object it exports (templates of the standard library instantiated
+  # on public types aside) must be declared in an installed header.
+  exported=$(nm -D --defined-only -C "$libdir/libssao.so" | awk '{ $1 = ""; $2 = ""; print }' |
+    grep -E '^ *ssao::' | grep -vE '^ *(std::|ssao::[A-Za-z_]+<)' | sed 's/^ *//' | sort -u)
+  [ -n "$exported" ] || { echo "libssao.so exports nothing of ssao::" >&2; exit 1; }
+  private=0
+  while IFS= read -r symbol; do
+    name=${symbol%%(*}                # ssao::Class::member or ssao::function
+    name=${name#ssao::}
+    first=${name%%::*}                # the class or function name
+    grep -qE "((class|struct) $first\b|\b$first\()" "$prefix"/include/ssao/*.hpp ||
+      { echo "private: $symbol" >&2; private=1; }
+  done <<<"$exported"
+  [ "$private" = 0 ] || { echo "libssao.so exports symbols no installed header declares" >&2; exit 1; }
+  echo "$(wc -l <<<"$exported") exported ssao:: symbols, all declared in the installed headers"
+fi
 echo "install check: ok"
