@@ -95,8 +95,7 @@ Roofline measureRoofline(Device& device, const std::vector<float>& depth, int wi
 
 std::map<std::string, PassBound> passBounds(const FrameInput& frame, const SweepConfig& config,
                                             const Roofline& roofline) {
-  const FramePlan plan =
-      planFrame(frame, config.settings, config.vars, frame.width, frame.height);
+  const FramePlan plan = planFrame(frame, config.settings, config.vars, frame.width, frame.height);
   std::vector<Pass> passes = plan.render;
   const std::vector<Pass> blur = planBlur(plan, config.settings, config.settings.BlurPassCount);
   passes.insert(passes.end(), blur.begin(), blur.end());

@@ -75,8 +75,9 @@ if [ -f "$libdir/libssao.so" ]; then
   while IFS= read -r symbol; do
     name=${symbol%%(*}                # ssao::Class::member or ssao::function
     name=${name#ssao::}
-    first=${name%%::*}                # the class or function name
-    grep -qE "((class|struct) $first\b|\b$first\()" "$prefix"/include/ssao/*.hpp ||
+    first=${name%%::*}                # the class, function or object name
+    first=${first%%\[abi:*}          # less a tag of the C++11 ABI
+    grep -qE "((class|struct) $first\b|\b$first *[(;=])" "$prefix"/include/ssao/*.hpp ||
       { echo "private: $symbol" >&2; private=1; }
   done <<<"$exported"
   [ "$private" = 0 ] || { echo "libssao.so exports symbols no installed header declares" >&2; exit 1; }

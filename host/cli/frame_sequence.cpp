@@ -181,8 +181,8 @@ std::vector<FrameFiles> expandFrames(const SequenceRequest& r) {
   // One existing file and no --frames: every name is literal ('take#2.exr', '100%.exr'), but
   // for a shell glob that matched one numbered file of a sequence with -o a pattern.
   const bool one_file = !frames_given && r.inputs.size() == 1 && isFile(r.inputs[0]);
-  if (one_file && (looksLikePattern(r.inputs[0]) || !looksLikePattern(r.output) ||
-                   !frameNumberOf(r.inputs[0])))
+  if (one_file &&
+      (looksLikePattern(r.inputs[0]) || !looksLikePattern(r.output) || !frameNumberOf(r.inputs[0])))
     return {{std::nullopt, r.inputs[0], r.output, r.png, r.report}};
   const auto input_pattern = FramePattern::parse(r.inputs[0], "input");
   for (size_t i = 1; i < r.inputs.size(); ++i)

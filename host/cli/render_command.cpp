@@ -13,10 +13,10 @@
 #include "frame_sequence.hpp"
 #include "options.hpp"
 #include "output_files.hpp"
+#include "report.hpp"
 #include "sequence_progress.hpp"
 #include "ssao/camera_source.hpp"
 #include "ssao/error.hpp"
-#include "report.hpp"
 #include "ssao/exr_io.hpp"
 #include "ssao/png_io.hpp"
 
@@ -74,10 +74,9 @@ Existing existingOutputs(const FrameFiles& f) {
   } catch (const Error&) {
     return Existing::Incomplete;  // the render says what is wrong with the input
   }
-  const bool complete =
-      isCompleteExr(f.output, size) &&
-      (f.png.empty() || isCompletePng(f.png, size.width, size.height)) &&
-      (f.report.empty() || isCompleteReport(f.report, size));
+  const bool complete = isCompleteExr(f.output, size) &&
+                        (f.png.empty() || isCompletePng(f.png, size.width, size.height)) &&
+                        (f.report.empty() || isCompleteReport(f.report, size));
   return complete ? Existing::Complete : Existing::Incomplete;
 }
 
@@ -186,7 +185,8 @@ int renderCommand(const Args& args) {
       return 0;
     }
     if (existing == Existing::Incomplete)
-      std::cerr << "ssao: '" << o.output << "' (or another output) is incomplete: rendering it "
+      std::cerr << "ssao: '" << o.output
+                << "' (or another output) is incomplete: rendering it "
                    "again\n";
   }
   FrameRenderer renderer(o);

@@ -9,7 +9,7 @@ namespace ssao::cli {
 
 struct SequenceTotals {
   int done = 0, failed = 0, skipped = 0;
-  int incomplete = 0;  // rendered again: an output was missing or broken (--skip-existing)
+  int incomplete = 0;      // rendered again: an output was missing or broken (--skip-existing)
   double device_ms = 0.0;  // of the frames done
 };
 

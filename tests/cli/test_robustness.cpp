@@ -23,11 +23,6 @@ using namespace ssao::testing;
 
 class CliRobustness : public CliTest {
  protected:
-  // The bundled G-buffer as `name`, with its camera beside it.
-  void addInput(const std::string& name) const {
-    copyIn(kBlenderExr, name);
-    copyIn(kBlenderJson, fs::path(name).replace_extension(".json").string());
-  }
   RunResult run(const std::vector<std::string>& args, const CliStreams& streams,
                 const std::vector<std::string>& env = {}) const {
     return waitSsao(startSsao(args, root_, env, streams));

@@ -29,12 +29,6 @@ using namespace ssao::testing;
 
 class CliSequence : public CliTest {
  protected:
-  // The Blender fixture as frame `name` (e.g. "shot.0001.exr"), with its camera beside it.
-  void addFrame(const std::string& name) const {
-    copyIn(kBlenderExr, name);
-    const std::string stem = name.substr(0, name.size() - 4);
-    copyIn(kBlenderJson, stem + ".json");
-  }
   // Lines of stderr that contain `part`.
   static int linesWith(const std::string& text, const std::string& part) {
     int count = 0;
@@ -54,7 +48,7 @@ class CliSequence : public CliTest {
 };
 
 TEST_F(CliSequence, HashPatternRendersEveryFrameOfTheRange) {
-  for (const char* f : {"shot.0001.exr", "shot.0002.exr", "shot.0003.exr"}) addFrame(f);
+  for (const char* f : {"shot.0001.exr", "shot.0002.exr", "shot.0003.exr"}) addInput(f);
   const RunResult r =
       ssao({"render", p("shot.####.exr"), "-o", p("ao.####.exr"), "--frames", "1-3"});
   expectSuccess(r);
@@ -70,7 +64,7 @@ TEST_F(CliSequence, HashPatternRendersEveryFrameOfTheRange) {
 
 // On a terminal: one bar redrawn in place with frames/s and the time left, then the summary.
 TEST_F(CliSequence, TerminalShowsAProgressBar) {
-  for (const char* f : {"shot.0001.exr", "shot.0002.exr", "shot.0003.exr"}) addFrame(f);
+  for (const char* f : {"shot.0001.exr", "shot.0002.exr", "shot.0003.exr"}) addInput(f);
   const int master = ::posix_openpt(O_RDWR | O_NOCTTY);
   if (master < 0) GTEST_SKIP() << "no pseudo-terminal here: " << std::strerror(errno);
   ASSERT_EQ(::grantpt(master), 0);
@@ -94,7 +88,7 @@ TEST_F(CliSequence, TerminalShowsAProgressBar) {
 }
 
 TEST_F(CliSequence, PrintfPatternWithAListOfFramesAndRanges) {
-  for (const char* f : {"s.0007.exr", "s.0009.exr", "s.0010.exr", "s.0011.exr"}) addFrame(f);
+  for (const char* f : {"s.0007.exr", "s.0009.exr", "s.0010.exr", "s.0011.exr"}) addInput(f);
   expectSuccess(ssao({"render", p("s.%04d.exr"), "-o", p("o.%04d.exr"), "--frames", "7,9-11"}));
   for (const char* f : {"o.0007.exr", "o.0009.exr", "o.0010.exr", "o.0011.exr"}) expectAo(f);
   EXPECT_FALSE(fs::exists(path("o.0008.exr")));
@@ -123,8 +117,8 @@ TEST_F(CliSequence, FramesOfDifferentSizes) {
 }
 
 TEST_F(CliSequence, ListOfInputsIsNumberedByTheirNames) {
-  addFrame("a_1001.exr");
-  addFrame("a_1002.exr");
+  addInput("a_1001.exr");
+  addInput("a_1002.exr");
   const RunResult r = ssao({"render", p("a_1001.exr"), p("a_1002.exr"), "-o", p("ao.#.exr"),
                             "--png", p("ao.#.png"), "--report", p("r.#.json")});
   expectSuccess(r);
@@ -138,8 +132,8 @@ TEST_F(CliSequence, ListOfInputsIsNumberedByTheirNames) {
 }
 
 TEST_F(CliSequence, EachFrameReadsItsOwnCamera) {
-  addFrame("c.0001.exr");
-  addFrame("c.0002.exr");
+  addInput("c.0001.exr");
+  addInput("c.0002.exr");
   writeBytes(path("c.0002.json"), "{\"fov_x_deg\": 500}");  // frame 2's camera is broken
   const RunResult r =
       ssao({"render", p("c.####.exr"), "-o", p("o.####.exr"), "--frames", "1-2", "--keep-going"});
@@ -150,8 +144,8 @@ TEST_F(CliSequence, EachFrameReadsItsOwnCamera) {
 }
 
 TEST_F(CliSequence, MissingFrameStopsTheRunUnlessKeepGoing) {
-  addFrame("shot.0001.exr");
-  addFrame("shot.0003.exr");
+  addInput("shot.0001.exr");
+  addInput("shot.0003.exr");
   const std::vector<std::string> args = {"render",         p("shot.####.exr"), "-o",
                                          p("ao.####.exr"), "--frames",         "1-3"};
   const RunResult stop = ssao(args);
@@ -177,8 +171,8 @@ TEST_F(CliSequence, MissingFrameStopsTheRunUnlessKeepGoing) {
 }
 
 TEST_F(CliSequence, CorruptFrameIsNamedAndTheOthersRender) {
-  addFrame("shot.0001.exr");
-  addFrame("shot.0002.exr");
+  addInput("shot.0001.exr");
+  addInput("shot.0002.exr");
   writeBytes(path("shot.0002.exr"), readBytes(kBlenderExr).substr(0, 5000));  // truncated
   const RunResult r = ssao(
       {"render", p("shot.####.exr"), "-o", p("ao.####.exr"), "--frames", "2,1", "--keep-going"});
@@ -189,7 +183,7 @@ TEST_F(CliSequence, CorruptFrameIsNamedAndTheOthersRender) {
 }
 
 TEST_F(CliSequence, SkipExistingLeavesRenderedFramesAndRendersTheRest) {
-  for (const char* f : {"shot.0001.exr", "shot.0002.exr", "shot.0003.exr"}) addFrame(f);
+  for (const char* f : {"shot.0001.exr", "shot.0002.exr", "shot.0003.exr"}) addInput(f);
   expectSuccess(ssao({"render", p("shot.####.exr"), "-o", p("ao.####.exr"), "--frames", "1-2"}));
   // A frame the first chunk wrote is not touched again: its file (renamed into place) is the
   // same inode with the same bytes.
@@ -220,7 +214,7 @@ TEST_F(CliSequence, SkipExistingLeavesRenderedFramesAndRendersTheRest) {
 }
 
 TEST_F(CliSequence, BadPatternsAndFrameListsAreOneLineUsageErrors) {
-  addFrame("shot.0001.exr");
+  addInput("shot.0001.exr");
   const std::string in = p("shot.####.exr"), out = p("ao.####.exr");
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
       {{in, "-o", out, "--frames", "5-1"}, "ends before it starts"},
@@ -254,8 +248,8 @@ TEST_F(CliSequence, BadPatternsAndFrameListsAreOneLineUsageErrors) {
 }
 
 TEST_F(CliSequence, NoFrameWritesOverAnInputOfTheSequence) {
-  addFrame("shot.0001.exr");
-  addFrame("shot.0002.exr");
+  addInput("shot.0001.exr");
+  addInput("shot.0002.exr");
   const std::string before = readBytes(path("shot.0001.exr"));
   // The output pattern names the inputs themselves, or another frame's camera file.
   expectError(ssao({"render", p("shot.####.exr"), "-o", p("shot.####.exr"), "--frames", "1-2"}), 1,

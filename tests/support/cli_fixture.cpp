@@ -51,6 +51,11 @@ void CliTest::TearDown() {
   temp_.reset();
 }
 
+void CliTest::addInput(const std::string& name) const {
+  copyIn(kBlenderExr, name);
+  copyIn(kBlenderJson, fs::path(name).replace_extension(".json").string());
+}
+
 fs::path CliTest::copyIn(const fs::path& from, const std::string& name) const {
   fs::copy_file(from, path(name), fs::copy_options::overwrite_existing);
   return path(name);

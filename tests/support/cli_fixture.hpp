@@ -86,6 +86,8 @@ class CliTest : public ::testing::Test {
 
   // Copies `from` into work/ as `name`, over any file there; returns its path.
   std::filesystem::path copyIn(const std::filesystem::path& from, const std::string& name) const;
+  // The bundled Blender G-buffer as `name` (e.g. "shot.0001.exr"), with its camera beside it.
+  void addInput(const std::string& name) const;
 
   // Runs `ssao ARGS...` (no shell), stdout and stderr captured; extra_env ("NAME=VALUE")
   // overrides the inherited environment.

@@ -43,7 +43,8 @@ const TuningRow kTuning[] = {
 
 // A number of 1 to 4 digits in [1, 1024], or 0.
 unsigned sideOf(const std::string& digits) {
-  if (digits.empty() || digits.size() > 4 || digits.find_first_not_of("0123456789") != std::string::npos)
+  if (digits.empty() || digits.size() > 4 ||
+      digits.find_first_not_of("0123456789") != std::string::npos)
     return 0;
   const unsigned side = static_cast<unsigned>(std::stoul(digits));
   return side <= 1024 ? side : 0;
@@ -116,10 +117,9 @@ void checkLLVMOptions(const std::string& text) {
     const std::string value = eq == std::string::npos ? "" : word.substr(eq + 1);
     if (!validValue(option->value, value, eq != std::string::npos))
       throw Error(prefix + "'" + word + "' needs " +
-                  (option->value == OptionValue::Flag ? "true or false"
-                   : option->value == OptionValue::Count
-                       ? "a count (0 to 999999999)"
-                       : "an integer (-999999999 to 999999999)"));
+                  (option->value == OptionValue::Flag    ? "true or false"
+                   : option->value == OptionValue::Count ? "a count (0 to 999999999)"
+                                                         : "an integer (-999999999 to 999999999)"));
   }
 }
 

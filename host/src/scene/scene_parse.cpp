@@ -247,9 +247,8 @@ SceneTerrain parseTerrain(const Node& node, int index) {
   const std::string range = "an integer in [1, " + std::to_string(kMaxTessellation) + "]";
   terrain.tessellation =
       integer(node, "tessellation", range.c_str(), 1, kMaxTessellation, terrain.tessellation);
-  const int fallback =
-      std::max(terrain.tessellation,
-               std::min(kMaxTessellation, std::max(512, 8 * terrain.tessellation)));
+  const int fallback = std::max(
+      terrain.tessellation, std::min(kMaxTessellation, std::max(512, 8 * terrain.tessellation)));
   const std::string truth_range =
       "an integer in [\"tessellation\", " + std::to_string(kMaxTessellation) + "]";
   terrain.truth_tessellation = integer(node, "truth_tessellation", truth_range.c_str(),
