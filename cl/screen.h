@@ -1,4 +1,4 @@
-// Conventions shared by the kernels (and mirrored by host/src/reference/kernels.cpp).
+// Conventions shared by the kernels (and mirrored by host/src/reference/common.hpp).
 //
 // View space follows Blender: the camera looks down -Z, +X is right, +Y is up; depth is planar
 // (distance along the camera axis), so z = -depth. Pixel (x, y) has its centre at

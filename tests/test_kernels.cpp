@@ -1,4 +1,4 @@
-// Each OpenCL kernel against its C++ reference (host/src/reference/kernels.cpp), on structured
+// Each OpenCL kernel against its C++ reference (host/src/reference/), on structured
 // random inputs at sizes that are and are not multiples of the work-group size, with guard bands
 // around every output to catch out-of-bounds writes.
 #include <gtest/gtest.h>

@@ -1,7 +1,9 @@
 #pragma once
 // A plain, scalar C++ version of every kernel in cl/: the oracle of the kernel tests and the
 // `--device reference` path. Written to be read; each function mirrors one kernel and takes
-// the same parameter struct (cl/params.h). Normals are interleaved here.
+// the same parameter struct (cl/params.h). Normals are interleaved here. The kernels of
+// cl/<file>.cl are defined in host/src/reference/<file>.cpp, the helpers they share in
+// reference/common.hpp.
 #include <glm/glm.hpp>
 
 #include "frame/params.hpp"
