@@ -41,12 +41,12 @@ void copyInto(const std::string& from, const std::string& to) {
     if (got < 0 && errno == EINTR) continue;
     if (got < 0) error = reason();
     if (got <= 0) break;
-    for (ssize_t done = 0; done < got && error.empty();) {
-      const ssize_t put = ::write(out, buffer + done, static_cast<size_t>(got - done));
-      if (put < 0 && errno != EINTR) error = reason();
-      if (put > 0) done += put;
+    try {
+      writeAll(out, buffer, static_cast<size_t>(got));
+    } catch (const Error& e) {
+      error = e.what();
+      break;
     }
-    if (!error.empty()) break;
   }
   ::close(in);
   if (::close(out) != 0 && error.empty()) error = reason();

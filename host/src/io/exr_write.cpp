@@ -26,13 +26,13 @@ class DescriptorStream : public Imf::OStream {
   DescriptorStream(int fd, const std::string& name) : Imf::OStream(name.c_str()), fd_(fd) {}
 
   void write(const char c[], int n) override {
-    for (int done = 0; done < n;) {
-      const ssize_t put = ::write(fd_, c + done, static_cast<size_t>(n - done));
-      if (put < 0 && errno == EINTR) continue;
-      if (put < 0) fail();
-      done += static_cast<int>(put);
-      position_ += static_cast<uint64_t>(put);
+    try {
+      writeAll(fd_, c, static_cast<size_t>(n));
+    } catch (const Error& e) {
+      failure_ = e.what();
+      throw;
     }
+    position_ += static_cast<uint64_t>(n);
   }
   uint64_t tellp() override { return position_; }
   void seekp(uint64_t position) override {

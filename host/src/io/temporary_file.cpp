@@ -131,13 +131,17 @@ int TemporaryFile::releaseFd() {
   return fd;
 }
 
-void TemporaryFile::write(const std::string& bytes) {
-  for (size_t done = 0; done < bytes.size();) {
-    const ssize_t put = ::write(fd_, bytes.data() + done, bytes.size() - done);
+void writeAll(int fd, const char* data, size_t size) {
+  for (size_t done = 0; done < size;) {
+    const ssize_t put = ::write(fd, data + done, size - done);
     if (put < 0 && errno == EINTR) continue;
     if (put < 0) throw Error(reason());
     done += static_cast<size_t>(put);
   }
+}
+
+void TemporaryFile::write(const std::string& bytes) {
+  writeAll(fd_, bytes.data(), bytes.size());
 }
 
 void TemporaryFile::commit() {

@@ -5,6 +5,7 @@
 // written through), under a random name (unique across processes, containers and machines that
 // share a directory), short enough to fit wherever the final name fits. Each is registered so
 // that a process stopped by SIGINT, SIGTERM or SIGHUP removes it first.
+#include <cstddef>
 #include <string>
 
 namespace ssao {
@@ -55,6 +56,10 @@ class TemporaryFile {
   RemovedOnSignal registration_;
   bool committed_ = false;
 };
+
+// Writes all `size` bytes to `fd`, again after a short write or EINTR; throws ssao::Error whose
+// message is the reason alone.
+void writeAll(int fd, const char* data, size_t size);
 
 // Removes every registered path: the files, then the directories. Async-signal-safe.
 void removeTemporaryFiles() noexcept;
