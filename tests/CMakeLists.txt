@@ -22,9 +22,13 @@ target_compile_definitions(ssao_tests PRIVATE SSAO_DATA_DIR="${CMAKE_SOURCE_DIR}
                                               SSAO_CLI="$<TARGET_FILE:ssao_cli>")
 add_dependencies(ssao_tests ssao_cli)
 
-# PoCL and the program cache write compiled kernels: keep both inside the build tree.
-set(SSAO_TEST_ENV POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache
-                  SSAO_KERNEL_CACHE=${CMAKE_BINARY_DIR}/kernel-cache)
+# PoCL and the program cache write compiled kernels: inside the build tree, or inside another
+# build of the same kernels (tests/sanitize.sh points its build at build/, whose tests have
+# compiled them already: the sanitizers do not change what runs on the device).
+set(SSAO_KERNEL_CACHE_ROOT ${CMAKE_BINARY_DIR} CACHE PATH
+    "Directory holding the tests' pocl-cache/ and kernel-cache/")
+set(SSAO_TEST_ENV POCL_CACHE_DIR=${SSAO_KERNEL_CACHE_ROOT}/pocl-cache
+                  SSAO_KERNEL_CACHE=${SSAO_KERNEL_CACHE_ROOT}/kernel-cache)
 gtest_discover_tests(ssao_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${SSAO_TEST_ENV}")
 
 # The same kernel tests on tiny images under Oclgrind (label "oclgrind"), when it is installed.

@@ -5,12 +5,17 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=build-asan
-# -O1 keeps the build and the run short; no bench.
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
-  -DSSAO_SANITIZE=ON -DSSAO_BUILD_BENCH=OFF >/dev/null
+# The kernels PoCL compiles do not depend on the host's instrumentation: share the caches of
+# build/ when it is there (scripts/test.sh has just run its tests, so they hold every kernel).
+cache_root="$PWD/build"
+[ -d "$cache_root" ] || cache_root="$PWD/$build"
+# -O1 and line tables only (-g1: enough for the sanitizers' reports) keep the build and the run
+# short; no bench.
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
+  -DSSAO_SANITIZE=ON -DSSAO_BUILD_BENCH=OFF -DSSAO_KERNEL_CACHE_ROOT="$cache_root" >/dev/null
 cmake --build "$build" -j "$(nproc)"
 
-export POCL_CACHE_DIR="$PWD/$build/pocl-cache"
+export POCL_CACHE_DIR="$cache_root/pocl-cache"
 export ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=1:abort_on_error=1"
 export LSAN_OPTIONS="${LSAN_OPTIONS:-}:suppressions=$PWD/tests/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-}:print_stacktrace=1"
