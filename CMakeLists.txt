@@ -58,7 +58,8 @@ add_custom_command(
 file(GLOB SSAO_LIB_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/host/src/config/*.cpp ${CMAKE_SOURCE_DIR}/host/src/frame/*.cpp
      ${CMAKE_SOURCE_DIR}/host/src/opencl/*.cpp ${CMAKE_SOURCE_DIR}/host/src/reference/*.cpp
-     ${CMAKE_SOURCE_DIR}/host/src/io/*.cpp ${CMAKE_SOURCE_DIR}/host/src/metrics/*.cpp)
+     ${CMAKE_SOURCE_DIR}/host/src/io/*.cpp ${CMAKE_SOURCE_DIR}/host/src/metrics/*.cpp
+     ${CMAKE_SOURCE_DIR}/host/src/c_api/*.cpp)
 # The library's objects, compiled once with hidden visibility: only what the public headers
 # declare between SSAO_PUBLIC_BEGIN and SSAO_PUBLIC_END (ssao/export.hpp) is exported from a
 # shared libssao. Position-independent either way, so that the static archive links into an

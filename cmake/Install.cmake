@@ -7,7 +7,7 @@ set(SSAO_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/ssao)
 get_target_property(SSAO_LIBRARY_TYPE ssao TYPE)
 
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/host/include/ssao DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-        FILES_MATCHING PATTERN "*.hpp")
+        FILES_MATCHING PATTERN "*.hpp" PATTERN "*.h")
 install(TARGETS ssao EXPORT ssaoTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -29,12 +29,12 @@ install(FILES ${CMAKE_BINARY_DIR}/generated/ssaoConfig.cmake
 
 # ssao.pc locates the prefix from its own directory (${pcfiledir}), so it stays right for
 # `cmake --install --prefix` and for a moved prefix. Its Cflags carry the CL_HPP_* definitions
-# of the target; a static libssao also lists what it links.
+# of the target; a static libssao also lists what it links (the C++ runtime too, for C programs).
 file(RELATIVE_PATH SSAO_PC_PREFIX ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
 string(REGEX REPLACE "/$" "" SSAO_PC_PREFIX "${SSAO_PC_PREFIX}")
 if(SSAO_LIBRARY_TYPE STREQUAL "STATIC_LIBRARY")
   set(SSAO_PC_REQUIRES_PRIVATE "Requires.private: OpenEXR libpng")
-  set(SSAO_PC_LIBS_PRIVATE "Libs.private: -pthread -ldl")
+  set(SSAO_PC_LIBS_PRIVATE "Libs.private: -lstdc++ -lm -pthread -ldl")
 else()
   set(SSAO_PC_REQUIRES_PRIVATE "")
   set(SSAO_PC_LIBS_PRIVATE "")

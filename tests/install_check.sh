@@ -25,7 +25,8 @@ libdir=$(dirname "$(dirname "$pc")")
 [ -f "$libdir/cmake/ssao/ssaoConfig.cmake" ] && [ -f "$libdir/cmake/ssao/ssaoConfigVersion.cmake" ]
 ls "$libdir"/libssao.* >/dev/null
 # Exactly the public headers, nothing of host/src or cl/; no installed text names the trees.
-diff <(cd "$src/host/include" && ls ssao/*.hpp) <(cd "$prefix/include" && find . -type f | sed 's|^\./||' | sort)
+diff <(cd "$src/host/include" && ls ssao/*.hpp ssao/*.h | sort) \
+  <(cd "$prefix/include" && find . -type f | sed 's|^\./||' | sort)
 if grep -rlF -e "$src" -e "$build" "$prefix/include" "$libdir/cmake" "$libdir/pkgconfig"; then
   echo "installed files above refer to the source or build tree" >&2
   exit 1
@@ -56,6 +57,12 @@ echo "pkg-config ${pcargs[*]}: $flags"
   $flags -Wl,-rpath,"$libdir"
 "$work/embed-pc"
 
+step "examples/c through pkg-config, as C"
+# shellcheck disable=SC2086  # the flags are words
+"${CC:-cc}" -std=c99 -O2 -Wall -Wextra -Werror "$src/examples/c/main.c" -o "$work/c-api" \
+  $flags -lm -Wl,-rpath,"$libdir"
+"$work/c-api"
+
 step "each installed header compiles alone"
 cflags=$(pkg-config --cflags ssao)
 for header in "$prefix"/include/ssao/*.hpp; do
@@ -64,6 +71,9 @@ for header in "$prefix"/include/ssao/*.hpp; do
     "$cxx" -std=c++17 -fsyntax-only -Wall -Wextra -Werror -x c++ - $cflags ||
     { echo "ssao/$(basename "$header") does not compile alone from the install" >&2; exit 1; }
 done
+# shellcheck disable=SC2086
+echo "#include <ssao/ssao.h>" | "${CC:-cc}" -std=c99 -fsyntax-only -Wall -Wextra -Werror -x c - $cflags ||
+  { echo "ssao/ssao.h does not compile alone as C from the install" >&2; exit 1; }
 if [ -f "$libdir/libssao.so" ]; then
   step "a shared libssao exports the public API alone"
   # Every ssao:: function or object it exports (templates of the standard library instantiated
@@ -82,5 +92,9 @@ if [ -f "$libdir/libssao.so" ]; then
   done <<<"$exported"
   [ "$private" = 0 ] || { echo "libssao.so exports symbols no installed header declares" >&2; exit 1; }
   echo "$(wc -l <<<"$exported") exported ssao:: symbols, all declared in the installed headers"
+  # The C API: exactly the functions ssao/ssao.h declares.
+  diff <(nm -D --defined-only "$libdir/libssao.so" | awk '$3 ~ /^ssao_/ { print $3 }' | sort) \
+    <(grep -oE '\bssao_[a-z_]+ *\(' "$prefix/include/ssao/ssao.h" | tr -d ' (' | sort -u) ||
+    { echo "libssao.so's C functions differ from ssao/ssao.h's" >&2; exit 1; }
 fi
 echo "install check: ok"
