@@ -70,8 +70,9 @@ set_target_properties(ssao_objects PROPERTIES POSITION_INDEPENDENT_CODE ON
                                               VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(ssao_objects PUBLIC ${CMAKE_SOURCE_DIR}/host/include
                                         PRIVATE ${CMAKE_SOURCE_DIR}/host/src ${CMAKE_SOURCE_DIR}/cl)
-set(SSAO_CL_HPP_DEFINITIONS CL_HPP_TARGET_OPENCL_VERSION=120 CL_HPP_MINIMUM_OPENCL_VERSION=120
-                            CL_HPP_ENABLE_EXCEPTIONS)
+# OpenCL 1.2 for <CL/cl.h> (the C API) and the C++ wrapper alike.
+set(SSAO_CL_HPP_DEFINITIONS CL_TARGET_OPENCL_VERSION=120 CL_HPP_TARGET_OPENCL_VERSION=120
+                            CL_HPP_MINIMUM_OPENCL_VERSION=120 CL_HPP_ENABLE_EXCEPTIONS)
 target_compile_definitions(ssao_objects PUBLIC ${SSAO_CL_HPP_DEFINITIONS})
 target_link_libraries(ssao_objects PUBLIC OpenCL::OpenCL glm::glm OpenEXR::OpenEXR PNG::PNG
                                           nlohmann_json::nlohmann_json Threads::Threads)

@@ -17,6 +17,14 @@ typedef struct {
   float sky_depth;  // depths that are not finite, <= 0 or >= this are sky (sky.h)
 } ScreenParams;
 
+// depth.cl, ssao_linearize_depth: a projection's hardware depth, 0 at near and 1 at far (or the
+// reverse), to planar view depth.
+typedef struct {
+  ScreenParams screen;  // its ortho field picks the projection
+  float near_z, far_z;  // the camera's clip planes, 0 < near_z < far_z
+  int reversed;         // 1 at near, 0 at far (reversed Z)
+} LinearizeDepthParams;
+
 // normals.cl: view-space normals from the renderer's (rotated by to_view) or from depth.
 typedef struct {
   ScreenParams screen;

@@ -28,7 +28,7 @@ install(FILES ${CMAKE_BINARY_DIR}/generated/ssaoConfig.cmake
         DESTINATION ${SSAO_CMAKE_DIR})
 
 # ssao.pc locates the prefix from its own directory (${pcfiledir}), so it stays right for
-# `cmake --install --prefix` and for a moved prefix. Its Cflags carry the CL_HPP_* definitions
+# `cmake --install --prefix` and for a moved prefix. Its Cflags carry the CL_* definitions
 # of the target; a static libssao also lists what it links (the C++ runtime too, for C programs).
 file(RELATIVE_PATH SSAO_PC_PREFIX ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
 string(REGEX REPLACE "/$" "" SSAO_PC_PREFIX "${SSAO_PC_PREFIX}")

@@ -47,3 +47,9 @@ add_test(NAME install.package
 set_tests_properties(install.package PROPERTIES LABELS install TIMEOUT 600
                      ENVIRONMENT "${SSAO_TEST_ENV}")
 add_subdirectory(stability)
+
+# The effect on the caller's context, queue and buffers: its own program, since cl_calls.cpp
+# replaces the OpenCL entry points it counts for the whole executable.
+add_executable(ssao_engine_tests engine/test_device_buffers.cpp engine/cl_calls.cpp)
+target_link_libraries(ssao_engine_tests PRIVATE ssao_test_support GTest::gtest_main ${CMAKE_DL_LIBS})
+gtest_discover_tests(ssao_engine_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${SSAO_TEST_ENV}")

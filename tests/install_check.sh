@@ -63,6 +63,12 @@ step "examples/c through pkg-config, as C"
   $flags -lm -Wl,-rpath,"$libdir"
 "$work/c-api"
 
+step "examples/engine through pkg-config, as C: the caller's context, queue and buffers"
+# shellcheck disable=SC2086
+"${CC:-cc}" -std=c99 -O2 -Wall -Wextra -Werror "$src/examples/engine/main.c" -o "$work/engine" \
+  $flags -lm -Wl,-rpath,"$libdir"
+"$work/engine"
+
 step "each installed header compiles alone"
 cflags=$(pkg-config --cflags ssao)
 for header in "$prefix"/include/ssao/*.hpp; do

@@ -61,6 +61,40 @@ void runNormalsCase(const ScreenParams& s, bool with_input, const glm::mat3& to_
   EXPECT_EQ(bad, 0u) << "of " << n << " pixels";
 }
 
+// Hardware depth: both compute the same expressions; OpenCL C's division may be 2.5 ulp off.
+TEST_P(KernelVsReference, LinearizeDepth) {
+  Device& dev = testDevice();
+  Kernels kernels(dev);
+  std::vector<float> raw = structuredRandomDepth(w(), h(), 19);
+  for (size_t i = 0; i < raw.size(); ++i) raw[i] = std::fmod(raw[i], 1.1f);  // some beyond far
+  if (!raw.empty()) raw[0] = std::nanf("");
+  GuardedBuffer<float> d_raw(dev, n(), raw.data()), d_out(dev, n());
+  for (const bool ortho : {false, true})
+    for (const DepthEncoding encoding : {DepthEncoding::ZeroToOne, DepthEncoding::ReversedZ}) {
+      ScreenParams s = testScreen(w(), h());
+      s.ortho = ortho;
+      Camera camera;
+      camera.near_clip = 0.25f;
+      camera.far_clip = 40.0f;
+      const LinearizeDepthParams args = linearizeDepthParams(s, camera, encoding);
+      kernels.linearizeDepth(args, d_raw.buffer(), d_out.buffer());
+      std::vector<float> want(n());
+      reference::linearizeDepth(args, raw.data(), want.data());
+      const auto got = d_out.read();
+      EXPECT_TRUE(d_out.intact());
+      for (size_t i = 0; i < n(); ++i) {
+        if (std::isinf(want[i])) {
+          ASSERT_EQ(got[i], want[i]) << i;
+        } else {
+          // A few ulp of far (the device may fuse a multiply-add), magnified by z / near in a
+          // perspective's denominator close to the far plane.
+          const float z = std::fabs(want[i]), f = camera.far_clip;
+          ASSERT_NEAR(got[i], want[i], 4e-7f * (f + z) * (1.0f + z / camera.near_clip)) << i;
+        }
+      }
+    }
+}
+
 TEST_P(KernelVsReference, NormalsReconstructed) {
   runNormalsCase(testScreen(w(), h()), false, glm::mat3(1.0f));
 }

@@ -14,14 +14,14 @@ namespace ssao {
 namespace {
 
 struct PlanCase {
-  int method, half, optimized, double_depth, normals;
+  int method, half, optimized, double_depth, normals, hardware_depth;
 };
 
 std::string caseName(const ::testing::TestParamInfo<PlanCase>& info) {
   const PlanCase& c = info.param;
   return std::string(methodFor(c.method).spec_name) + (c.half ? "_Half" : "") +
          (c.optimized ? "_Optimized" : "") + (c.double_depth ? "_DoubleDepth" : "") +
-         (c.normals ? "_Normals" : "");
+         (c.normals ? "_Normals" : "") + (c.hardware_depth ? "_HardwareDepth" : "");
 }
 
 std::vector<PlanCase> allCases() {
@@ -30,7 +30,9 @@ std::vector<PlanCase> allCases() {
     for (int half : {0, 1})
       for (int optimized : {0, 1})
         for (int dd : {0, 1})
-          for (int normals : {0, 1}) cases.push_back({method.id, half, optimized, dd, normals});
+          for (int normals : {0, 1})
+            for (int hardware : {0, 1})
+              cases.push_back({method.id, half, optimized, dd, normals, hardware});
   return cases;
 }
 
@@ -48,6 +50,7 @@ TEST_P(EveryPlan, PassesReadOnlyWhatIsThereAndNeverTheirOwnOutput) {
   frame.terrain_depth = c.double_depth ? depth.data() : nullptr;
   frame.normals = c.normals ? normals.data() : nullptr;
   frame.normal_space = NormalSpace::Camera;
+  frame.depth_encoding = c.hardware_depth ? DepthEncoding::ReversedZ : DepthEncoding::Linear;
   ConfigVars vars;
   vars.r_ssao_method = c.method;
   vars.r_half_scale_ssao = c.half;
@@ -58,7 +61,8 @@ TEST_P(EveryPlan, PassesReadOnlyWhatIsThereAndNeverTheirOwnOutput) {
   std::vector<Pass> passes = plan.render;
   for (const Pass& p : planBlur(plan, settings, settings.BlurPassCount)) passes.push_back(p);
 
-  std::set<Image> present = {Image::Depth};
+  std::set<Image> present = {plan.depth_input};
+  EXPECT_EQ(plan.depth_input, c.hardware_depth ? Image::DepthIn : Image::Depth);
   if (plan.upload_normals) present.insert(Image::NormalsIn);
   if (plan.upload_terrain) present.insert(Image::Terrain);
   EXPECT_EQ(plan.upload_normals, c.normals != 0);

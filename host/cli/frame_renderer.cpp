@@ -77,6 +77,7 @@ RenderedFrame FrameRenderer::compute(LoadedFrame loaded) {
 
   FrameOptions frame_options;
   frame_options.normal_space = o.normal_space.value_or(NormalSpace::World);
+  frame_options.depth_encoding = o.depth_encoding;
   frame_options.sky_depth = o.sky_depth;
   frame_options.seed = o.seed;
   frame_options.normals = rendered.loaded.use_normals;

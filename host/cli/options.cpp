@@ -25,6 +25,8 @@ const std::string kRenderOptions =
     "  --terrain-depth CH      terrain-only depth, for --set r_double_depth_ssao=1\n"
     "  --normal-space world|camera   space of the input normals (default: world)\n"
     "  --no-normals            ignore input normals; reconstruct them from depth\n"
+    "  --depth-encoding linear|zero_to_one|reversed_z   planar view depth (default), or a\n"
+    "                          projection's hardware depth with the camera's near and far\n"
     "  --preset NAME           the SSAOSettings instance to start from: default, hq, gtao\n"
     "                          (default: the one of r_ssao_method)\n"
     "  --set NAME=VALUE        an SSAOSettings field or a config variable (repeatable)\n"
@@ -163,6 +165,14 @@ RenderOptions parseRenderOptions(const std::vector<std::string>& args) {
         o.normal_space = NormalSpace::Camera;
       else
         throw UsageError("--normal-space must be 'world' or 'camera', not '" + v + "'");
+    } else if (a == "--depth-encoding") {
+      const std::string& v = arg.value();
+      try {
+        o.depth_encoding = depthEncodingNamed(v);
+      } catch (const Error&) {
+        throw UsageError("--depth-encoding must be linear, zero_to_one or reversed_z, not '" + v +
+                         "'");
+      }
     } else if (a == "--no-normals") {
       o.ignore_normals = true;
     } else if (a == "--preset") {

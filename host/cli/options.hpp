@@ -26,6 +26,7 @@ struct RenderOptions {
   MergeOptions merge_options;
   ChannelRequest channels;
   std::optional<NormalSpace> normal_space;  // unset: world (Blender's convention)
+  DepthEncoding depth_encoding = DepthEncoding::Linear;
   bool ignore_normals = false;
   CameraOptions camera;
   std::string device;  // "" default, "reference" for the C++ path

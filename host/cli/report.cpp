@@ -1,5 +1,7 @@
 #include "report.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -22,7 +24,12 @@ std::string reportJson(const RenderRecord& r) {
   j["width"] = r.gbuffer.width;
   j["height"] = r.gbuffer.height;
   j["device"] = r.device;
-  j["timing_source"] = r.device_timing ? "OpenCL profiling events" : "host wall clock";
+  // NaN timings: the driver measured nothing (they are written as null, never as 0).
+  const bool measured = std::none_of(r.timings.begin(), r.timings.end(),
+                                     [](const KernelTiming& t) { return std::isnan(t.device_ms); });
+  j["timing_source"] = !measured         ? "not available: the device measured nothing"
+                       : r.device_timing ? "OpenCL profiling events"
+                                         : "host wall clock";
   j["camera_source"] = r.camera.source;
   j["camera"] = nlohmann::json::parse(cameraToJson(r.camera.camera));
   j["depth_channel"] = r.gbuffer.depth_channel;

@@ -132,23 +132,31 @@ TEST_F(CliRender, AMalformedWorkGroupShapeIsNamed) {
       "SSAO_LOCAL_SIZE");
 }
 
-// Camera-space normals: the frame's normals rotated into camera space by hand give the same AO
-// as the world-space ones.
-TEST_F(CliRender, CameraSpaceNormalsMatchWorldSpaceOnes) {
-  const GBuffer g = readGBuffer(kBlenderExr.string(), {});
-  const ResolvedCamera cam = resolveCamera({}, kBlenderExr.string(), g);
-  const glm::mat3 to_camera = worldToCameraRotation(cam.camera);
+// A single-layer EXR of the G-buffer's size: Z and N.X/Y/Z from depth(i) and normal(i).
+template <typename Depth, typename Normal>
+ExrChannels depthAndNormals(const GBuffer& g, Depth depth, Normal normal) {
   ExrChannels image;
   image.width = g.width;
   image.height = g.height;
   image.names = {"Z", "N.X", "N.Y", "N.Z"};
   image.values.assign(4, std::vector<float>(g.depth.size()));
   for (size_t i = 0; i < g.depth.size(); ++i) {
-    const glm::vec3 n = to_camera * g.normals[i];
-    image.values[0][i] = g.depth[i];
+    const glm::vec3 n = normal(i);
+    image.values[0][i] = depth(i);
     for (int c = 0; c < 3; ++c) image.values[1 + c][i] = n[c];
   }
-  writeExr(p("camera_space.exr"), image);
+  return image;
+}
+
+// Camera-space normals: the frame's normals rotated into camera space by hand give the same AO
+// as the world-space ones.
+TEST_F(CliRender, CameraSpaceNormalsMatchWorldSpaceOnes) {
+  const GBuffer g = readGBuffer(kBlenderExr.string(), {});
+  const ResolvedCamera cam = resolveCamera({}, kBlenderExr.string(), g);
+  const glm::mat3 to_camera = worldToCameraRotation(cam.camera);
+  writeExr(p("camera_space.exr"), depthAndNormals(
+                                      g, [&](size_t i) { return g.depth[i]; },
+                                      [&](size_t i) { return to_camera * g.normals[i]; }));
   const std::string camera_json = (kBlenderExr.parent_path() / "sphere_on_floor.json").string();
   expectSuccess(ssao({"render", kBlenderExr.string(), "-o", p("world.exr")}));
   expectSuccess(ssao({"render", p("camera_space.exr"), "-o", p("camera.exr"), "--camera",
@@ -158,6 +166,38 @@ TEST_F(CliRender, CameraSpaceNormalsMatchWorldSpaceOnes) {
   for (size_t i = 0; i < world.depth.size(); ++i)
     mean_abs += std::fabs(world.depth[i] - camera.depth[i]) / world.depth.size();
   EXPECT_LT(mean_abs, 0.002);  // identical up to the rounding of the rotated normals
+}
+
+// Hardware depth: the frame's depth as reversed Z with the camera's near and far planes, and as
+// 0-to-1 depth, gives the planar depth's AO.
+TEST_F(CliRender, HardwareDepthMatchesPlanarDepth) {
+  const GBuffer g = readGBuffer(kBlenderExr.string(), {});
+  const ResolvedCamera cam = resolveCamera({}, kBlenderExr.string(), g);
+  const double n = cam.camera.near_clip, f = cam.camera.far_clip;
+  const std::string camera_json = (kBlenderExr.parent_path() / "sphere_on_floor.json").string();
+  expectSuccess(ssao({"render", kBlenderExr.string(), "-o", p("linear.exr")}));
+  const GBuffer linear = readAo(path("linear.exr"));
+  for (const std::string encoding : {"reversed_z", "zero_to_one"}) {
+    const auto encoded = [&](size_t i) {
+      const double z = g.depth[i];
+      const double from_near = isSky(g.depth[i]) || z >= f ? 1.0 : f * (z - n) / (z * (f - n));
+      return static_cast<float>(encoding == "reversed_z" ? 1.0 - from_near : from_near);
+    };
+    writeExr(p(encoding + ".exr"),
+             depthAndNormals(g, encoded, [&](size_t i) { return g.normals[i]; }));
+    expectSuccess(ssao({"render", p(encoding + ".exr"), "-o", p(encoding + "_ao.exr"), "--camera",
+                        camera_json, "--depth-encoding", encoding}));
+    const GBuffer ao = readAo(path(encoding + "_ao.exr"));
+    double mean_abs = 0;
+    for (size_t i = 0; i < linear.depth.size(); ++i) {
+      ASSERT_TRUE(std::isfinite(ao.depth[i])) << encoding << " pixel " << i;
+      mean_abs += std::fabs(linear.depth[i] - ao.depth[i]) / linear.depth.size();
+    }
+    EXPECT_LT(mean_abs, 0.002) << encoding;  // the same up to float rounding of the encoding
+  }
+  expectError(ssao({"render", kBlenderExr.string(), "-o", p("x.exr"), "--depth-encoding", "log"}),
+              2, "--depth-encoding");
+  EXPECT_FALSE(fs::exists(path("x.exr")));
 }
 
 // The ground-truth pipeline of the README: scene -> render -> compare, and every combination of

@@ -41,12 +41,17 @@ class Device {
   // `selector` empty: the first GPU, else the first CPU device. Otherwise the first device whose
   // "platform / device" name contains `selector` (case-insensitive).
   explicit Device(const std::string& selector = "");
+  // The caller's own device, context and in-order queue (each retained, released with the
+  // Device): every command of the effects made on it is enqueued on that queue. Timings come
+  // from it only when it was created with CL_QUEUE_PROFILING_ENABLE.
+  Device(cl_context context, cl_device_id device, cl_command_queue queue);
 
   const DeviceInfo& info() const { return info_; }
   const DeviceTuning& tuning() const { return tuning_; }
   const cl::Context& context() const { return context_; }
   cl::CommandQueue& queue() { return queue_; }
   const cl::Device& device() const { return device_; }
+  bool profiling() const { return profiling_; }  // the queue records profiling events
 
   // The program of the embedded kernel file `kernel_name` (cl/<kernel_name>.cl) built with
   // `-cl-std=CL1.2` plus `defines`. Built once per process and cached on disk (see
@@ -54,11 +59,14 @@ class Device {
   const cl::Program& program(const std::string& kernel_name, const std::string& defines = "");
 
  private:
+  void tune();  // the device's tuning and compiler options
+
   cl::Device device_;
   cl::Context context_;
   cl::CommandQueue queue_;
   DeviceInfo info_;
   DeviceTuning tuning_;
+  bool profiling_ = false;
   std::map<std::string, cl::Program> programs_;
   std::string compiler_tag_;  // build options that key programs on the compiler's tuning
 };

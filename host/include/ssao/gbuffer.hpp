@@ -23,6 +23,7 @@ struct ChannelRequest {
 // What a frame takes besides the G-buffer's buffers and the camera.
 struct FrameOptions {
   NormalSpace normal_space = NormalSpace::World;
+  DepthEncoding depth_encoding = DepthEncoding::Linear;  // of the depth (not the terrain depth)
   float sky_depth = kDefaultSkyDepth;
   unsigned int seed = 0;
   bool normals = true;  // false: normals reconstructed from depth, even where the G-buffer has some

@@ -19,6 +19,8 @@
 #ifndef SSAO_SSAO_H
 #define SSAO_SSAO_H
 
+#include <CL/cl.h>
+
 #include "ssao/export.hpp"
 
 SSAO_PUBLIC_BEGIN
@@ -33,6 +35,10 @@ typedef struct ssao_effect_* ssao_effect;
  * scalar C++ reference, no OpenCL; otherwise the first OpenCL device whose "platform / device"
  * name contains the selector, as the CLI's --device. */
 ssao_device ssao_device_new(const char* selector);
+/* The caller's own OpenCL context, device and in-order queue, each retained: every command of
+ * the effects made on it goes to that queue. Timings are measured only on a queue created with
+ * CL_QUEUE_PROFILING_ENABLE. */
+ssao_device ssao_device_from_cl(cl_context context, cl_device_id device, cl_command_queue queue);
 /* Effects made on the device keep it: release them in any order. NULL is ignored. */
 void ssao_device_release(ssao_device device);
 
@@ -64,6 +70,16 @@ int ssao_effect_set_camera(ssao_effect effect, float fov_x_deg, float near_z, fl
 /* One frame from host memory: RenderSSAOEffect and BlurSSAO, the AO written to ao. normals may
  * be NULL (reconstructed from depth). */
 int ssao_render_host(ssao_effect effect, const float* depth, const float* normals, float* ao);
+
+/* One frame in buffers of the device's context (hardware depth is linearised there too) (a device
+ * of ssao_device_from_cl or ssao_device_new, not "reference"): RenderSSAOEffect and BlurSSAO
+ * enqueued on the device's queue after the wait list, the AO written into ao. Nothing is waited for
+ * and nothing goes through the host; event (may be NULL) receives the last command's event, which
+ * the caller releases. depth and ao hold at least width*height floats, normals (may be NULL) three
+ * times that, x y z a pixel; a smaller buffer is an error. */
+int ssao_render_cl(ssao_effect effect, cl_mem depth, cl_mem normals, cl_mem ao,
+                   cl_uint num_events_in_wait_list, const cl_event* event_wait_list,
+                   cl_event* event);
 
 /* This thread's message of its last failed call ("" when none failed). Valid until this
  * thread's next call into the library. */

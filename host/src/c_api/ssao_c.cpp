@@ -42,17 +42,6 @@ T& required(T* handle, const char* what) {
   return *handle;
 }
 
-enum class DepthEncoding { Linear, ZeroToOne, ReversedZ };
-
-// Planar view depth of a hardware depth value d of a perspective projection (D3D-style, 0..1):
-// z = near far / (far - d (far - near)), or with 1 - d for reversed Z. The far value and beyond
-// are sky (infinite).
-float linearDepth(float d, DepthEncoding encoding, float near_z, float far_z) {
-  const float from_near = encoding == DepthEncoding::ReversedZ ? 1.0f - d : d;
-  if (!(from_near < 1.0f)) return std::numeric_limits<float>::infinity();  // far, beyond, NaN
-  return near_z * far_z / (far_z - from_near * (far_z - near_z));
-}
-
 }  // namespace
 
 struct ssao_device_ {
@@ -69,8 +58,20 @@ struct ssao_effect_ {
   ssao::NormalSpace normal_space = ssao::NormalSpace::Camera;
   float sky_depth = ssao::kDefaultSkyDepth;
   unsigned int seed = 0;
-  DepthEncoding depth_encoding = DepthEncoding::Linear;
-  std::vector<float> linear_depth;  // when depth_encoding is not linear
+  ssao::DepthEncoding depth_encoding = ssao::DepthEncoding::Linear;
+
+  // The frame but its arrays.
+  ssao::FrameInput frame() const {
+    ssao::FrameInput f;
+    f.width = effect->width();
+    f.height = effect->height();
+    f.normal_space = normal_space;
+    f.camera = camera;
+    f.sky_depth = sky_depth;
+    f.seed = seed;
+    f.depth_encoding = depth_encoding;
+    return f;
+  }
 };
 
 extern "C" {
@@ -82,6 +83,16 @@ ssao_device ssao_device_new(const char* selector) {
         const std::string s = selector ? selector : "";
         if (s != "reference") device->opencl = std::make_shared<ssao::Device>(s);
         return device.release();
+      },
+      static_cast<ssao_device>(nullptr));
+}
+
+ssao_device ssao_device_from_cl(cl_context context, cl_device_id device, cl_command_queue queue) {
+  return guarded(
+      [&] {
+        auto d = std::make_unique<ssao_device_>();
+        d->opencl = std::make_shared<ssao::Device>(context, device, queue);
+        return d.release();
       },
       static_cast<ssao_device>(nullptr));
 }
@@ -127,15 +138,11 @@ int ssao_effect_set(ssao_effect effect, const char* name, const char* value) {
             throw ssao::Error("sky_depth must be > 0, not '" + v + "'");
           e.sky_depth = static_cast<float>(sky);
         } else if (n == "depth_encoding") {
-          if (v == "linear")
-            e.depth_encoding = DepthEncoding::Linear;
-          else if (v == "zero_to_one")
-            e.depth_encoding = DepthEncoding::ZeroToOne;
-          else if (v == "reversed_z")
-            e.depth_encoding = DepthEncoding::ReversedZ;
-          else
-            throw ssao::Error("depth_encoding must be linear, zero_to_one or reversed_z, not '" +
-                              v + "'");
+          try {
+            e.depth_encoding = ssao::depthEncodingNamed(v);
+          } catch (const ssao::Error& error) {
+            throw ssao::Error(std::string("depth_encoding: ") + error.what());
+          }
         } else {
           // Checked against a copy: a bad name or value leaves the effect as it was.
           auto sets = e.sets;
@@ -181,28 +188,36 @@ int ssao_render_host(ssao_effect effect, const float* depth, const float* normal
         required(depth, "depth");
         required(ao, "ao");
         ssao::SSAOEffect& fx = *e.effect;
-        const size_t pixels = static_cast<size_t>(fx.width()) * fx.height();
-        const float* linear = depth;
-        if (e.depth_encoding != DepthEncoding::Linear) {
-          e.linear_depth.resize(pixels);
-          for (size_t i = 0; i < pixels; ++i)
-            e.linear_depth[i] =
-                linearDepth(depth[i], e.depth_encoding, e.camera.near_clip, e.camera.far_clip);
-          linear = e.linear_depth.data();
-        }
-        ssao::FrameInput frame;
-        frame.width = fx.width();
-        frame.height = fx.height();
-        frame.depth = linear;
+        ssao::FrameInput frame = e.frame();
+        frame.depth = depth;
         frame.normals = reinterpret_cast<const glm::vec3*>(normals);
-        frame.normal_space = e.normal_space;
-        frame.camera = e.camera;
-        frame.sky_depth = e.sky_depth;
-        frame.seed = e.seed;
         fx.RenderSSAOEffect(frame, e.config.settings, e.config.vars);
         fx.BlurSSAO(e.config.settings);
         const std::vector<float> out = fx.ao();
         std::copy(out.begin(), out.end(), ao);
+        return 0;
+      },
+      -1);
+}
+
+int ssao_render_cl(ssao_effect effect, cl_mem depth, cl_mem normals, cl_mem ao,
+                   cl_uint num_events_in_wait_list, const cl_event* event_wait_list,
+                   cl_event* event) {
+  return guarded(
+      [&] {
+        ssao_effect_& e = required(effect, "effect");
+        if (num_events_in_wait_list > 0 && !event_wait_list)
+          throw ssao::Error("event_wait_list is NULL but num_events_in_wait_list is " +
+                            std::to_string(num_events_in_wait_list));
+        const std::vector<cl_event> wait(event_wait_list,
+                                         event_wait_list + num_events_in_wait_list);
+        const cl_event last =
+            e.effect->renderBuffers(e.frame(), ssao::DeviceBuffers{depth, normals, ao},
+                                    e.config.settings, e.config.vars, wait);
+        if (event)
+          *event = last;
+        else
+          clReleaseEvent(last);
         return 0;
       },
       -1);

@@ -22,10 +22,32 @@ class PlannedEffect final : public SSAOEffect {
     names_.clear();
     backend_->begin(plan_);
     if (plan_.off) return;
-    backend_->upload(Image::Depth, frame.depth);
+    backend_->upload(plan_.depth_input, frame.depth);
     if (plan_.upload_normals) backend_->uploadNormals(Image::NormalsIn, frame.normals);
     if (plan_.upload_terrain) backend_->upload(Image::Terrain, frame.terrain_depth);
     run(plan_.render);
+  }
+
+  cl_event renderBuffers(const FrameInput& frame, const DeviceBuffers& buffers,
+                         const SSAOSettings& settings, const ConfigVars& vars,
+                         const std::vector<cl_event>& wait) override {
+    DeviceBuffersIO* io = backend_->deviceBuffers();
+    if (!io) throw Error("device buffers need an OpenCL effect, not " + backend_->name());
+    validate(settings);
+    const FrameInputs inputs{buffers.depth != nullptr, buffers.normals != nullptr, false};
+    plan_ = planFrame(frame, inputs, settings, vars, width_, height_);
+    rendered_ = true;
+    finished_ = false;
+    names_.clear();
+    backend_->begin(plan_);
+    io->waitFor(wait);
+    if (plan_.off) return io->exportTo(Image::None, buffers.ao, "ao");
+    io->adopt(plan_.depth_input, buffers.depth, "depth");
+    if (plan_.upload_normals) io->importNormals(Image::NormalsIn, buffers.normals, "normals");
+    run(plan_.render);
+    run(planBlur(plan_, settings, settings.BlurPassCount));
+    finished_ = true;
+    return io->exportTo(plan_.output, buffers.ao, "ao");
   }
 
   void BlurSSAO(const SSAOSettings& settings) override {

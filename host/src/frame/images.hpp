@@ -7,7 +7,8 @@
 namespace ssao {
 
 enum class Image {
-  None,  // an optional input that is absent
+  None,     // an optional input that is absent
+  DepthIn,  // hardware depth (depth_encoding), before the linearisation into Depth
   Depth,
   NormalsIn,
   Terrain,  // r_double_depth_ssao: the terrain alone, then at half resolution, blurred
@@ -38,6 +39,7 @@ struct ImageShape {
 // One row per image, in the enum's order: a new image without its row does not build.
 constexpr ImageShape kImageShapes[] = {
     {false, 1},  // None
+    {false, 1},  // DepthIn
     {false, 1},  // Depth
     {false, 3},  // NormalsIn
     {false, 1},  // Terrain

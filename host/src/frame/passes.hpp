@@ -56,6 +56,17 @@ inline double pixels(int width, int height) {
 template <typename Op>
 struct PassInfo;
 
+struct LinearizeDepthOp {
+  LinearizeDepthParams params;
+  Image raw, depth;
+};
+template <>
+struct PassInfo<LinearizeDepthOp> {
+  static constexpr KernelName kernel{"depth", "ssao_linearize_depth"};
+  static auto images(const LinearizeDepthOp& o) { return std::tuple(in(o.raw), out(o.depth)); }
+  static PassCost cost(const LinearizeDepthOp& o) { return {2 * pixels(o.params.screen)}; }
+};
+
 struct NormalsOp {
   NormalsParams params;
   Image depth, normals_in, out;
@@ -236,9 +247,9 @@ struct PassInfo<TerrainAoUpOp> {
 };
 
 // Every pass; a backend that cannot run one of them does not build.
-using Operation = std::variant<NormalsOp, RaycastOp, GtaoOp, DetailOp, BlurOp, DownsampleOp,
-                               UpsampleOp, TerrainDownsampleOp, TerrainBlurOp, CombineTerrainOp,
-                               TerrainAoDownOp, TerrainAoBlurOp, TerrainAoUpOp>;
+using Operation = std::variant<LinearizeDepthOp, NormalsOp, RaycastOp, GtaoOp, DetailOp, BlurOp,
+                               DownsampleOp, UpsampleOp, TerrainDownsampleOp, TerrainBlurOp,
+                               CombineTerrainOp, TerrainAoDownOp, TerrainAoBlurOp, TerrainAoUpOp>;
 
 struct Pass {
   const char* name;  // its name in timings and reports

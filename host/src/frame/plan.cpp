@@ -1,6 +1,7 @@
 #include "frame/plan.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "ssao/error.hpp"
@@ -37,18 +38,26 @@ struct Planner {
 
 }  // namespace
 
-FramePlan planFrame(const FrameInput& frame, const SSAOSettings& settings,
-                    const ConfigVars& user_vars, int width, int height) {
+FramePlan planFrame(const FrameInput& frame, const SSAOSettings& settings, const ConfigVars& vars,
+                    int width, int height) {
+  const FrameInputs inputs{frame.depth != nullptr, frame.normals != nullptr,
+                           frame.terrain_depth != nullptr};
+  return planFrame(frame, inputs, settings, vars, width, height);
+}
+
+FramePlan planFrame(const FrameInput& frame, const FrameInputs& inputs,
+                    const SSAOSettings& settings, const ConfigVars& user_vars, int width,
+                    int height) {
   if (frame.width != width || frame.height != height)
     throw Error("frame is " + std::to_string(frame.width) + "x" + std::to_string(frame.height) +
                 " but the effect was made for " + std::to_string(width) + "x" +
                 std::to_string(height));
-  if (!frame.depth) throw Error("frame has no depth buffer");
+  if (!inputs.depth) throw Error("frame has no depth buffer");
   if (!(frame.sky_depth > 0.0f)) throw Error("sky depth threshold must be > 0");
   validate(settings);
   // The variables resolved once (r_ssao_quality's row, ssao/vars.hpp): all below reads these.
   const ConfigVars vars = resolved(user_vars);
-  if (vars.r_double_depth_ssao && !frame.terrain_depth)
+  if (vars.r_double_depth_ssao && !inputs.terrain)
     throw Error("r_double_depth_ssao needs a terrain depth buffer (--terrain-depth CH)");
   const Method& method = methodFor(vars.r_ssao_method);
   const bool horizon = method.algorithm == Algorithm::Horizon;
@@ -68,7 +77,16 @@ FramePlan planFrame(const FrameInput& frame, const SSAOSettings& settings,
   plan.half = halfScreen(plan.full);
   if (plan.off) return plan;
   Planner p{plan};
-  const bool has_normals = frame.normals != nullptr;
+  if (frame.depth_encoding != DepthEncoding::Linear) {
+    const Camera& c = frame.camera;
+    if (!(c.near_clip > 0.0f && c.near_clip < c.far_clip && std::isfinite(c.far_clip)))
+      throw Error("hardware depth needs the camera's near and far planes, 0 < near < far");
+    plan.depth_input = Image::DepthIn;
+    p.add("linearize_depth",
+          LinearizeDepthOp{linearizeDepthParams(plan.full, c, frame.depth_encoding), Image::DepthIn,
+                           Image::Depth});
+  }
+  const bool has_normals = inputs.normals;
   plan.upload_normals = has_normals;
   const Image normals_in = has_normals ? Image::NormalsIn : Image::None;
 
@@ -230,6 +248,11 @@ BlurParams blurParams(const ScreenParams& screen, const SSAOSettings& st, bool h
   const std::vector<float> spatial = blurSpatialWeights(st.BlurTapCount);
   std::copy(spatial.begin(), spatial.end(), p.spatial);
   return p;
+}
+
+LinearizeDepthParams linearizeDepthParams(const ScreenParams& screen, const Camera& camera,
+                                          DepthEncoding encoding) {
+  return {screen, camera.near_clip, camera.far_clip, encoding == DepthEncoding::ReversedZ ? 1 : 0};
 }
 
 ResampleParams resampleParams(const ScreenParams& full, bool has_normals) {

@@ -16,6 +16,7 @@ struct FramePlan {
   bool off = false;  // r_ssao_quality = 0: AO = 1, nothing runs
   ScreenParams full{}, half{};
   bool upload_normals = false, upload_terrain = false;  // besides the depth
+  Image depth_input = Image::Depth;  // where the frame's depth goes (DepthIn when encoded)
   std::vector<Pass> render;
   std::vector<Pass> finish;  // after BlurSSAO's passes and the upsample (double depth's AO blur)
   // The work resolution's AO, scratch and depth, and the full-resolution depth after the
@@ -26,9 +27,17 @@ struct FramePlan {
   bool half_scale = false;
 };
 
-// Checks the frame, settings and variables before any work is done (throws ssao::Error).
+// Which of a frame's inputs it has (host arrays or device buffers).
+struct FrameInputs {
+  bool depth = false, normals = false, terrain = false;
+};
+
+// Checks the frame, settings and variables before any work is done (throws ssao::Error). The
+// first form takes the inputs from the frame's arrays.
 FramePlan planFrame(const FrameInput& frame, const SSAOSettings& settings, const ConfigVars& vars,
                     int width, int height);
+FramePlan planFrame(const FrameInput& frame, const FrameInputs& inputs,
+                    const SSAOSettings& settings, const ConfigVars& vars, int width, int height);
 // BlurSSAO: `pass_count` h+v passes of the depth-aware blur, then (half scale) the upsample,
 // then the plan's finish. The result is in plan.output.
 std::vector<Pass> planBlur(const FramePlan& plan, const SSAOSettings& settings, int pass_count);
@@ -47,6 +56,8 @@ DetailParams detailParams(const ScreenParams& screen, const SSAOSettings& settin
 GtaoParams gtaoParams(const ScreenParams& screen, const SSAOSettings& settings,
                       const HorizonSearch& search, bool tiled, unsigned int seed);
 BlurParams blurParams(const ScreenParams& screen, const SSAOSettings& settings, bool horizontal);
+LinearizeDepthParams linearizeDepthParams(const ScreenParams& screen, const Camera& camera,
+                                          DepthEncoding encoding);
 ResampleParams resampleParams(const ScreenParams& full, bool has_normals);
 // Double depth at the full screen: the passes work at halfScreen(full).
 TerrainBlurParams terrainBlurParams(const ScreenParams& full, float radius, bool horizontal);

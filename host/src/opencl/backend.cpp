@@ -3,6 +3,8 @@
 #include "frame/backend.hpp"
 
 #include <CL/opencl.hpp>
+#include <algorithm>
+#include <limits>
 #include <type_traits>
 
 #include "opencl/kernels.hpp"
@@ -30,6 +32,8 @@ constexpr auto kLauncher<DownsampleOp> = &Kernels::downsample;
 template <>
 constexpr auto kLauncher<UpsampleOp> = &Kernels::upsample;
 template <>
+constexpr auto kLauncher<LinearizeDepthOp> = &Kernels::linearizeDepth;
+template <>
 constexpr auto kLauncher<TerrainDownsampleOp> = &Kernels::terrainDownsample;
 template <>
 constexpr auto kLauncher<TerrainBlurOp> = &Kernels::terrainBlur;
@@ -42,7 +46,17 @@ constexpr auto kLauncher<TerrainAoBlurOp> = &Kernels::terrainAoBlur;
 template <>
 constexpr auto kLauncher<TerrainAoUpOp> = &Kernels::terrainAoUp;
 
-class OpenCLBackend final : public Backend {
+// f(), its OpenCL errors as ssao::Error: no cl::Error leaves the library.
+template <typename F>
+auto checked(F&& f) {
+  try {
+    return f();
+  } catch (const cl::Error& e) {
+    throw Error(std::string("OpenCL error in ") + e.what() + " (" + std::to_string(e.err()) + ")");
+  }
+}
+
+class OpenCLBackend final : public Backend, public DeviceBuffersIO {
  public:
   explicit OpenCLBackend(Device& device) : device_(device), kernels_(device) {}
 
@@ -50,49 +64,129 @@ class OpenCLBackend final : public Backend {
     full_pixels_ = static_cast<size_t>(plan.full.width) * plan.full.height;
     half_pixels_ = static_cast<size_t>(plan.half.width) * plan.half.height;
     events_.clear();
+    for (Slot& slot : slots_)
+      if (slot.adopted) slot = Slot{};  // the caller's buffer was for its frame alone
   }
 
   void upload(Image image, const float* values) override {
-    device_.queue().enqueueWriteBuffer(buffer(image), CL_TRUE, 0, bytes(image), values);
+    checked([&] {
+      device_.queue().enqueueWriteBuffer(buffer(image), CL_TRUE, 0, bytes(image), values);
+    });
   }
 
   void uploadNormals(Image image, const glm::vec3* normals) override {
-    const std::vector<float> planar = planarNormals(normals, pixels(image));
-    device_.queue().enqueueWriteBuffer(buffer(image), CL_TRUE, 0, bytes(image), planar.data());
+    checked([&] {
+      const std::vector<float> planar = planarNormals(normals, pixels(image));
+      device_.queue().enqueueWriteBuffer(buffer(image), CL_TRUE, 0, bytes(image), planar.data());
+    });
   }
 
   void run(const Pass& pass) override {
-    events_.push_back(std::visit(
-        [this](const auto& op) {
-          using Op = std::decay_t<decltype(op)>;
-          return std::apply(
-              [&](const auto&... use) {
-                return (kernels_.*kLauncher<Op>)(op.params, bind(use)...);
-              },
-              PassInfo<Op>::images(op));
-        },
-        pass.op));
+    events_.push_back(checked([&] {
+      return std::visit(
+          [this](const auto& op) {
+            using Op = std::decay_t<decltype(op)>;
+            return std::apply(
+                [&](const auto&... use) {
+                  return (kernels_.*kLauncher<Op>)(op.params, bind(use)...);
+                },
+                PassInfo<Op>::images(op));
+          },
+          pass.op);
+    }));
   }
 
   std::vector<float> download(Image image) override {
-    std::vector<float> out(pixels(image) * imageShape(image).channels);
-    device_.queue().enqueueReadBuffer(buffer(image), CL_TRUE, 0, bytes(image), out.data());
-    return out;
+    return checked([&] {
+      std::vector<float> out(pixels(image) * imageShape(image).channels);
+      device_.queue().enqueueReadBuffer(buffer(image), CL_TRUE, 0, bytes(image), out.data());
+      return out;
+    });
   }
 
+  // NaN for each pass when the queue does not profile, or when every event of the frame reports
+  // 0 ns (a driver that fills the fields without measuring).
   std::vector<double> milliseconds() override {
-    device_.queue().finish();
-    std::vector<double> ms;
-    for (const cl::Event& e : events_) ms.push_back(eventMilliseconds(e));
-    return ms;
+    return checked([&] {
+      std::vector<double> ms(events_.size(), std::numeric_limits<double>::quiet_NaN());
+      if (!device_.profiling()) return ms;
+      device_.queue().finish();
+      bool measured = false;
+      for (size_t i = 0; i < events_.size(); ++i) {
+        ms[i] = eventMilliseconds(events_[i]);
+        measured = measured || ms[i] > 0.0;
+      }
+      if (!measured) std::fill(ms.begin(), ms.end(), std::numeric_limits<double>::quiet_NaN());
+      return ms;
+    });
   }
 
   std::string name() const override {
     return device_.info().platform + " / " + device_.info().name;
   }
-  bool deviceTiming() const override { return true; }
+  bool deviceTiming() const override { return device_.profiling(); }
+  DeviceBuffersIO* deviceBuffers() override { return this; }
+
+  void waitFor(const std::vector<cl_event>& events) override {
+    if (events.empty()) return;
+    checked([&] {
+      std::vector<cl::Event> wait;
+      for (cl_event e : events) wait.emplace_back(e, true);
+      device_.queue().enqueueBarrierWithWaitList(&wait);
+    });
+  }
+
+  void adopt(Image image, cl_mem external, const char* what) override {
+    checked([&] {
+      Slot& slot = slots_[static_cast<size_t>(image)];
+      slot.buffer = callerBuffer(external, bytes(image), what);
+      slot.bytes = bytes(image);
+      slot.adopted = true;
+    });
+  }
+
+  // Three rectangle copies, one a plane: each pixel's x (then y, z) is a "row" of 4 bytes, 12
+  // apart in the source and 4 apart in the plane.
+  void importNormals(Image image, cl_mem xyz, const char* what) override {
+    checked([&] {
+      const size_t count = pixels(image);
+      const cl::Buffer source = callerBuffer(xyz, bytes(image), what);
+      for (size_t c = 0; c < 3; ++c)
+        device_.queue().enqueueCopyBufferRect(source, buffer(image), {c * sizeof(float), 0, 0},
+                                              {0, c * count, 0}, {sizeof(float), count, 1},
+                                              3 * sizeof(float), 0, sizeof(float), 0);
+    });
+  }
+
+  cl_event exportTo(Image image, cl_mem out, const char* what) override {
+    return checked([&] {
+      const size_t size = full_pixels_ * sizeof(float);
+      const cl::Buffer target = callerBuffer(out, size, what);
+      cl::Event event;
+      if (image == Image::None)
+        device_.queue().enqueueFillBuffer(target, 1.0f, 0, size, nullptr, &event);
+      else
+        device_.queue().enqueueCopyBuffer(buffer(image), target, 0, 0, size, nullptr, &event);
+      clRetainEvent(event());
+      return event();
+    });
+  }
 
  private:
+  // The caller's buffer, retained for as long as it is used, once it is known to be of this
+  // context and to hold `size` bytes.
+  cl::Buffer callerBuffer(cl_mem external, size_t size, const char* what) {
+    if (!external) throw Error(std::string(what) + " buffer is NULL");
+    cl::Buffer b(external, true);
+    if (b.getInfo<CL_MEM_CONTEXT>()() != device_.context()())
+      throw Error(std::string(what) + " buffer belongs to another OpenCL context");
+    const size_t held = b.getInfo<CL_MEM_SIZE>();
+    if (held < size)
+      throw Error(std::string(what) + " buffer holds " + std::to_string(held) +
+                  " bytes; the frame needs " + std::to_string(size));
+    return b;
+  }
+
   // An image as a launcher's argument: its buffer, or for an optional image a pointer to it
   // (null for Image::None).
   struct Required {
@@ -125,6 +219,7 @@ class OpenCLBackend final : public Backend {
   struct Slot {
     cl::Buffer buffer;
     size_t bytes = 0;
+    bool adopted = false;  // the caller's, for this frame
   };
   Device& device_;
   Kernels kernels_;
@@ -136,11 +231,7 @@ class OpenCLBackend final : public Backend {
 }  // namespace
 
 std::unique_ptr<Backend> makeOpenCLBackend(Device& device) {
-  try {
-    return std::make_unique<OpenCLBackend>(device);
-  } catch (const cl::Error& e) {
-    throw Error(std::string("OpenCL error in ") + e.what() + " (" + std::to_string(e.err()) + ")");
-  }
+  return checked([&] { return std::make_unique<OpenCLBackend>(device); });
 }
 
 }  // namespace ssao

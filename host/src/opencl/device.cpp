@@ -130,6 +130,39 @@ Device::Device(const std::string& selector) {
   try {
     context_ = cl::Context(device_);
     queue_ = cl::CommandQueue(context_, device_, CL_QUEUE_PROFILING_ENABLE);
+    profiling_ = true;
+  } catch (const cl::Error& e) {
+    throw Error("cannot open OpenCL device " + info_.name + ": " + e.what() + " (" +
+                std::to_string(e.err()) + ")");
+  }
+  tune();
+}
+
+Device::Device(cl_context context, cl_device_id device, cl_command_queue queue) {
+  if (!context || !device || !queue)
+    throw Error("adopted device: context, device and queue are required");
+  try {
+    // Retained: the caller may release its own references while the Device lives.
+    device_ = cl::Device(device, true);
+    context_ = cl::Context(context, true);
+    queue_ = cl::CommandQueue(queue, true);
+    info_ = describe(cl::Platform(device_.getInfo<CL_DEVICE_PLATFORM>(), true), device_);
+    if (queue_.getInfo<CL_QUEUE_CONTEXT>()() != context ||
+        queue_.getInfo<CL_QUEUE_DEVICE>()() != device)
+      throw Error("adopted device: the queue belongs to another context or device");
+    const cl_command_queue_properties properties = queue_.getInfo<CL_QUEUE_PROPERTIES>();
+    // The passes follow each other on the queue without events between them.
+    if (properties & CL_QUEUE_OUT_OF_ORDER_EXEC_MODE_ENABLE)
+      throw Error("adopted device: the queue is out of order; the effect needs an in-order queue");
+    profiling_ = (properties & CL_QUEUE_PROFILING_ENABLE) != 0;
+  } catch (const cl::Error& e) {
+    throw Error(std::string("adopted device: ") + e.what() + " (" + std::to_string(e.err()) + ")");
+  }
+  tune();
+}
+
+void Device::tune() {
+  try {
     tuning_ = tuningFor(info_);
     if (tuning_.local_x * tuning_.local_y > info_.max_work_group_size)
       throw Error("work-group " + std::to_string(tuning_.local_x) + "x" +

@@ -177,6 +177,13 @@ cl::Event Kernels::upsample(const ResampleParams& p, const cl::Buffer& half_ao,
   return launch(k, p.full.width, p.full.height);
 }
 
+cl::Event Kernels::linearizeDepth(const LinearizeDepthParams& p, const cl::Buffer& raw,
+                                  cl::Buffer& depth) {
+  cl::Kernel& k = kernel(PassInfo<LinearizeDepthOp>::kernel, "", p.screen.width);
+  setArgs(k, raw, depth, p);
+  return launch(k, p.screen.width, p.screen.height);
+}
+
 cl::Event Kernels::terrainDownsample(const ResampleParams& p, const cl::Buffer& terrain,
                                      cl::Buffer& half_terrain) {
   cl::Kernel& k = kernel(PassInfo<TerrainDownsampleOp>::kernel, "", p.half_width);

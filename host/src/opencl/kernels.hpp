@@ -24,6 +24,8 @@ class Kernels {
  public:
   explicit Kernels(Device& device);
 
+  // Hardware depth (float[w*h]) -> planar view depth.
+  cl::Event linearizeDepth(const LinearizeDepthParams& p, const cl::Buffer& raw, cl::Buffer& depth);
   // depth: float[w*h]; normals_in: planar float[3*w*h] or null; out: planar float[3*w*h].
   cl::Event normals(const NormalsParams& p, const cl::Buffer& depth, const cl::Buffer* normals_in,
                     cl::Buffer& out);

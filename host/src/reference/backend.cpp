@@ -29,6 +29,8 @@ constexpr auto kCompute<DownsampleOp> = &reference::downsample;
 template <>
 constexpr auto kCompute<UpsampleOp> = &reference::upsample;
 template <>
+constexpr auto kCompute<LinearizeDepthOp> = &reference::linearizeDepth;
+template <>
 constexpr auto kCompute<TerrainDownsampleOp> = &reference::terrainDownsample;
 template <>
 constexpr auto kCompute<TerrainBlurOp> = &reference::terrainBlur;

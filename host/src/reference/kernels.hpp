@@ -33,6 +33,9 @@ void downsample(const ResampleParams& p, const float* depth, const glm::vec3* no
 void upsample(const ResampleParams& p, const float* half_ao, const float* half_depth,
               const float* depth, float* ao);
 
+// cl/depth.cl: hardware depth to planar view depth.
+void linearizeDepth(const LinearizeDepthParams& p, const float* raw, float* depth);
+
 // cl/terrain.cl: the terrain at half resolution (point samples).
 void terrainDownsample(const ResampleParams& p, const float* terrain, float* half_terrain);
 
