@@ -4,6 +4,7 @@
 
 #include "bench_frame.hpp"
 #include "frame/plan.hpp"
+#include "opencl/device_state.hpp"
 #include "roofline_cl.hpp"  // kRooflineSource: bench/roofline.cl, embedded by CMake
 #include "ssao/error.hpp"
 
@@ -15,8 +16,8 @@ double timeKernel(Device& device, cl::Kernel& kernel, const cl::NDRange& global,
   std::vector<double> ms;
   for (int i = 0; i < warmup + repeat; ++i) {
     cl::Event event;
-    device.queue().enqueueNDRangeKernel(kernel, cl::NullRange, global, cl::NullRange, nullptr,
-                                        &event);
+    device.state().queue().enqueueNDRangeKernel(kernel, cl::NullRange, global, cl::NullRange,
+                                                nullptr, &event);
     event.wait();
     if (i >= warmup) ms.push_back(eventMilliseconds(event));
   }
@@ -24,14 +25,14 @@ double timeKernel(Device& device, cl::Kernel& kernel, const cl::NDRange& global,
 }
 
 cl::Program buildProgram(Device& device, int rays, int steps) {
-  cl::Program program(device.context(), kRooflineSource);
+  cl::Program program(device.state().context(), kRooflineSource);
   const std::string options = "-cl-std=CL1.2 -D RAY_COUNT=" + std::to_string(rays) +
                               " -D STEP_COUNT=" + std::to_string(steps);
   try {
-    program.build({device.device()}, options.c_str());
+    program.build({device.state().device()}, options.c_str());
   } catch (const cl::Error&) {
     throw Error("bench/roofline.cl: " +
-                program.getBuildInfo<CL_PROGRAM_BUILD_LOG>(device.device()));
+                program.getBuildInfo<CL_PROGRAM_BUILD_LOG>(device.state().device()));
   }
   return program;
 }
@@ -57,13 +58,13 @@ Roofline measureRoofline(Device& device, const std::vector<float>& depth, int wi
   r.gather_rays = preset.ray_count;
   r.gather_steps = preset.step_count;
   cl::Program program = buildProgram(device, r.gather_rays, r.gather_steps);
-  const cl::Context& context = device.context();
+  const cl::Context& context = device.state().context();
 
   // Copy: 64 MiB each way (less where the device cannot allocate that much).
   const size_t max_bytes = static_cast<size_t>(device.info().max_alloc_bytes);
   const size_t bytes = std::min<size_t>(size_t{64} << 20, max_bytes / 2) / 16 * 16;
   cl::Buffer in(context, CL_MEM_READ_WRITE, bytes), out(context, CL_MEM_READ_WRITE, bytes);
-  device.queue().enqueueFillBuffer(in, 1.0f, 0, bytes);
+  device.state().queue().enqueueFillBuffer(in, 1.0f, 0, bytes);
   cl::Kernel copy(program, "copy");
   copy.setArg(0, in);
   copy.setArg(1, out);

@@ -69,12 +69,15 @@ step "examples/engine through pkg-config, as C: the caller's context, queue and 
   $flags -lm -Wl,-rpath,"$libdir"
 "$work/engine"
 
-step "each installed header compiles alone"
+step "each installed header compiles alone, without the OpenCL C++ wrapper"
 cflags=$(pkg-config --cflags ssao)
+# An <CL/opencl.hpp> that stops the compilation: the public headers need <CL/cl.h> alone.
+mkdir -p "$work/no-wrapper/CL"
+echo '#error "a public header includes the OpenCL C++ wrapper"' >"$work/no-wrapper/CL/opencl.hpp"
 for header in "$prefix"/include/ssao/*.hpp; do
   # shellcheck disable=SC2086
   echo "#include <ssao/$(basename "$header")>" |
-    "$cxx" -std=c++17 -fsyntax-only -Wall -Wextra -Werror -x c++ - $cflags ||
+    "$cxx" -std=c++17 -fsyntax-only -Wall -Wextra -Werror -x c++ - -I"$work/no-wrapper" $cflags ||
     { echo "ssao/$(basename "$header") does not compile alone from the install" >&2; exit 1; }
 done
 # shellcheck disable=SC2086

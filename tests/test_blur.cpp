@@ -27,15 +27,16 @@ TEST(Blur, DoesNotLeakAcrossADepthDiscontinuity) {
   Device& dev = testDevice();
   Kernels kernels(dev);
   const size_t bytes = depth.size() * sizeof(float);
-  cl::Buffer d_depth(dev.context(), CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, bytes, depth.data());
-  cl::Buffer a(dev.context(), CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR, bytes, ao.data());
-  cl::Buffer b(dev.context(), CL_MEM_READ_WRITE, bytes);
+  cl::Buffer d_depth(dev.state().context(), CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, bytes,
+                     depth.data());
+  cl::Buffer a(dev.state().context(), CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR, bytes, ao.data());
+  cl::Buffer b(dev.state().context(), CL_MEM_READ_WRITE, bytes);
   for (int pass = 0; pass < 4; ++pass) {
     kernels.blur(blurParams(s, kDefaultSSAOSettings, true), a, d_depth, b);
     kernels.blur(blurParams(s, kDefaultSSAOSettings, false), b, d_depth, a);
   }
   std::vector<float> out(w * h);
-  dev.queue().enqueueReadBuffer(a, CL_TRUE, 0, bytes, out.data());
+  dev.state().queue().enqueueReadBuffer(a, CL_TRUE, 0, bytes, out.data());
   for (int i = 0; i < w * h; ++i) {
     const float want = ao[i];  // each side is uniform: blurring within it changes nothing
     ASSERT_NEAR(out[i], want, 1e-5f) << "pixel " << i % w << "," << i / w;

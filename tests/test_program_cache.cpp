@@ -48,7 +48,7 @@ TEST(ProgramCache, DeviceRebuildsFromACorruptEntry) {
   ::setenv("SSAO_KERNEL_CACHE", dir.str().c_str(), 1);
   {
     Device device;
-    device.program("blur", "-D TAPS=3");
+    device.state().program("blur", "-D TAPS=3");
   }
   std::vector<fs::path> entries;
   for (const auto& e : fs::directory_iterator(dir.str())) entries.push_back(e.path());
@@ -60,8 +60,8 @@ TEST(ProgramCache, DeviceRebuildsFromACorruptEntry) {
   }
   {
     Device device;
-    EXPECT_NO_THROW(device.program("blur", "-D TAPS=3"));
-    cl::Kernel k(device.program("blur", "-D TAPS=3"), "ssao_blur");  // usable
+    EXPECT_NO_THROW(device.state().program("blur", "-D TAPS=3"));
+    cl::Kernel k(device.state().program("blur", "-D TAPS=3"), "ssao_blur");  // usable
   }
   EXPECT_EQ(fs::file_size(entries[0]), good_size);  // rewritten with the rebuilt binary
   ::unsetenv("SSAO_KERNEL_CACHE");
@@ -100,9 +100,9 @@ class DeviceCache : public ::testing::Test {
     ::setenv("SSAO_KERNEL_CACHE", dir_.str().c_str(), 1);
     // One entry for blur, then one for normals.
     Device device;
-    device.program("blur", "-D TAPS=3");
+    device.state().program("blur", "-D TAPS=3");
     blur_ = onlyEntry();
-    device.program("normals");
+    device.state().program("normals");
     for (const auto& e : fs::directory_iterator(dir_.str()))
       if (e.path() != blur_) normals_ = e.path();
   }
@@ -117,8 +117,8 @@ class DeviceCache : public ::testing::Test {
   // Both kernels can be created, in a fresh device (no in-process memo).
   static void expectUsable() {
     Device device;
-    EXPECT_NO_THROW(cl::Kernel(device.program("blur", "-D TAPS=3"), "ssao_blur"));
-    EXPECT_NO_THROW(cl::Kernel(device.program("normals"), "ssao_normals"));
+    EXPECT_NO_THROW(cl::Kernel(device.state().program("blur", "-D TAPS=3"), "ssao_blur"));
+    EXPECT_NO_THROW(cl::Kernel(device.state().program("normals"), "ssao_normals"));
   }
 
   TempDir dir_;

@@ -59,7 +59,7 @@ int main() try {
   }
   std::printf("mean AO %.4f\n", sum / (w * h));
   return 0;
-} catch (const std::exception& e) {  // ssao::Error, or an OpenCL error from opencl.hpp
+} catch (const std::exception& e) {  // ssao::Error
   std::fprintf(stderr, "embed: %s\n", e.what());
   return 1;
 }

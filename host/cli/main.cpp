@@ -1,6 +1,5 @@
 // The ssao command line. Exit codes: 0 success, 1 an error in the input or while working,
 // 2 a usage error. Every error is one line on stderr; no output file is left behind on failure.
-#include <CL/opencl.hpp>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -72,9 +71,6 @@ int main(int argc, char** argv) {
   } catch (const UsageError& e) {
     std::cerr << "ssao: " << ssao::oneLine(e.what()) << "\n";
     return 2;
-  } catch (const cl::Error& e) {
-    std::cerr << "ssao: OpenCL error in " << e.what() << " (" << e.err() << ")\n";
-    return 1;
   } catch (const std::exception& e) {
     std::cerr << "ssao: " << ssao::oneLine(e.what()) << "\n";
     return 1;

@@ -1,6 +1,5 @@
 // `ssao render IN.exr -o OUT.exr ...`: a G-buffer EXR in, an AO EXR (+ PNG, + report) out; or
 // a sequence of them (frame patterns with --frames, or a list of inputs) in one run.
-#include <CL/opencl.hpp>
 #include <filesystem>
 #include <future>
 #include <iostream>
@@ -80,13 +79,6 @@ Existing existingOutputs(const FrameFiles& f) {
   return complete ? Existing::Complete : Existing::Incomplete;
 }
 
-std::string messageOf(const std::exception& e) {
-  if (const auto* cl_error = dynamic_cast<const cl::Error*>(&e))
-    return "OpenCL error in " + std::string(cl_error->what()) + " (" +
-           std::to_string(cl_error->err()) + ")";
-  return oneLine(e.what());
-}
-
 // The frames one after another on one renderer, in three stages that overlap: the next frame's
 // G-buffer is read and the last one's outputs are written on other threads while the device
 // works on the current one. Messages still come in frame order.
@@ -125,7 +117,7 @@ int renderSequence(const RenderOptions& o, const std::vector<FrameFiles>& frames
       progress.rendered(w.frame, w.output, r.wall.total(), r.device_ms);
       return true;
     } catch (const std::exception& e) {
-      progress.failed(w.frame, messageOf(e));
+      progress.failed(w.frame, oneLine(e.what()));
       return o.keep_going;
     }
   };
@@ -151,7 +143,7 @@ int renderSequence(const RenderOptions& o, const std::vector<FrameFiles>& frames
           number, f.output};
     } catch (const std::exception& e) {
       const bool go_on = finishWriting();
-      progress.failed(number, messageOf(e));
+      progress.failed(number, oneLine(e.what()));
       if (!go_on || !o.keep_going) return progress.finish(i + 1 < frames.size()), 1;
     }
   }

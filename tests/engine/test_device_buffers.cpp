@@ -34,7 +34,7 @@ struct Engine {
   explicit Engine(cl_command_queue_properties properties = 0) {
     const char* selector = std::getenv("SSAO_DEVICE");
     Device chosen(selector ? selector : "");
-    device = chosen.device()();
+    device = chosen.id();
     cl_int err = CL_SUCCESS;
     context = clCreateContext(nullptr, 1, &device, nullptr, nullptr, &err);
     EXPECT_EQ(err, CL_SUCCESS);

@@ -2,7 +2,7 @@
 #include <CL/opencl.hpp>
 #include <vector>
 
-#include "ssao/device.hpp"
+#include "opencl/device_state.hpp"
 
 namespace ssao::testing {
 

@@ -1,10 +1,15 @@
 #pragma once
-#include <CL/opencl.hpp>
-#include <map>
+#include <CL/cl.h>
+
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "ssao/export.hpp"
+
+namespace ssao {
+class DeviceState;  // the library's own (host/src/opencl/device_state.hpp)
+}
 
 SSAO_PUBLIC_BEGIN
 namespace ssao {
@@ -35,44 +40,36 @@ struct DeviceTuning {
 // message naming the package to install.
 std::vector<DeviceInfo> listDevices();
 
-// A chosen device with its context, a profiling queue and a program cache.
+// A chosen device with its context, an in-order queue and a program cache. Errors, OpenCL's
+// among them, throw ssao::Error.
 class Device {
  public:
   // `selector` empty: the first GPU, else the first CPU device. Otherwise the first device whose
-  // "platform / device" name contains `selector` (case-insensitive).
+  // "platform / device" name contains `selector` (case-insensitive). Its own profiling queue.
   explicit Device(const std::string& selector = "");
   // The caller's own device, context and in-order queue (each retained, released with the
   // Device): every command of the effects made on it is enqueued on that queue. Timings come
   // from it only when it was created with CL_QUEUE_PROFILING_ENABLE.
   Device(cl_context context, cl_device_id device, cl_command_queue queue);
+  ~Device();
+  Device(const Device&) = delete;
+  Device& operator=(const Device&) = delete;
 
-  const DeviceInfo& info() const { return info_; }
-  const DeviceTuning& tuning() const { return tuning_; }
-  const cl::Context& context() const { return context_; }
-  cl::CommandQueue& queue() { return queue_; }
-  const cl::Device& device() const { return device_; }
-  bool profiling() const { return profiling_; }  // the queue records profiling events
+  const DeviceInfo& info() const;
+  const DeviceTuning& tuning() const;
+  bool profiling() const;  // the queue records profiling events
 
-  // The program of the embedded kernel file `kernel_name` (cl/<kernel_name>.cl) built with
-  // `-cl-std=CL1.2` plus `defines`. Built once per process and cached on disk (see
-  // program_cache.hpp). A build failure throws ssao::Error with device, options and log.
-  const cl::Program& program(const std::string& kernel_name, const std::string& defines = "");
+  // The OpenCL objects, owned by the Device (retain them to keep them longer).
+  cl_context context() const;
+  cl_device_id id() const;
+  cl_command_queue queue() const;
+
+  // The library's side of the device (an incomplete type outside it).
+  DeviceState& state() const { return *state_; }
 
  private:
-  void tune();  // the device's tuning and compiler options
-
-  cl::Device device_;
-  cl::Context context_;
-  cl::CommandQueue queue_;
-  DeviceInfo info_;
-  DeviceTuning tuning_;
-  bool profiling_ = false;
-  std::map<std::string, cl::Program> programs_;
-  std::string compiler_tag_;  // build options that key programs on the compiler's tuning
+  std::unique_ptr<DeviceState> state_;
 };
-
-// Milliseconds between a finished event's START and END (profiling queue).
-double eventMilliseconds(const cl::Event& event);
 
 }  // namespace ssao
 SSAO_PUBLIC_END

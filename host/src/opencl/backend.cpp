@@ -7,8 +7,8 @@
 #include <limits>
 #include <type_traits>
 
+#include "opencl/device_state.hpp"
 #include "opencl/kernels.hpp"
-#include "ssao/device.hpp"
 #include "ssao/error.hpp"
 
 namespace ssao {
@@ -52,13 +52,13 @@ auto checked(F&& f) {
   try {
     return f();
   } catch (const cl::Error& e) {
-    throw Error(std::string("OpenCL error in ") + e.what() + " (" + std::to_string(e.err()) + ")");
+    throw openCLError("OpenCL error", e);
   }
 }
 
 class OpenCLBackend final : public Backend, public DeviceBuffersIO {
  public:
-  explicit OpenCLBackend(Device& device) : device_(device), kernels_(device) {}
+  explicit OpenCLBackend(Device& device) : device_(device.state()), kernels_(device) {}
 
   void begin(const FramePlan& plan) override {
     full_pixels_ = static_cast<size_t>(plan.full.width) * plan.full.height;
@@ -221,7 +221,7 @@ class OpenCLBackend final : public Backend, public DeviceBuffersIO {
     size_t bytes = 0;
     bool adopted = false;  // the caller's, for this frame
   };
-  Device& device_;
+  DeviceState& device_;
   Kernels kernels_;
   size_t full_pixels_ = 0, half_pixels_ = 0;
   Slot slots_[static_cast<size_t>(Image::Count)];

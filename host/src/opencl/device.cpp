@@ -1,10 +1,9 @@
-#include "ssao/device.hpp"
-
 #include <algorithm>
 #include <cctype>
 #include <regex>
 #include <sstream>
 
+#include "opencl/device_state.hpp"
 #include "opencl/device_tuning.hpp"
 #include "opencl/embedded_kernels.hpp"
 #include "opencl/program_cache.hpp"
@@ -87,8 +86,12 @@ bool usableBinary(cl::Program& program, const std::string& source) {
 
 std::vector<DeviceInfo> listDevices() {
   std::vector<DeviceInfo> out;
-  for (const cl::Platform& p : platforms())
-    for (const cl::Device& d : devicesOf(p)) out.push_back(describe(p, d));
+  try {
+    for (const cl::Platform& p : platforms())
+      for (const cl::Device& d : devicesOf(p)) out.push_back(describe(p, d));
+  } catch (const cl::Error& e) {
+    throw openCLError("cannot list the OpenCL devices", e);
+  }
   return out;
 }
 
@@ -104,38 +107,35 @@ Device::Device(const std::string& selector) {
     DeviceInfo info;
   };
   std::vector<Candidate> candidates;
-  for (const cl::Platform& p : platforms())
-    for (const cl::Device& d : devicesOf(p))
-      candidates.push_back({d, d.getInfo<CL_DEVICE_TYPE>(), describe(p, d)});
-  bool found = false;
-  const auto take = [&](const Candidate& c) {
-    device_ = c.device;
-    info_ = c.info;
-    found = true;
-  };
+  try {
+    for (const cl::Platform& p : platforms())
+      for (const cl::Device& d : devicesOf(p))
+        candidates.push_back({d, d.getInfo<CL_DEVICE_TYPE>(), describe(p, d)});
+  } catch (const cl::Error& e) {
+    throw openCLError("cannot list the OpenCL devices", e);
+  }
+  const Candidate* chosen = nullptr;
   if (want.empty()) {
     for (cl_device_type pass :
          {cl_device_type(CL_DEVICE_TYPE_GPU), cl_device_type(CL_DEVICE_TYPE_CPU),
           cl_device_type(CL_DEVICE_TYPE_ALL)})
       for (const Candidate& c : candidates)
-        if (!found && (c.type & pass) != 0) take(c);
+        if (!chosen && (c.type & pass) != 0) chosen = &c;
   } else {
     for (const Candidate& c : candidates)
-      if (!found && lower(c.info.platform + " / " + c.info.name).find(want) != std::string::npos)
-        take(c);
+      if (!chosen && lower(c.info.platform + " / " + c.info.name).find(want) != std::string::npos)
+        chosen = &c;
   }
-  if (!found)
+  if (!chosen)
     throw Error(want.empty() ? std::string("no OpenCL device found: ") + kNoPlatform
                              : "no OpenCL device matches '" + selector + "' (see `ssao devices`)");
   try {
-    context_ = cl::Context(device_);
-    queue_ = cl::CommandQueue(context_, device_, CL_QUEUE_PROFILING_ENABLE);
-    profiling_ = true;
+    cl::Context context(chosen->device);
+    cl::CommandQueue queue(context, chosen->device, CL_QUEUE_PROFILING_ENABLE);
+    state_ = std::make_unique<DeviceState>(chosen->device, context, queue, chosen->info, true);
   } catch (const cl::Error& e) {
-    throw Error("cannot open OpenCL device " + info_.name + ": " + e.what() + " (" +
-                std::to_string(e.err()) + ")");
+    throw openCLError("cannot open OpenCL device " + chosen->info.name, e);
   }
-  tune();
 }
 
 Device::Device(cl_context context, cl_device_id device, cl_command_queue queue) {
@@ -143,39 +143,60 @@ Device::Device(cl_context context, cl_device_id device, cl_command_queue queue) 
     throw Error("adopted device: context, device and queue are required");
   try {
     // Retained: the caller may release its own references while the Device lives.
-    device_ = cl::Device(device, true);
-    context_ = cl::Context(context, true);
-    queue_ = cl::CommandQueue(queue, true);
-    info_ = describe(cl::Platform(device_.getInfo<CL_DEVICE_PLATFORM>(), true), device_);
-    if (queue_.getInfo<CL_QUEUE_CONTEXT>()() != context ||
-        queue_.getInfo<CL_QUEUE_DEVICE>()() != device)
+    const cl::Device d(device, true);
+    const cl::CommandQueue q(queue, true);
+    if (q.getInfo<CL_QUEUE_CONTEXT>()() != context || q.getInfo<CL_QUEUE_DEVICE>()() != device)
       throw Error("adopted device: the queue belongs to another context or device");
-    const cl_command_queue_properties properties = queue_.getInfo<CL_QUEUE_PROPERTIES>();
+    const cl_command_queue_properties properties = q.getInfo<CL_QUEUE_PROPERTIES>();
     // The passes follow each other on the queue without events between them.
     if (properties & CL_QUEUE_OUT_OF_ORDER_EXEC_MODE_ENABLE)
       throw Error("adopted device: the queue is out of order; the effect needs an in-order queue");
-    profiling_ = (properties & CL_QUEUE_PROFILING_ENABLE) != 0;
+    const DeviceInfo info = describe(cl::Platform(d.getInfo<CL_DEVICE_PLATFORM>(), true), d);
+    state_ = std::make_unique<DeviceState>(d, cl::Context(context, true), q, info,
+                                           (properties & CL_QUEUE_PROFILING_ENABLE) != 0);
   } catch (const cl::Error& e) {
-    throw Error(std::string("adopted device: ") + e.what() + " (" + std::to_string(e.err()) + ")");
-  }
-  tune();
-}
-
-void Device::tune() {
-  try {
-    tuning_ = tuningFor(info_);
-    if (tuning_.local_x * tuning_.local_y > info_.max_work_group_size)
-      throw Error("work-group " + std::to_string(tuning_.local_x) + "x" +
-                  std::to_string(tuning_.local_y) + " exceeds the device's maximum of " +
-                  std::to_string(info_.max_work_group_size) + " (SSAO_LOCAL_SIZE)");
-    compiler_tag_ = applyLLVMOptions(tuning_.llvm_options);
-  } catch (const cl::Error& e) {
-    throw Error("cannot open OpenCL device " + info_.name + ": " + e.what() + " (" +
-                std::to_string(e.err()) + ")");
+    throw openCLError("adopted device", e);
   }
 }
 
-const cl::Program& Device::program(const std::string& kernel_name, const std::string& defines) {
+Device::~Device() = default;
+
+const DeviceInfo& Device::info() const {
+  return state_->info();
+}
+const DeviceTuning& Device::tuning() const {
+  return state_->tuning();
+}
+bool Device::profiling() const {
+  return state_->profiling();
+}
+cl_context Device::context() const {
+  return state_->context()();
+}
+cl_device_id Device::id() const {
+  return state_->device()();
+}
+cl_command_queue Device::queue() const {
+  return state_->queue()();
+}
+
+DeviceState::DeviceState(cl::Device device, cl::Context context, cl::CommandQueue queue,
+                         DeviceInfo info, bool profiling)
+    : device_(std::move(device)),
+      context_(std::move(context)),
+      queue_(std::move(queue)),
+      info_(std::move(info)),
+      tuning_(tuningFor(info_)),
+      profiling_(profiling) {
+  if (tuning_.local_x * tuning_.local_y > info_.max_work_group_size)
+    throw Error("work-group " + std::to_string(tuning_.local_x) + "x" +
+                std::to_string(tuning_.local_y) + " exceeds the device's maximum of " +
+                std::to_string(info_.max_work_group_size) + " (SSAO_LOCAL_SIZE)");
+  compiler_tag_ = applyLLVMOptions(tuning_.llvm_options);
+}
+
+const cl::Program& DeviceState::program(const std::string& kernel_name,
+                                        const std::string& defines) {
   const std::string options = "-cl-std=CL1.2" + (defines.empty() ? "" : " " + defines) +
                               (compiler_tag_.empty() ? "" : " " + compiler_tag_);
   const std::string memo = kernel_name + "|" + options;
@@ -209,6 +230,10 @@ const cl::Program& Device::program(const std::string& kernel_name, const std::st
     if (!binaries.empty()) cache.store(key, binaries.front());
   }
   return programs_.emplace(memo, program).first->second;
+}
+
+Error openCLError(const std::string& what, const cl::Error& e) {
+  return Error(what + ": " + e.what() + " (" + std::to_string(e.err()) + ")");
 }
 
 double eventMilliseconds(const cl::Event& event) {

@@ -52,7 +52,8 @@ std::string raycastDefines(const RaycastParams& p) {
 }  // namespace
 
 Kernels::Kernels(Device& device)
-    : device_(device), dummy_normals_(device.context(), CL_MEM_READ_ONLY, 3 * sizeof(float)) {}
+    : device_(device.state()),
+      dummy_normals_(device_.context(), CL_MEM_READ_ONLY, 3 * sizeof(float)) {}
 
 cl::Kernel& Kernels::kernel(const KernelName& name, std::string defines, int launch_width) {
   // Rows of whole work-groups need no clamp of the column: the EXACT_WIDTH variant's loads

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "frame/params.hpp"
-#include "ssao/device.hpp"
+#include "opencl/device_state.hpp"
 
 namespace ssao {
 
@@ -79,7 +79,7 @@ class Kernels {
   template <typename T>
   const cl::Buffer& table(const char* slot, const std::vector<T>& values);
 
-  Device& device_;
+  DeviceState& device_;
   std::map<std::string, cl::Kernel> kernels_;
   cl::Buffer dummy_normals_;  // bound when there are no input normals
   struct Table {
