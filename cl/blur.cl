@@ -34,7 +34,13 @@ __kernel void ssao_blur(__global const float* ao_in, __global const float* depth
   const float slope = hi ? g_hi : (use_lo ? g_lo : 0.0f);
 
   const float sensitivity = p.depth_sensitivity / d0;
-  float sum = a0 * p.spatial[0], weight_sum = p.spatial[0];
+  // The weights copied out of the argument first: Mesa's rusticl 22.3 (llvmpipe) crashes while
+  // compiling reads of p.spatial[10] and beyond inside the tap loop. Unrolled, the copy is
+  // the same registers on every driver.
+  float spatial[TAPS + 1];
+#pragma unroll
+  for (int k = 0; k <= TAPS; ++k) spatial[k] = p.spatial[k];
+  float sum = a0 * spatial[0], weight_sum = spatial[0];
 #pragma unroll
   for (int i = -TAPS; i <= TAPS; ++i) {
     if (i == 0) continue;  // resolved at compile time: the loop is unrolled
@@ -44,7 +50,7 @@ __kernel void ssao_blur(__global const float* ao_in, __global const float* depth
     const float off_plane = fmax(off, -off);
     const float w_depth = fmax(0.0f, 1.0f - sensitivity * off_plane);
     const float w = (SSAO_PASS_ON_IMAGE(i) & ssao_is_surface(di, sky_depth))
-                        ? p.spatial[i < 0 ? -i : i] * w_depth
+                        ? spatial[i < 0 ? -i : i] * w_depth
                         : 0.0f;
     sum += w * ai;
     weight_sum += w;

@@ -41,6 +41,22 @@ if(OCLGRIND)
                        "SSAO_KERNEL_CACHE=${CMAKE_BINARY_DIR}/kernel-cache-oclgrind")
 endif()
 
+# The kernel and mode tests and the effect on the caller's buffers on a second OpenCL stack,
+# Mesa's rusticl on llvmpipe, when its ICD is installed (label "rusticl"): OpenCL C through
+# clang, SPIR-V and NIR, the path Mesa takes on Intel and AMD GPUs. The full-HD kernel cases
+# run the same code as the smaller sizes.
+if(EXISTS /etc/OpenCL/vendors/rusticl.icd)
+  set(SSAO_RUSTICL_ENV ${SSAO_TEST_ENV} RUSTICL_ENABLE=llvmpipe SSAO_DEVICE=llvmpipe)
+  set(SSAO_RUSTICL_TESTS Sizes/* Modes/* CApi.* CliUsage.EmptySsaoDeviceIsIgnored
+                         CliRender.TimingsAreMeasuredOrNullOnRusticl)
+  list(JOIN SSAO_RUSTICL_TESTS ":" SSAO_RUSTICL_FILTER)
+  add_test(NAME rusticl.kernels_and_modes
+           COMMAND ssao_tests --gtest_brief=1 --gtest_filter=${SSAO_RUSTICL_FILTER}:-*1921x1081*)
+  add_test(NAME rusticl.device_buffers COMMAND ssao_engine_tests --gtest_brief=1)
+  set_tests_properties(rusticl.kernels_and_modes rusticl.device_buffers PROPERTIES
+                       LABELS rusticl ENVIRONMENT "${SSAO_RUSTICL_ENV}")
+endif()
+
 # The installed package as a program embedding the library uses it (label "install").
 add_test(NAME install.package
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_check.sh ${CMAKE_BINARY_DIR} ${CMAKE_COMMAND})

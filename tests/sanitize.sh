@@ -19,13 +19,15 @@ export POCL_CACHE_DIR="$cache_root/pocl-cache"
 export ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=1:abort_on_error=1"
 export LSAN_OPTIONS="${LSAN_OPTIONS:-}:suppressions=$PWD/tests/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-}:print_stacktrace=1"
-# Not under the sanitizers: the Oclgrind test (it runs the suite inside Oclgrind's own binary)
-# and the installed-package test (programs built against the instrumented libssao.a would need
-# the sanitizer runtimes, which the package does not ask for; scripts/test.sh checks the
-# package in build/ and build-variant/). The 1921x1081 kernel cases run the same code as the
-# smaller sizes on 20 times the pixels: they are left to the normal suite, to keep CI short.
+# Not under the sanitizers: the Oclgrind test (it runs the suite inside Oclgrind's own binary);
+# the installed-package test (programs built against the instrumented libssao.a would need the
+# sanitizer runtimes, which the package does not ask for; scripts/test.sh checks the package in
+# build/ and build-variant/); the rusticl tests (the host code of the PoCL runs, inside a
+# driver whose own leaks the sanitizers would report). The 1921x1081 kernel cases run the same
+# code as the smaller sizes on 20 times the pixels: they are left to the normal suite, to keep
+# CI short.
 # LeakSanitizer's end-of-process scan can crash in its own tracer ("Tracer caught signal 11")
 # while PoCL's worker threads wind down, after the test has passed: a failed test gets one
 # more run, and a real failure fails both.
-ctest --test-dir "$build" --output-on-failure -j "$(nproc)" -LE 'oclgrind|install' -E '1921x1081' \
+ctest --test-dir "$build" --output-on-failure -j "$(nproc)" -LE 'oclgrind|install|rusticl' -E '1921x1081' \
   --repeat until-pass:2 "$@"

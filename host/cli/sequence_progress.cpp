@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 
 namespace ssao::cli {
@@ -11,6 +12,11 @@ std::string fixed(double value, int decimals) {
   char text[32];
   std::snprintf(text, sizeof text, "%.*f", decimals, value);
   return text;
+}
+
+// Device milliseconds, or what stands for a device that measured nothing (NaN timings).
+std::string deviceMs(double ms) {
+  return std::isnan(ms) ? "not measured" : fixed(ms, 1) + " ms";
 }
 
 std::string minutesSeconds(double seconds) {
@@ -52,7 +58,7 @@ void SequenceProgress::rendered(long frame, const std::string& output, double wa
   const int handled = totals_.done + totals_.failed + totals_.skipped;
   line("ssao: frame " + std::to_string(frame) + " -> '" + output + "' (" + std::to_string(handled) +
        "/" + std::to_string(frames_) + ", " + fixed(wall_ms, 1) + " ms, device " +
-       fixed(device_ms, 1) + " ms)");
+       deviceMs(device_ms) + ")");
 }
 
 void SequenceProgress::skipped(long frame, const std::string& output) {
@@ -82,7 +88,7 @@ void SequenceProgress::finish(bool stopped) {
                         std::to_string(frames_) + " frames in " + fixed(seconds, 2) + " s";
   if (t.done > 0)
     summary += " (" + fixed(seconds * 1e3 / t.done, 1) + " ms wall, " +
-               fixed(t.device_ms / t.done, 1) + " ms device per frame done)";
+               deviceMs(t.device_ms / t.done) + " device per frame done)";
   if (t.incomplete > 0)
     summary += "; " + std::to_string(t.incomplete) + " rendered again (incomplete outputs)";
   if (stopped) summary += "; stopped at the first failure (--keep-going goes on)";

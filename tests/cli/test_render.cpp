@@ -200,6 +200,29 @@ TEST_F(CliRender, HardwareDepthMatchesPlanarDepth) {
   EXPECT_FALSE(fs::exists(path("x.exr")));
 }
 
+// On Mesa's rusticl (label rusticl; skipped where it has no llvmpipe device), whose profiling
+// events hold counters rather than times: the report's timings are measurements or null, never
+// figures of a nanosecond.
+TEST_F(CliRender, TimingsAreMeasuredOrNullOnRusticl) {
+  const auto r = ssao({"render", kBlenderExr.string(), "-o", p("out.exr"), "--device", "llvmpipe",
+                       "--report", p("r.json")},
+                      {"RUSTICL_ENABLE=llvmpipe"});
+  if (r.exited && r.exit_code == 1 && Contains(r.err, "no OpenCL device matches"))
+    GTEST_SKIP() << "no rusticl llvmpipe device";
+  expectSuccess(r);
+  const auto report = readJson(path("r.json"));
+  ASSERT_TRUE(Contains(report["device"].get<std::string>(), "llvmpipe")) << report["device"];
+  const bool measured = report["total_device_ms"].is_number();
+  EXPECT_EQ(report["timing_source"] == "OpenCL profiling events", measured) << report;
+  for (const auto& kernel : report["kernels"]) {
+    if (measured) {
+      EXPECT_GT(kernel["device_ms"].get<double>(), 1e-6) << kernel;
+    } else {
+      EXPECT_TRUE(kernel["device_ms"].is_null()) << kernel;
+    }
+  }
+}
+
 // The ground-truth pipeline of the README: scene -> render -> compare, and every combination of
 // method, half scale, optimized randomization and double depth through `ssao render`.
 TEST_F(CliRender, ScenePipelineInEveryMode) {

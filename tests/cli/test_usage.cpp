@@ -100,7 +100,8 @@ TEST_F(CliUsage, EmptySsaoDeviceIsIgnored) {
     return fs::exists(path("r.json")) ? readJson(path("r.json"))["device"].get<std::string>()
                                       : std::string("(no report)");
   };
-  const std::string by_default = deviceOf({});
+  // The default choice: SSAO_DEVICE unset, whatever the suite runs with.
+  const std::string by_default = deviceOf({"!SSAO_DEVICE"});
   EXPECT_NE(by_default, "(no report)");
   EXPECT_EQ(deviceOf({"SSAO_DEVICE="}), by_default);
   EXPECT_EQ(deviceOf({"SSAO_DEVICE=  "}), by_default);

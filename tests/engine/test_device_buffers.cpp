@@ -241,6 +241,35 @@ TEST(DeviceBuffers, AQueueWithoutProfilingReportsNoTimings) {
   EXPECT_TRUE(timed.profiling());
 }
 
+// A driver may fill the profiling fields without measuring (Mesa's rusticl 22.3 writes 1 ns for
+// every command): timings are then NaN, never passed off as a measurement.
+TEST(DeviceBuffers, AProfilingQueueReportsMeasurementsOrNothing) {
+  Engine engine(CL_QUEUE_PROFILING_ENABLE);
+  Device device(engine.context, engine.device, engine.queue);
+  auto effect = makeOpenCLEffect(device, kW, kH);
+  const auto depth = structuredRandomDepth(kW, kH, 18);
+  cl_mem d = engine.buffer(kPixels, depth.data()), ao = engine.buffer(kPixels);
+  FrameInput frame;
+  frame.width = kW;
+  frame.height = kH;
+  clReleaseEvent(
+      effect->renderBuffers(frame, {d, nullptr, ao}, kDefaultSSAOSettings, ConfigVars{}));
+  const auto timings = effect->timings();
+  ASSERT_FALSE(timings.empty());
+  const bool measured = !std::isnan(timings[0].device_ms);
+  bool any_positive = false;
+  for (const KernelTiming& t : timings) {
+    EXPECT_EQ(!std::isnan(t.device_ms), measured) << t.name << ": all measured or none";
+    if (measured) {
+      EXPECT_GE(t.device_ms, 0.0) << t.name;
+    }
+    any_positive = any_positive || t.device_ms > 1e-6;
+  }
+  if (measured) {
+    EXPECT_TRUE(any_positive) << "every pass measured 1 ns or less";
+  }
+}
+
 TEST(DeviceBuffers, AnOutOfOrderQueueIsRefused) {
   Engine engine;
   cl_int err = CL_SUCCESS;

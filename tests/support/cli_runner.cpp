@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 
@@ -28,9 +29,15 @@ CliProcess startSsao(const std::vector<std::string>& args, const std::filesystem
   std::vector<char*> argv;
   for (std::string& s : strings) argv.push_back(s.data());
   argv.push_back(nullptr);
-  std::vector<std::string> env_strings(extra_env);
+  std::vector<std::string> env_strings, unset;
+  for (const std::string& e : extra_env)
+    (e.rfind('!', 0) == 0 ? unset : env_strings).push_back(e[0] == '!' ? e.substr(1) + "=" : e);
   env_strings.push_back(std::string("SSAO=") + SSAO_CLI);
-  for (char** e = environ; *e; ++e) env_strings.emplace_back(*e);  // the first wins
+  for (char** e = environ; *e; ++e) {  // the first wins
+    const std::string inherited = *e;
+    const auto named = [&](const std::string& prefix) { return inherited.rfind(prefix, 0) == 0; };
+    if (std::none_of(unset.begin(), unset.end(), named)) env_strings.push_back(inherited);
+  }
   std::vector<char*> envp;
   for (std::string& e : env_strings) envp.push_back(e.data());
   envp.push_back(nullptr);

@@ -29,7 +29,8 @@ struct CliStreams {
 
 // Runs `ssao ARGS...` (the binary of the build, SSAO_CLI) without a shell: stdin from
 // /dev/null, stdout and stderr captured through files `capture_dir`/stdout and /stderr.
-// extra_env entries ("NAME=VALUE") take precedence over the inherited environment. With
+// extra_env entries ("NAME=VALUE") take precedence over the inherited environment; "!NAME"
+// leaves NAME out of it. With
 // stderr_to (a terminal's device, say), stderr goes there instead and `err` stays empty.
 CliRun runSsao(const std::vector<std::string>& args, const std::filesystem::path& capture_dir,
                const std::vector<std::string>& extra_env = {},

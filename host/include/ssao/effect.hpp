@@ -56,7 +56,7 @@ struct DeviceBuffers {
 struct KernelTiming {
   std::string name;  // the pass, e.g. "raycast", "blur_h"
   // OpenCL profiling events; host wall clock for the reference. NaN when the device measured
-  // nothing (a queue without profiling, a driver that reports 0 for every command).
+  // nothing (a queue without profiling, a driver that writes 1 ns or less for every command).
   double device_ms;
 };
 

@@ -56,6 +56,8 @@ auto checked(F&& f) {
   }
 }
 
+constexpr double kOneNanosecond = 1e-6;  // in milliseconds
+
 class OpenCLBackend final : public Backend, public DeviceBuffersIO {
  public:
   explicit OpenCLBackend(Device& device) : device_(device.state()), kernels_(device) {}
@@ -104,8 +106,10 @@ class OpenCLBackend final : public Backend, public DeviceBuffersIO {
     });
   }
 
-  // NaN for each pass when the queue does not profile, or when every event of the frame reports
-  // 0 ns (a driver that fills the fields without measuring).
+  // NaN for each pass when the queue does not profile, or when no event of the frame lasted
+  // more than a nanosecond: a driver that fills the fields without measuring (Mesa's rusticl
+  // 22.3 writes the counters 0, 1, 2, 3 as queued, submit, start and end). No pass of the
+  // effect runs in a nanosecond on any device.
   std::vector<double> milliseconds() override {
     return checked([&] {
       std::vector<double> ms(events_.size(), std::numeric_limits<double>::quiet_NaN());
@@ -114,7 +118,7 @@ class OpenCLBackend final : public Backend, public DeviceBuffersIO {
       bool measured = false;
       for (size_t i = 0; i < events_.size(); ++i) {
         ms[i] = eventMilliseconds(events_[i]);
-        measured = measured || ms[i] > 0.0;
+        measured = measured || ms[i] > kOneNanosecond;
       }
       if (!measured) std::fill(ms.begin(), ms.end(), std::numeric_limits<double>::quiet_NaN());
       return ms;
