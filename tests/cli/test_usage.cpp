@@ -46,14 +46,14 @@ TEST_F(CliUsage, NoArgumentsIsUsageError) {
 }
 
 // `ssao COMMAND --help` prints that command's usage on stdout and exits 0; that usage, the
-// overall `ssao --help` and the README list every option the command takes.
+// overall `ssao --help` and docs/CLI.md list every option the command takes.
 TEST_F(CliUsage, EveryCommandHasHelpListingEveryOption) {
   const std::vector<std::pair<std::string, std::vector<std::string>>> commands = {
       {"render", {"-o",           "--output", "--png",    "--report",        "--camera",
                   "--fov-x",      "--depth",  "--normal", "--terrain-depth", "--normal-space",
                   "--no-normals", "--preset", "--set",    "--device",        "--sky-depth",
                   "--seed",       "--warmup", "--frames", "--keep-going",    "--skip-existing",
-                  "--merge",      "--layer",  "--half",   "--compression"}},
+                  "--merge",      "--layer",  "--half",   "--compression",   "--depth-encoding"}},
       {"scene",
        {"-o", "--output", "--width", "--height", "--spp", "--seed", "--threads", "--progress"}},
       {"compare",
@@ -64,7 +64,7 @@ TEST_F(CliUsage, EveryCommandHasHelpListingEveryOption) {
   const RunResult all = ssao({"--help"});
   expectSuccess(all);
   const std::string usage = capturedStdout();
-  const std::string readme = readBytes(kDataDir.parent_path() / "README.md");
+  const std::string manual = readBytes(kDataDir.parent_path() / "docs" / "CLI.md");
   for (const auto& [command, options] : commands) {
     SCOPED_TRACE(command);
     for (const char* help : {"--help", "-h"}) {
@@ -83,7 +83,7 @@ TEST_F(CliUsage, EveryCommandHasHelpListingEveryOption) {
     for (const std::string& option : options) {
       EXPECT_TRUE(Contains(usage, " " + option + " ") || Contains(usage, " " + option + ","))
           << option << " is not in `ssao --help`";
-      EXPECT_TRUE(Contains(readme, option)) << option << " is not in README.md";
+      EXPECT_TRUE(Contains(manual, option)) << option << " is not in docs/CLI.md";
     }
   }
 }
