@@ -128,9 +128,14 @@ TEST(DeviceBuffers, FramesBackToBackMoveNothingThroughTheHostAndWaitForNothing) 
   cl_mem d = engine.buffer(kPixels, depth.data());
   cl_mem n = engine.buffer(3 * kPixels, &normals[0].x);
   cl_mem ao = engine.buffer(kPixels);
-  // The first frame builds the kernels and their small constant tables.
+  // The first frame builds the kernels and uploads their constant tables, each smaller than a
+  // parameter block; it reads nothing back and waits for nothing either.
+  startCounting(engine.queue);
   cl_event previous = nullptr;
   ASSERT_EQ(ssao_render_cl(fx.effect, d, n, ao, 0, nullptr, &previous), 0) << ssao_last_error();
+  const ClCalls first = stopCounting();
+  EXPECT_EQ(first.host_reads + first.blocking + first.other_queues, 0);
+  EXPECT_LE(first.largest_write, 4096u);
   startCounting(engine.queue);
   for (int frame = 0; frame < 3; ++frame) {
     cl_event next = nullptr;
