@@ -42,6 +42,7 @@ find_package(glm REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(embree 3 REQUIRED)
+find_package(assimp REQUIRED)  # mesh files in scenes
 
 # Kernels are cl/*.cl files; their #include "*.h" lines are inlined and the result embedded
 # as string constants, so the library never reads kernels from the working directory.
@@ -104,7 +105,7 @@ file(GLOB SSAO_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/host/src/scen
 add_library(ssao_scene STATIC ${SSAO_SCENE_SOURCES})
 target_include_directories(ssao_scene PUBLIC ${CMAKE_SOURCE_DIR}/host/include
                                       PRIVATE ${CMAKE_SOURCE_DIR}/host/src)
-target_link_libraries(ssao_scene PUBLIC ssao_internal glm::glm PRIVATE embree
+target_link_libraries(ssao_scene PUBLIC ssao_internal glm::glm PRIVATE embree assimp::assimp
                                         nlohmann_json::nlohmann_json Threads::Threads)
 
 # Analytic G-buffers (planes, spheres) rasterised exactly: the bench's frame and the tests'.

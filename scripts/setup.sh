@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 packages=(
   build-essential cmake pkg-config
   ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers pocl-opencl-icd mesa-opencl-icd clinfo
-  libopenexr-dev libpng-dev libglm-dev nlohmann-json3-dev libgtest-dev libembree-dev oclgrind
+  libopenexr-dev libpng-dev libglm-dev nlohmann-json3-dev libgtest-dev libembree-dev libassimp-dev oclgrind
   gnuplot-nox clang libclang-rt-14-dev
 )
 missing=()

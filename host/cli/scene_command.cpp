@@ -83,6 +83,10 @@ int sceneCommand(const Args& args) {
   if (!isDeviceOrFifo(o.output)) checkDestination(camera_path);
 
   const Scene scene = loadScene(o.input);
+  for (const SceneMesh& mesh : scene.meshes)
+    for (const std::string& out : {o.output, camera_path})
+      if (samePath(out, mesh.path))
+        throw Error("refusing to write over the mesh file '" + mesh.path + "'");
   const SceneRender render = renderScene(scene, o.render);
 
   StagedOutputs outputs;

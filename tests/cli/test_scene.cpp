@@ -93,5 +93,34 @@ TEST_F(SceneCli, RefusesBadOptionsAndOverwritingTheScene) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// A scene with a mesh file beside it: rendered; a missing mesh is a one-line error naming it;
+// an output that would replace the mesh is refused before anything is written.
+TEST_F(SceneCli, MeshPrimitivesAreReadBesideTheScene) {
+  writeBytes(path("tri.obj"), "v -1 0 -1\nv 1 0 -1\nv 0 0 1\nf 1 2 3\n");
+  const std::string scene = p("s.json");
+  writeBytes(scene, R"({"camera": {"position": [0, 2, 3], "target": [0, 0, 0], "fov_x_deg": 50},
+    "ao_distance": 1, "primitives": [{"type": "mesh", "id": 3, "center": [0, 0, 0],
+    "file": "tri.obj"}]})");
+  RunResult r =
+      runCli({scene, "-o", p("out.exr"), "--width", "32", "--height", "24", "--spp", "2"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const ExrChannels image = readExrChannels(p("out.exr"), {"id"});
+  EXPECT_NE(std::find(image.values[0].begin(), image.values[0].end(), 3.0f), image.values[0].end())
+      << "the mesh is in view";
+
+  const std::string mesh = readBytes(path("tri.obj"));
+  r = runCli({scene, "-o", p("tri.obj"), "--spp", "1"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("refusing to write over the mesh file"), std::string::npos) << r.err;
+  EXPECT_EQ(readBytes(path("tri.obj")), mesh);
+
+  fs::remove(path("tri.obj"));
+  r = runCli({scene, "-o", p("again.exr"), "--spp", "1"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("tri.obj': no such file"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(path("again.exr")));
+}
+
 }  // namespace
 }  // namespace ssao

@@ -11,6 +11,7 @@ namespace ssao::scene {
 struct Mesh {
   std::vector<glm::vec3> vertices;
   std::vector<glm::uvec3> triangles;
+  std::vector<glm::vec3> normals;  // per vertex, or empty: the facets' normals
 };
 
 Mesh rectangleMesh(const ScenePlane& plane);

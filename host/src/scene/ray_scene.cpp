@@ -88,6 +88,10 @@ RayScene::RayScene(EmbreeDevice& device, const Scene& scene, const RaySceneConte
                                       glm::normalize(glm::dvec3(plane.normal)), plane.id});
     }
     for (const SceneBox& box : scene.boxes) attach(meshGeometry(device_, boxMesh(box)), box.id);
+    for (const SceneMesh& m : scene.meshes) {
+      const Mesh mesh{m.vertices, m.triangles, m.normals};
+      attach(meshGeometry(device_, mesh), m.id, &mesh);
+    }
     for (const SceneSphere& sphere : scene.spheres) {
       // Embree's sphere points are exact spheres, not tessellations.
       RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_SPHERE_POINT);
@@ -127,13 +131,17 @@ bool RayScene::planeBlocks(const glm::vec3& org, const glm::vec3& dir, float tfa
   return false;
 }
 
-void RayScene::attach(RTCGeometry geometry, int id) {
+void RayScene::attach(RTCGeometry geometry, int id, const Mesh* shading) {
   if (geometry == nullptr) return;  // the device error is reported by the caller's check
   rtcCommitGeometry(geometry);
   const unsigned geom_id = rtcAttachGeometry(scene_, geometry);
   rtcReleaseGeometry(geometry);
   if (geom_id >= ids_.size()) ids_.resize(geom_id + 1, -1);
   ids_[geom_id] = id;
+  if (shading && !shading->normals.empty()) {
+    if (geom_id >= shading_.size()) shading_.resize(geom_id + 1);
+    shading_[geom_id] = {shading->triangles, shading->normals};
+  }
 }
 
 bool RayScene::intersect(RTCIntersectContext* context, const glm::vec3& org, const glm::vec3& dir,
@@ -154,7 +162,18 @@ bool RayScene::intersect(RTCIntersectContext* context, const glm::vec3& org, con
   if (found) {
     hit->t = rh.ray.tfar;
     hit->normal = glm::normalize(glm::vec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z));
+    hit->shading_normal = hit->normal;
     hit->id = rh.hit.geomID < ids_.size() ? ids_[rh.hit.geomID] : -1;
+    if (rh.hit.geomID < shading_.size() && !shading_[rh.hit.geomID].normals.empty()) {
+      const Shading& s = shading_[rh.hit.geomID];
+      const glm::uvec3& tri = s.triangles[rh.hit.primID];
+      const float u = rh.hit.u, v = rh.hit.v;
+      const glm::vec3 n =
+          (1.0f - u - v) * s.normals[tri.x] + u * s.normals[tri.y] + v * s.normals[tri.z];
+      // A file's normals may face either way, or cancel out: the facet's side decides.
+      if (glm::length(n) > 1e-6f)
+        hit->shading_normal = glm::normalize(glm::dot(n, hit->normal) < 0.0f ? -n : n);
+    }
   }
   for (const InfinitePlane& plane : planes_) {
     double t;
@@ -162,6 +181,7 @@ bool RayScene::intersect(RTCIntersectContext* context, const glm::vec3& org, con
     found = true;
     hit->t = static_cast<float>(t);
     hit->normal = glm::vec3(plane.normal);
+    hit->shading_normal = hit->normal;
     hit->id = plane.id;
   }
   return found;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "scene/meshes.hpp"
 #include "scene/scene.hpp"
 
 // Embree scenes built from an ssao::Scene, with the two queries the renderer needs.
@@ -33,14 +34,17 @@ class EmbreeDevice {
 // Which of the scene's primitives a RayScene holds.
 enum class TerrainLevel { None, Coarse, Fine };
 struct RaySceneContent {
-  bool others = true;  // planes, boxes and spheres
+  bool others = true;  // planes, boxes, spheres and meshes
   TerrainLevel terrain = TerrainLevel::Coarse;
 };
 
 struct RayHit {
   float t = 0.0f;
   glm::vec3 normal{0.0f};  // unit geometric normal, on either side of the surface
-  int id = -1;             // the primitive's id
+  // What the G-buffer shows: a mesh's vertex normals interpolated, on the side of `normal`;
+  // else `normal`.
+  glm::vec3 shading_normal{0.0f};
+  int id = -1;  // the primitive's id
 };
 
 class RayScene {
@@ -66,11 +70,17 @@ class RayScene {
   };
 
  private:
-  void attach(RTCGeometry geometry, int id);
+  void attach(RTCGeometry geometry, int id, const Mesh* shading = nullptr);
   bool planeBlocks(const glm::vec3& org, const glm::vec3& dir, float tfar) const;
   RTCDevice device_;
   RTCScene scene_ = nullptr;
   std::vector<int> ids_;  // primitive id by Embree geometry id
+  // By Embree geometry id: the triangles and vertex normals of a mesh that has them.
+  struct Shading {
+    std::vector<glm::uvec3> triangles;
+    std::vector<glm::vec3> normals;
+  };
+  std::vector<Shading> shading_;
   std::vector<InfinitePlane> planes_;
 };
 

@@ -64,6 +64,22 @@ struct SceneTerrain {
 // World-space height of the terrain's smooth surface at (x, z).
 float terrainHeight(const SceneTerrain& terrain, float x, float z);
 
+// A triangle mesh from a file (OBJ, PLY, STL, glTF: what Open Asset Import Library reads), scaled
+// about its own origin, rotated as a box is, and moved to `center`. Loaded with the scene: its
+// vertices and per-vertex normals (when the file has them for every part; else the G-buffer
+// shows the facets' normals) are in world space.
+struct SceneMesh {
+  int id = 0;
+  std::string file;  // as the scene names it (relative to the scene file)
+  std::string path;  // the file read
+  glm::vec3 center{0.0f};
+  glm::vec3 scale{1.0f};
+  glm::vec3 rotation_deg{0.0f};
+  std::vector<glm::vec3> vertices;
+  std::vector<glm::uvec3> triangles;
+  std::vector<glm::vec3> normals;  // one per vertex, unit, or empty
+};
+
 struct Scene {
   Camera camera;
   int width = 640;
@@ -73,11 +89,13 @@ struct Scene {
   std::vector<SceneBox> boxes;
   std::vector<SceneSphere> spheres;
   std::vector<SceneTerrain> terrains;
+  std::vector<SceneMesh> meshes;
 };
 
 // Parses scene JSON. Unknown keys are ignored; a missing required key or a bad value throws
 // ssao::Error naming it, e.g. `primitives[2] (box): "size" must be 3 numbers > 0`.
-Scene parseScene(const std::string& text);
+// Mesh files are read relative to `base_dir`.
+Scene parseScene(const std::string& text, const std::string& base_dir = ".");
 // Reads and parses a scene file; error messages start with the path.
 Scene loadScene(const std::string& path);
 

@@ -1,6 +1,7 @@
 // Scene JSON -> ssao::Scene. The format is described in data/scenes/README.md.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <nlohmann/json.hpp>
@@ -10,6 +11,8 @@
 #include <vector>
 
 #include "io/json_parse.hpp"
+#include "scene/mesh_file.hpp"
+#include "scene/meshes.hpp"
 #include "scene/scene.hpp"
 #include "ssao/effect.hpp"
 #include "ssao/error.hpp"
@@ -256,7 +259,56 @@ SceneTerrain parseTerrain(const Node& node, int index) {
   return terrain;
 }
 
-void parsePrimitives(const Node& root, Scene& scene) {
+// "scale": one number or three, each in (0, 1e6].
+glm::vec3 scaleOf(const Node& node) {
+  const json* value = find(node, "scale");
+  if (value == nullptr) return glm::vec3(1.0f);
+  const char* expectation = "a number or 3 numbers in (0, 1e6]";
+  if (value->is_number()) {
+    const float s = static_cast<float>(number(node, "scale", expectation, {}, positive));
+    return glm::vec3(s);
+  }
+  const auto v = numbers(node, "scale", 3, expectation, std::nullopt, positive);
+  return glm::vec3(v[0], v[1], v[2]);
+}
+
+SceneMesh parseMesh(const Node& node, int index, const std::string& base_dir) {
+  SceneMesh mesh;
+  mesh.id = primitiveId(node, index);
+  const json* file = find(node, "file");
+  if (file == nullptr || !file->is_string() || file->get<std::string>().empty())
+    fail(node, "\"file\" is required (the mesh file's path, relative to the scene file)");
+  mesh.file = file->get<std::string>();
+  mesh.center = vec3(node, "center");
+  mesh.scale = scaleOf(node);
+  mesh.rotation_deg = vec3(node, "rotation_deg", glm::vec3(0.0f));
+  const std::filesystem::path path = std::filesystem::path(base_dir) / mesh.file;
+  mesh.path = path.string();
+  scene::Mesh read;
+  try {
+    read = scene::readMeshFile(path.string());
+  } catch (const Error& e) {
+    fail(node, e.what());
+  }
+  // Scaled, rotated, moved; normals by the inverse transpose (the inverse scale, rotated).
+  const glm::mat3 rotation = scene::eulerXYZ(mesh.rotation_deg);
+  mesh.vertices.reserve(read.vertices.size());
+  for (const glm::vec3& v : read.vertices) {
+    const glm::vec3 world = mesh.center + rotation * (mesh.scale * v);
+    if (!(std::fabs(world.x) <= kMaxMagnitude && std::fabs(world.y) <= kMaxMagnitude &&
+          std::fabs(world.z) <= kMaxMagnitude))
+      fail(node, "placed, a vertex of '" + mesh.file + "' lies beyond 1e6");
+    mesh.vertices.push_back(world);
+  }
+  for (const glm::vec3& n : read.normals) {
+    const glm::vec3 world = rotation * (n / mesh.scale);
+    mesh.normals.push_back(glm::length(world) > 0.0f ? glm::normalize(world) : glm::vec3(0.0f));
+  }
+  mesh.triangles = std::move(read.triangles);
+  return mesh;
+}
+
+void parsePrimitives(const Node& root, Scene& scene, const std::string& base_dir) {
   const json* list = find(root, "primitives");
   if (list == nullptr) fail(root, "\"primitives\" is required (an array of objects)");
   if (!list->is_array()) fail(root, "\"primitives\" must be an array of objects");
@@ -277,8 +329,11 @@ void parsePrimitives(const Node& root, Scene& scene) {
       scene.spheres.push_back(parseSphere(node, index));
     } else if (name == "terrain") {
       scene.terrains.push_back(parseTerrain(node, index));
+    } else if (name == "mesh") {
+      scene.meshes.push_back(parseMesh(node, index, base_dir));
     } else {
-      fail(root, where + ": \"type\" must be \"plane\", \"box\", \"sphere\" or \"terrain\"");
+      fail(root,
+           where + ": \"type\" must be \"plane\", \"box\", \"sphere\", \"terrain\" or \"mesh\"");
     }
   }
 }
@@ -297,7 +352,7 @@ float terrainHeight(const SceneTerrain& terrain, float x, float z) {
   return static_cast<float>(h);
 }
 
-Scene parseScene(const std::string& text) {
+Scene parseScene(const std::string& text, const std::string& base_dir) {
   const json root = parseJson(text);
   const Node node{root, ""};
   if (!root.is_object()) fail(node, "a scene must be a JSON object");
@@ -305,7 +360,7 @@ Scene parseScene(const std::string& text) {
   parseCamera(node, scene);
   scene.ao_distance =
       static_cast<float>(number(node, "ao_distance", "a number in (0, 1e6]", {}, positive));
-  parsePrimitives(node, scene);
+  parsePrimitives(node, scene, base_dir);
   return scene;
 }
 
@@ -315,7 +370,7 @@ Scene loadScene(const std::string& path) {
   std::ostringstream text;
   text << in.rdbuf();
   try {
-    return parseScene(text.str());
+    return parseScene(text.str(), std::filesystem::path(path).parent_path().string());
   } catch (const Error& e) {
     throw Error("scene '" + path + "': " + e.what());
   }

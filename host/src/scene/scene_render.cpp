@@ -162,7 +162,9 @@ class Renderer {
     RayHit hit;
     const bool found = layers_.visible->intersect(context, org, dir, tnear, tfar, &hit);
     if (found) {
-      const glm::vec3 n = glm::dot(hit.normal, dir) > 0.0f ? -hit.normal : hit.normal;
+      // Facing the camera: both normals flip with the facet.
+      const glm::vec3 n =
+          glm::dot(hit.normal, dir) > 0.0f ? -hit.shading_normal : hit.shading_normal;
       out_->depth[i] = hit.t;
       out_->nx[i] = n.x, out_->ny[i] = n.y, out_->nz[i] = n.z;
       out_->object_id[i] = static_cast<float>(hit.id);
