@@ -147,7 +147,7 @@ end_header
 
 TEST(SceneMesh, BadFilesAreOneLineErrorsNamingTheFile) {
   TempDir dir;
-  testing::writeBytes(dir / "garbage.obj", std::string("\x01\x02\x03 not a mesh \xff", 18));
+  testing::writeBytes(dir / "garbage.obj", "\x01\x02\x03 not a mesh \xff");
   testing::writeBytes(dir / "empty.obj", "# nothing\n");
   testing::writeBytes(dir / "lines.obj", "v 0 0 0\nv 1 0 0\nl 1 2\n");
   testing::writeBytes(dir / "far.obj", "v 0 0 0\nv 1 0 0\nv 0 1e7 0\nf 1 2 3\n");
