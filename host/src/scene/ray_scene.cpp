@@ -18,23 +18,28 @@ bool planeT(const RayScene::InfinitePlane& plane, const glm::vec3& org, const gl
   return true;
 }
 
-RTCGeometry meshGeometry(RTCDevice device, const Mesh& mesh) {
+RTCGeometry meshGeometry(RTCDevice device, const std::vector<glm::vec3>& mesh_vertices,
+                         const std::vector<glm::uvec3>& mesh_triangles) {
   RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
   auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0,
                                                                RTC_FORMAT_FLOAT3, 3 * sizeof(float),
-                                                               mesh.vertices.size()));
+                                                               mesh_vertices.size()));
   auto* indices = static_cast<unsigned*>(
       rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                              3 * sizeof(unsigned), mesh.triangles.size()));
+                              3 * sizeof(unsigned), mesh_triangles.size()));
   if (vertices == nullptr || indices == nullptr) {
     rtcReleaseGeometry(geometry);
     return nullptr;
   }
-  for (size_t i = 0; i < mesh.vertices.size(); ++i)
-    for (int k = 0; k < 3; ++k) vertices[3 * i + k] = mesh.vertices[i][k];
-  for (size_t i = 0; i < mesh.triangles.size(); ++i)
-    for (int k = 0; k < 3; ++k) indices[3 * i + k] = mesh.triangles[i][k];
+  for (size_t i = 0; i < mesh_vertices.size(); ++i)
+    for (int k = 0; k < 3; ++k) vertices[3 * i + k] = mesh_vertices[i][k];
+  for (size_t i = 0; i < mesh_triangles.size(); ++i)
+    for (int k = 0; k < 3; ++k) indices[3 * i + k] = mesh_triangles[i][k];
   return geometry;
+}
+
+RTCGeometry meshGeometry(RTCDevice device, const Mesh& mesh) {
+  return meshGeometry(device, mesh.vertices, mesh.triangles);
 }
 
 }  // namespace
@@ -88,10 +93,9 @@ RayScene::RayScene(EmbreeDevice& device, const Scene& scene, const RaySceneConte
                                       glm::normalize(glm::dvec3(plane.normal)), plane.id});
     }
     for (const SceneBox& box : scene.boxes) attach(meshGeometry(device_, boxMesh(box)), box.id);
-    for (const SceneMesh& m : scene.meshes) {
-      const Mesh mesh{m.vertices, m.triangles, m.normals};
-      attach(meshGeometry(device_, mesh), m.id, &mesh);
-    }
+    for (const SceneMesh& m : scene.meshes)
+      attach(meshGeometry(device_, m.vertices, m.triangles), m.id,
+             m.normals.empty() ? Shading{} : Shading{m.triangles, m.normals});
     for (const SceneSphere& sphere : scene.spheres) {
       // Embree's sphere points are exact spheres, not tessellations.
       RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_SPHERE_POINT);
@@ -131,16 +135,16 @@ bool RayScene::planeBlocks(const glm::vec3& org, const glm::vec3& dir, float tfa
   return false;
 }
 
-void RayScene::attach(RTCGeometry geometry, int id, const Mesh* shading) {
+void RayScene::attach(RTCGeometry geometry, int id, Shading shading) {
   if (geometry == nullptr) return;  // the device error is reported by the caller's check
   rtcCommitGeometry(geometry);
   const unsigned geom_id = rtcAttachGeometry(scene_, geometry);
   rtcReleaseGeometry(geometry);
   if (geom_id >= ids_.size()) ids_.resize(geom_id + 1, -1);
   ids_[geom_id] = id;
-  if (shading && !shading->normals.empty()) {
+  if (!shading.normals.empty()) {
     if (geom_id >= shading_.size()) shading_.resize(geom_id + 1);
-    shading_[geom_id] = {shading->triangles, shading->normals};
+    shading_[geom_id] = std::move(shading);
   }
 }
 

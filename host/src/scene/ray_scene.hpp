@@ -6,7 +6,6 @@
 #include <string>
 #include <vector>
 
-#include "scene/meshes.hpp"
 #include "scene/scene.hpp"
 
 // Embree scenes built from an ssao::Scene, with the two queries the renderer needs.
@@ -70,17 +69,17 @@ class RayScene {
   };
 
  private:
-  void attach(RTCGeometry geometry, int id, const Mesh* shading = nullptr);
-  bool planeBlocks(const glm::vec3& org, const glm::vec3& dir, float tfar) const;
-  RTCDevice device_;
-  RTCScene scene_ = nullptr;
-  std::vector<int> ids_;  // primitive id by Embree geometry id
-  // By Embree geometry id: the triangles and vertex normals of a mesh that has them.
+  // The triangles and vertex normals of a mesh that has them (empty: the facets' normals).
   struct Shading {
     std::vector<glm::uvec3> triangles;
     std::vector<glm::vec3> normals;
   };
-  std::vector<Shading> shading_;
+  void attach(RTCGeometry geometry, int id, Shading shading = {});
+  bool planeBlocks(const glm::vec3& org, const glm::vec3& dir, float tfar) const;
+  RTCDevice device_;
+  RTCScene scene_ = nullptr;
+  std::vector<int> ids_;          // primitive id by Embree geometry id
+  std::vector<Shading> shading_;  // by Embree geometry id
   std::vector<InfinitePlane> planes_;
 };
 
