@@ -2,6 +2,7 @@
 #include "ssao/effect.hpp"
 
 #include <string>
+#include <utility>
 
 #include "frame/backend.hpp"
 #include "ssao/error.hpp"
@@ -16,11 +17,7 @@ class PlannedEffect final : public SSAOEffect {
 
   void RenderSSAOEffect(const FrameInput& frame, const SSAOSettings& settings,
                         const ConfigVars& vars) override {
-    plan_ = planFrame(frame, settings, vars, width_, height_);
-    rendered_ = true;
-    finished_ = false;
-    names_.clear();
-    backend_->begin(plan_);
+    start(planFrame(frame, settings, vars, width_, height_));
     if (plan_.off) return;
     backend_->upload(plan_.depth_input, frame.depth);
     if (plan_.upload_normals) backend_->uploadNormals(Image::NormalsIn, frame.normals);
@@ -33,13 +30,8 @@ class PlannedEffect final : public SSAOEffect {
                          const std::vector<cl_event>& wait) override {
     DeviceBuffersIO* io = backend_->deviceBuffers();
     if (!io) throw Error("device buffers need an OpenCL effect, not " + backend_->name());
-    validate(settings);
     const FrameInputs inputs{buffers.depth != nullptr, buffers.normals != nullptr, false};
-    plan_ = planFrame(frame, inputs, settings, vars, width_, height_);
-    rendered_ = true;
-    finished_ = false;
-    names_.clear();
-    backend_->begin(plan_);
+    start(planFrame(frame, inputs, settings, vars, width_, height_));
     io->waitFor(wait);
     if (plan_.off) return io->exportTo(Image::None, buffers.ao, "ao");
     io->adopt(plan_.depth_input, buffers.depth, "depth");
@@ -80,6 +72,14 @@ class PlannedEffect final : public SSAOEffect {
   int height() const override { return height_; }
 
  private:
+  // A new frame on the backend, from its plan.
+  void start(FramePlan plan) {
+    plan_ = std::move(plan);
+    rendered_ = true;
+    finished_ = false;
+    names_.clear();
+    backend_->begin(plan_);
+  }
   void run(const std::vector<Pass>& passes) {
     for (const Pass& pass : passes) {
       backend_->run(pass);
