@@ -118,6 +118,16 @@ double realOption(const std::string& option, const std::string& text) {
   }
 }
 
+template <typename T>
+T conventionOption(T (*named)(const std::string&, const std::string&), const std::string& option,
+                   const std::string& text) {
+  try {
+    return named(text, option);
+  } catch (const Error& e) {
+    throw UsageError(e.what());
+  }
+}
+
 long integerOption(const std::string& option, const std::string& text, long min, long max) {
   try {
     return parseInteger(text, option, min, max);
@@ -158,21 +168,9 @@ RenderOptions parseRenderOptions(const std::vector<std::string>& args) {
     } else if (a == "--normal") {
       o.channels.normal_prefix = arg.value();
     } else if (a == "--normal-space") {
-      const std::string& v = arg.value();
-      if (v == "world")
-        o.normal_space = NormalSpace::World;
-      else if (v == "camera")
-        o.normal_space = NormalSpace::Camera;
-      else
-        throw UsageError("--normal-space must be 'world' or 'camera', not '" + v + "'");
+      o.normal_space = conventionOption(normalSpaceNamed, a, arg.value());
     } else if (a == "--depth-encoding") {
-      const std::string& v = arg.value();
-      try {
-        o.depth_encoding = depthEncodingNamed(v);
-      } catch (const Error&) {
-        throw UsageError("--depth-encoding must be linear, zero_to_one or reversed_z, not '" + v +
-                         "'");
-      }
+      o.depth_encoding = conventionOption(depthEncodingNamed, a, arg.value());
     } else if (a == "--no-normals") {
       o.ignore_normals = true;
     } else if (a == "--preset") {

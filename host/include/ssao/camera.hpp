@@ -9,13 +9,16 @@ namespace ssao {
 
 // The space a renderer wrote its normals in: world (Blender) or camera.
 enum class NormalSpace { World, Camera };
+// "world", "camera"; another name throws ssao::Error naming `what` (the option or setting it
+// came from) and the names it takes, as parseReal does.
+NormalSpace normalSpaceNamed(const std::string& name, const std::string& what);
 
 // How depth is written: planar view depth in world units (Linear), or a projection's hardware
 // depth with the camera's near and far planes, 0 at near and 1 at far (ZeroToOne) or 1 at near
 // and 0 at far (ReversedZ); the far value is sky.
 enum class DepthEncoding { Linear, ZeroToOne, ReversedZ };
-// "linear", "zero_to_one", "reversed_z"; another name throws ssao::Error listing these.
-DepthEncoding depthEncodingNamed(const std::string& name);
+// "linear", "zero_to_one", "reversed_z"; another name throws as normalSpaceNamed does.
+DepthEncoding depthEncodingNamed(const std::string& name, const std::string& what);
 
 // The camera of a G-buffer, in Blender's convention: camera space looks down -Z with +Y up,
 // cam_to_world maps camera space to world space. Width and height come from the image.

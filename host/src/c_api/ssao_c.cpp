@@ -129,20 +129,14 @@ int ssao_effect_set(ssao_effect effect, const char* name, const char* value) {
         } else if (n == "seed") {
           e.seed = static_cast<unsigned int>(ssao::parseInteger(v, "seed", 0, 0xffffffffL));
         } else if (n == "normal_space") {
-          if (v != "camera" && v != "world")
-            throw ssao::Error("normal_space must be camera or world, not '" + v + "'");
-          e.normal_space = v == "world" ? ssao::NormalSpace::World : ssao::NormalSpace::Camera;
+          e.normal_space = ssao::normalSpaceNamed(v, n);
         } else if (n == "sky_depth") {
           const double sky = ssao::parseReal(v, "sky_depth");
           if (!(sky > 0.0 && sky <= std::numeric_limits<float>::max()))
             throw ssao::Error("sky_depth must be > 0, not '" + v + "'");
           e.sky_depth = static_cast<float>(sky);
         } else if (n == "depth_encoding") {
-          try {
-            e.depth_encoding = ssao::depthEncodingNamed(v);
-          } catch (const ssao::Error& error) {
-            throw ssao::Error(std::string("depth_encoding: ") + error.what());
-          }
+          e.depth_encoding = ssao::depthEncodingNamed(v, n);
         } else {
           // Checked against a copy: a bad name or value leaves the effect as it was.
           auto sets = e.sets;
