@@ -63,10 +63,11 @@ __kernel void ssao_gtao(__global const float* depth, __global const float* norma
   const float vy = ortho ? 0.0f : -py * inv_p;
   const float vz = ortho ? 1.0f : -pz * inv_p;
 
-  const float r = p.radius * (1.0f + p.expand_coef * fmax(0.0f, d - p.expand_start));
+  const float r = p.hemisphere.radius *
+                  (1.0f + p.hemisphere.expand_coef * fmax(0.0f, d - p.hemisphere.expand_start));
   const float radius_px = r * 0.5f * width / (scale_x * persp);
   const float falloff_mul = 1.0f / (p.falloff * r);
-  const float inv_depth_range2 = 1.0f / (p.depth_range * p.depth_range);
+  const float inv_depth_range2 = 1.0f / (p.hemisphere.depth_range * p.hemisphere.depth_range);
 
   const uint h = ssao_noise_rotation((uint)x, (uint)y, p.seed, SSAO_TILED);
   const float jitter = ssao_noise_jitter((uint)x, (uint)y, p.seed, SSAO_TILED, h);

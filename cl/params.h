@@ -32,18 +32,26 @@ typedef struct {
   float to_view[9];  // row-major rotation of the input normals into view space
 } NormalsParams;
 
-// raycast.cl, ssao_raycast: the base ray casting. Also the ray set of the detail path.
+// The hemisphere raycast.cl and gtao.cl sample around a pixel at depth d: radius r =
+// radius * (1 + expand_coef * max(0, d - expand_start)), scaled by depth_range along the view
+// axis. SSAOSettings' Radius, DepthRange, RadiusExpandStart and RadiusExpandCoef, or their
+// Detail* fields.
+typedef struct {
+  float radius, depth_range, expand_start, expand_coef;
+} HemisphereParams;
+
+// raycast.cl, ssao_raycast: the base ray casting. Also the ray set of the detail path. Its
+// direction set and tone table (Brightness, Contrast) come from the host, built by the planner.
 typedef struct {
   ScreenParams screen;
-  float radius, depth_range, expand_start, expand_coef;  // SSAOSettings, or its Detail* fields
-  float brightness, contrast;  // through the tone table (method.hpp); unused by the detail path
-  float thickness_scale;       // occluder thickness, in radii (a depth buffer has no back faces)
-  float normal_bias;           // ray origin offset along the normal, in radii
-  float depth_epsilon;         // relative depth tolerance of the occlusion tests
-  unsigned int seed;           // of the per-pixel rotation and step jitter
-  int ray_count;               // build option RAY_COUNT
-  int step_count;              // build option STEP_COUNT
-  int tiled;                   // build option TILED_RANDOMIZATION (r_optimized_ssao)
+  HemisphereParams hemisphere;
+  float thickness_scale;  // occluder thickness, in radii (a depth buffer has no back faces)
+  float normal_bias;      // ray origin offset along the normal, in radii
+  float depth_epsilon;    // relative depth tolerance of the occlusion tests
+  unsigned int seed;      // of the per-pixel rotation and step jitter
+  int ray_count;          // build option RAY_COUNT
+  int step_count;         // build option STEP_COUNT
+  int tiled;              // build option TILED_RANDOMIZATION (r_optimized_ssao)
 } RaycastParams;
 
 // raycast.cl built with DETAIL_PATH, ssao_detail: the detail path of SSM_HQ, mixed into the AO.
@@ -54,10 +62,11 @@ typedef struct {
 } DetailParams;
 
 // gtao.cl: horizon-based ambient occlusion (r_ssao_method = SSM_GTAO), beyond the specification.
+// Its slice rotations and tone table (Brightness, Contrast) come from the host, built by the
+// planner.
 typedef struct {
   ScreenParams screen;
-  float radius, depth_range, expand_start, expand_coef;  // SSAOSettings
-  float brightness, contrast;  // through a 256-entry tone table, linearly interpolated
+  HemisphereParams hemisphere;
   float falloff;        // the horizon falls off over the outer `falloff` fraction of the radius
   float thin_occluder;  // 0..1: how fast the horizon sinks back towards lower samples
   float depth_epsilon;  // relative: a sample must be this far above the tangent plane to count

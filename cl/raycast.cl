@@ -81,7 +81,8 @@ __kernel void ssao_raycast(__global const float* depth, __global const float* no
   const float tx = 1.0f + sign * nx * nx * ba, ty = sign * bc, tz = -sign * nx;
   const float bx = bc, by = sign + ny * ny * ba, bz = -ny;
 
-  const float r = p.radius * (1.0f + p.expand_coef * fmax(0.0f, d - p.expand_start));
+  const float r = p.hemisphere.radius *
+                  (1.0f + p.hemisphere.expand_coef * fmax(0.0f, d - p.hemisphere.expand_start));
   const float thickness = p.thickness_scale * r;
   const float ox = px + nx * p.normal_bias * r;
   const float oy = py + ny * p.normal_bias * r;
@@ -116,7 +117,7 @@ __kernel void ssao_raycast(__global const float* depth, __global const float* no
     const float ru = ca * u - sa * v, rv = sa * u + ca * v;
     const float dx = (tx * ru + bx * rv + nx * w) * r;
     const float dy = (ty * ru + by * rv + ny * w) * r;
-    const float dz = (tz * ru + bz * rv + nz * w) * r * p.depth_range;
+    const float dz = (tz * ru + bz * rv + nz * w) * r * p.hemisphere.depth_range;
     const float dkx = dx * kx, dky = dy * ky;
     float hit = -1.0f;  // > 0: some step blocks the ray
 #pragma unroll

@@ -115,7 +115,8 @@ TEST(Gtao, ThinOccluderDecayLightensTheWallBesideAPole) {
   auto run = [&](float thin) {
     search.thin_occluder = thin;
     std::vector<float> ao(w * h);
-    reference::gtao(gtaoParams(s, neutralSSAOSettings(kR), search, false, 3u), depth.data(),
+    const SSAOSettings st = neutralSSAOSettings(kR);
+    reference::gtao(gtaoParams(s, st, search, false, 3u), gtaoTables(st, search), depth.data(),
                     normals.data(), ao.data());
     return ao;
   };

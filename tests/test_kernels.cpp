@@ -113,8 +113,9 @@ TEST_P(KernelVsReference, NormalsOrthographic) {
   runNormalsCase(s, false, glm::mat3(1.0f));
 }
 
-void runRaycastCase(const RaycastParams& args) {
-  const ScreenParams& s = args.screen;
+void runRaycastCase(const ScreenParams& s, const SSAOSettings& settings, const RayMarch& march) {
+  const RaycastParams args = raycastParams(s, settings, march, 1234u);
+  const RaycastTables tables = raycastTables(settings, march);
   Device& dev = testDevice();
   Kernels kernels(dev);
   const size_t n = static_cast<size_t>(s.width) * s.height;
@@ -127,10 +128,10 @@ void runRaycastCase(const RaycastParams& args) {
   GuardedBuffer<float> d_depth(dev, n, depth.data());
   GuardedBuffer<float> d_normals(dev, 3 * n, normals_planar.data());
   GuardedBuffer<float> d_ao(dev, n);
-  kernels.raycast(args, d_depth.buffer(), d_normals.buffer(), d_ao.buffer());
+  kernels.raycast(args, tables, d_depth.buffer(), d_normals.buffer(), d_ao.buffer());
   const auto got = d_ao.read();
   std::vector<float> want(n);
-  reference::raycast(args, depth.data(), normals.data(), want.data());
+  reference::raycast(args, tables, depth.data(), normals.data(), want.data());
 
   EXPECT_TRUE(d_ao.intact()) << "write outside the output";
   // Ray decisions are thresholds on floats: a fused multiply-add or a division rounded
@@ -150,31 +151,27 @@ void runRaycastCase(const RaycastParams& args) {
   }
   EXPECT_LE(differing, n / 500 + 1) << "of " << n << " pixels differ";
   // One flipped ray moves B * v^C by at most B * max(1, C) / ray_count.
-  EXPECT_LE(worst, one_ray * args.brightness * std::max(1.0f, args.contrast) + 1e-5f);
-}
-
-RaycastParams neutralArgs(const ScreenParams& s, const RayMarch& march) {
-  return raycastParams(s, neutralSSAOSettings(1.0f), march, 1234u);
+  EXPECT_LE(worst, one_ray * settings.Brightness * std::max(1.0f, settings.Contrast) + 1e-5f);
 }
 
 TEST_P(KernelVsReference, RaycastNeutral) {
-  runRaycastCase(neutralArgs(testScreen(w(), h()), rayMarchFor(ConfigVars{})));
+  runRaycastCase(testScreen(w(), h()), neutralSSAOSettings(1.0f), rayMarchFor(ConfigVars{}));
 }
 
 TEST_P(KernelVsReference, RaycastTiled) {
   ConfigVars optimized;
   optimized.r_optimized_ssao = 1;
-  runRaycastCase(neutralArgs(testScreen(w(), h()), rayMarchFor(optimized)));
+  runRaycastCase(testScreen(w(), h()), neutralSSAOSettings(1.0f), rayMarchFor(optimized));
 }
 
 TEST_P(KernelVsReference, RaycastToneAndExpansion) {
-  RaycastParams a = neutralArgs(testScreen(w(), h()), {12, 5, 0.5f, 0.02f, 1e-3f});
-  a.brightness = 1.3f;
-  a.contrast = 2.0f;
-  a.depth_range = 0.6f;
-  a.expand_start = 5.0f;
-  a.expand_coef = 0.2f;
-  runRaycastCase(a);
+  SSAOSettings st = neutralSSAOSettings(1.0f);
+  st.Brightness = 1.3f;
+  st.Contrast = 2.0f;
+  st.DepthRange = 0.6f;
+  st.RadiusExpandStart = 5.0f;
+  st.RadiusExpandCoef = 0.2f;
+  runRaycastCase(testScreen(w(), h()), st, {12, 5, 0.5f, 0.02f, 1e-3f});
 }
 
 TEST_P(KernelVsReference, DetailPath) {
@@ -194,15 +191,17 @@ TEST_P(KernelVsReference, DetailPath) {
   ConfigVars hq;
   hq.r_ssao_method = SSM_HQ;
   hq.r_optimized_ssao = GetParam().width % 2;  // the tiled variant on odd widths
-  const DetailParams args = detailParams(s, st, detailRayMarchFor(hq), 99u);
+  const RayMarch march = detailRayMarchFor(hq);
+  const DetailParams args = detailParams(s, st, march, 99u);
+  const DetailTables tables = detailTables(march);
 
   GuardedBuffer<float> d_depth(dev, n(), depth.data());
   GuardedBuffer<float> d_normals(dev, 3 * n(), normals_planar.data());
   GuardedBuffer<float> d_ao(dev, n(), base.data());
-  kernels.detail(args, d_depth.buffer(), d_normals.buffer(), d_ao.buffer());
+  kernels.detail(args, tables, d_depth.buffer(), d_normals.buffer(), d_ao.buffer());
   const auto got = d_ao.read();
   std::vector<float> want = base;
-  reference::detail(args, depth.data(), normals.data(), want.data());
+  reference::detail(args, tables, depth.data(), normals.data(), want.data());
   EXPECT_TRUE(d_ao.intact());
   // As for the base pass: a flipped ray changes the factor by strength / ray_count at most.
   const float one_ray = args.strength / args.rays.ray_count;
@@ -232,14 +231,16 @@ TEST_P(KernelVsReference, GtaoEveryQualityAndTiled) {
       vars.r_gtao_quality = quality;
       SSAOSettings st = neutralSSAOSettings(1.0f);
       st.Contrast = tiled ? 1.5f : 1.0f;  // the interpolated tone table, off its identity
-      const GtaoParams args = gtaoParams(s, st, horizonSearchFor(vars), tiled, 7u);
+      const HorizonSearch search = horizonSearchFor(vars);
+      const GtaoParams args = gtaoParams(s, st, search, tiled, 7u);
+      const GtaoTables tables = gtaoTables(st, search);
       GuardedBuffer<float> d_depth(dev, n(), depth.data());
       GuardedBuffer<float> d_normals(dev, 3 * n(), normals_planar.data());
       GuardedBuffer<float> d_ao(dev, n());
-      kernels.gtao(args, d_depth.buffer(), d_normals.buffer(), d_ao.buffer());
+      kernels.gtao(args, tables, d_depth.buffer(), d_normals.buffer(), d_ao.buffer());
       const auto got = d_ao.read();
       std::vector<float> want(n());
-      reference::gtao(args, depth.data(), normals.data(), want.data());
+      reference::gtao(args, tables, depth.data(), normals.data(), want.data());
       EXPECT_TRUE(d_ao.intact());
       // Continuous in everything but the pixel a step lands on: a step on a pixel boundary may
       // snap to the other side on a few pixels. Elsewhere, float rounding.

@@ -1,7 +1,6 @@
 #pragma once
 // The kernels' parameter structs (cl/params.h) and sky predicate (cl/sky.h) in C++, and the
-// small constant tables the kernels read, computed from the parameters the same way for both
-// backends.
+// small constant tables the kernels read, computed the same way for both backends.
 #include <glm/glm.hpp>
 #include <vector>
 
@@ -28,5 +27,21 @@ std::vector<float> sliceRotations(int count);
 // Spatial weights of the depth-aware blurs, index 0..taps: exp(-i^2 / (2 sigma^2)) with
 // sigma = taps / 2.
 std::vector<float> blurSpatialWeights(int taps);
+
+// The constant tables a kernel reads besides its parameter struct, derived from the settings
+// with the functions above. The planner builds them once, into the pass (frame/passes.hpp);
+// both backends read them from there.
+struct RaycastTables {
+  std::vector<glm::vec4> directions;  // cosineDirections(ray_count)
+  std::vector<float> tone;            // toneTable(ray_count, Brightness, Contrast)
+};
+// The detail path's factor multiplies the toned AO: it has no tone table of its own.
+struct DetailTables {
+  std::vector<glm::vec4> directions;  // cosineDirections(ray_count)
+};
+struct GtaoTables {
+  std::vector<float> rotations;  // sliceRotations(slice_count)
+  std::vector<float> tone;       // toneTable(kGtaoToneSteps, Brightness, Contrast)
+};
 
 }  // namespace ssao

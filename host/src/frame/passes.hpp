@@ -1,11 +1,13 @@
 #pragma once
 // The passes a frame is made of, one descriptor each: the kernel it runs (cl/FILE.cl, its entry
-// point), its parameter struct (cl/params.h), its images in the kernel's argument order with
-// their roles, and what it costs (the bench's roofline bounds). Both backends dispatch through
-// the descriptor and the kernel launchers name their kernel from it, so a pass's argument list
-// is written here alone. Adding a pass: its kernel and C++ reference, an Op struct and a
-// PassInfo below, one line in each backend's launcher table, the planner's line, a test.
+// point), its parameter struct (cl/params.h) and the constant tables the planner derived for it
+// (frame/params.hpp), its images in the kernel's argument order with their roles, and what it
+// costs (the bench's roofline bounds). Both backends dispatch through the descriptor and the
+// kernel launchers name their kernel from it, so a pass's argument list is written here alone.
+// Adding a pass: its kernel and C++ reference, an Op struct and a PassInfo below, one line in
+// each backend's launcher table, the planner's line, a test.
 #include <tuple>
+#include <type_traits>
 #include <variant>
 
 #include "frame/images.hpp"
@@ -82,6 +84,7 @@ struct PassInfo<NormalsOp> {
 
 struct RaycastOp {
   RaycastParams params;
+  RaycastTables tables;
   Image depth, normals, ao;
 };
 template <>
@@ -97,6 +100,7 @@ struct PassInfo<RaycastOp> {
 
 struct GtaoOp {
   GtaoParams params;
+  GtaoTables tables;
   Image depth, normals, ao;
 };
 template <>
@@ -110,6 +114,7 @@ struct PassInfo<GtaoOp> {
 
 struct DetailOp {  // multiplies ao in place
   DetailParams params;
+  DetailTables tables;
   Image depth, normals, ao;
 };
 template <>
@@ -255,6 +260,20 @@ struct Pass {
   const char* name;  // its name in timings and reports
   Operation op;
 };
+
+// What a pass's launcher (or reference function) takes, in order: its parameters, its tables
+// where it has any (an Op's `tables`, built by the planner), then its descriptor's images.
+template <typename Op, typename = void>
+struct HasTables : std::false_type {};
+template <typename Op>
+struct HasTables<Op, std::void_t<decltype(&Op::tables)>> : std::true_type {};
+template <typename Op>
+auto passArguments(const Op& o) {
+  if constexpr (HasTables<Op>::value)
+    return std::tuple_cat(std::tie(o.params, o.tables), PassInfo<Op>::images(o));
+  else
+    return std::tuple_cat(std::tie(o.params), PassInfo<Op>::images(o));
+}
 
 // The descriptor's images of any pass, and its cost.
 template <typename F>

@@ -33,8 +33,14 @@ constexpr float kTerrainAoObjectScale = 0.25f;
 
 struct Planner {
   FramePlan& plan;
-  void add(const char* name, Operation op) { plan.render.push_back({name, op}); }
+  void add(const char* name, Operation op) { plan.render.push_back({name, std::move(op)}); }
 };
+
+// The hemisphere of the ray casting and of GTAO: the settings' Radius fields (the detail
+// path's, copied there, for its rays).
+HemisphereParams hemisphereParams(const SSAOSettings& st) {
+  return {st.Radius, st.DepthRange, st.RadiusExpandStart, st.RadiusExpandCoef};
+}
 
 }  // namespace
 
@@ -137,13 +143,13 @@ FramePlan planFrame(const FrameInput& frame, const FrameInputs& inputs,
                              work_normals_in, normals});
   if (horizon)
     p.add("gtao", GtaoOp{gtaoParams(work, settings, search, vars.r_optimized_ssao != 0, frame.seed),
-                         depth, normals, plan.ao});
+                         gtaoTables(settings, search), depth, normals, plan.ao});
   else
-    p.add("raycast",
-          RaycastOp{raycastParams(work, settings, rays, frame.seed), depth, normals, plan.ao});
+    p.add("raycast", RaycastOp{raycastParams(work, settings, rays, frame.seed),
+                               raycastTables(settings, rays), depth, normals, plan.ao});
   if (detail)
-    p.add("detail",
-          DetailOp{detailParams(work, settings, detail_rays, frame.seed), depth, normals, plan.ao});
+    p.add("detail", DetailOp{detailParams(work, settings, detail_rays, frame.seed),
+                             detailTables(detail_rays), depth, normals, plan.ao});
   return plan;
 }
 
@@ -192,53 +198,42 @@ NormalsParams normalsParams(const ScreenParams& screen, bool has_input, const gl
 
 RaycastParams raycastParams(const ScreenParams& screen, const SSAOSettings& st,
                             const RayMarch& march, unsigned int seed) {
-  return {screen,
-          st.Radius,
-          st.DepthRange,
-          st.RadiusExpandStart,
-          st.RadiusExpandCoef,
-          st.Brightness,
-          st.Contrast,
-          march.thickness_scale,
-          march.normal_bias,
-          march.depth_epsilon,
-          seed,
-          march.ray_count,
-          march.step_count,
-          march.tiled ? 1 : 0};
+  return {
+      screen, hemisphereParams(st), march.thickness_scale, march.normal_bias,  march.depth_epsilon,
+      seed,   march.ray_count,      march.step_count,      march.tiled ? 1 : 0};
+}
+
+RaycastTables raycastTables(const SSAOSettings& st, const RayMarch& march) {
+  return {cosineDirections(march.ray_count),
+          toneTable(march.ray_count, st.Brightness, st.Contrast)};
 }
 
 DetailParams detailParams(const ScreenParams& screen, const SSAOSettings& st, const RayMarch& march,
                           unsigned int seed) {
-  // A seed of its own, so the detail rays are not rotated like the base pass's. Brightness and
-  // contrast stay neutral: the detail factor multiplies the toned AO.
+  // A seed of its own, so the detail rays are not rotated like the base pass's.
   SSAOSettings detail = st;
   detail.Radius = st.DetailRadius;
   detail.DepthRange = st.DetailDepthRange;
   detail.RadiusExpandStart = st.DetailRadiusExpandStart;
   detail.RadiusExpandCoef = st.DetailRadiusExpandCoef;
-  detail.Brightness = 1.0f;
-  detail.Contrast = 1.0f;
   return {raycastParams(screen, detail, march, seed ^ 0x9e3779b9u), st.DetailStrength,
           st.DetailFadeOut};
 }
 
+DetailTables detailTables(const RayMarch& march) {
+  return {cosineDirections(march.ray_count)};
+}
+
 GtaoParams gtaoParams(const ScreenParams& screen, const SSAOSettings& st,
                       const HorizonSearch& search, bool tiled, unsigned int seed) {
-  return {screen,
-          st.Radius,
-          st.DepthRange,
-          st.RadiusExpandStart,
-          st.RadiusExpandCoef,
-          st.Brightness,
-          st.Contrast,
-          search.falloff,
-          search.thin_occluder,
-          search.depth_epsilon,
-          seed,
-          search.slice_count,
-          search.step_count,
-          tiled ? 1 : 0};
+  return {
+      screen, hemisphereParams(st), search.falloff,    search.thin_occluder, search.depth_epsilon,
+      seed,   search.slice_count,   search.step_count, tiled ? 1 : 0};
+}
+
+GtaoTables gtaoTables(const SSAOSettings& st, const HorizonSearch& search) {
+  return {sliceRotations(search.slice_count),
+          toneTable(kGtaoToneSteps, st.Brightness, st.Contrast)};
 }
 
 BlurParams blurParams(const ScreenParams& screen, const SSAOSettings& st, bool horizontal) {

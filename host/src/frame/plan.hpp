@@ -47,14 +47,19 @@ ScreenParams screenParams(const Camera& camera, int width, int height, float sky
 // half-resolution pixel stands for its 2x2 block (see cl/resample.cl).
 ScreenParams halfScreen(const ScreenParams& full);
 
-// The parameters of each kernel from the settings (shared with the kernel tests).
+// The parameters of each kernel, and the tables of those that have any, from the settings
+// (shared with the kernel tests). They take the ray march or horizon search as planFrame
+// validated it.
 NormalsParams normalsParams(const ScreenParams& screen, bool has_input, const glm::mat3& to_view);
 RaycastParams raycastParams(const ScreenParams& screen, const SSAOSettings& settings,
                             const RayMarch& march, unsigned int seed);
+RaycastTables raycastTables(const SSAOSettings& settings, const RayMarch& march);
 DetailParams detailParams(const ScreenParams& screen, const SSAOSettings& settings,
                           const RayMarch& march, unsigned int seed);
+DetailTables detailTables(const RayMarch& march);
 GtaoParams gtaoParams(const ScreenParams& screen, const SSAOSettings& settings,
                       const HorizonSearch& search, bool tiled, unsigned int seed);
+GtaoTables gtaoTables(const SSAOSettings& settings, const HorizonSearch& search);
 BlurParams blurParams(const ScreenParams& screen, const SSAOSettings& settings, bool horizontal);
 LinearizeDepthParams linearizeDepthParams(const ScreenParams& screen, const Camera& camera,
                                           DepthEncoding encoding);

@@ -14,7 +14,8 @@
 namespace ssao {
 namespace {
 
-// The launcher of each pass; its buffers come in the order of the pass's descriptor.
+// The launcher of each pass; it takes the pass's arguments (passArguments), its images as
+// buffers.
 template <typename Op>
 constexpr auto kLauncher = nullptr;
 template <>
@@ -89,10 +90,8 @@ class OpenCLBackend final : public Backend, public DeviceBuffersIO {
           [this](const auto& op) {
             using Op = std::decay_t<decltype(op)>;
             return std::apply(
-                [&](const auto&... use) {
-                  return (kernels_.*kLauncher<Op>)(op.params, bind(use)...);
-                },
-                PassInfo<Op>::images(op));
+                [&](const auto&... arg) { return (kernels_.*kLauncher<Op>)(bind(arg)...); },
+                passArguments(op));
           },
           pass.op);
     }));
@@ -205,6 +204,10 @@ class OpenCLBackend final : public Backend, public DeviceBuffersIO {
   };
   Required bind(const ImageUse& use) { return {this, use.image}; }
   Optional bind(const OptionalImageUse& use) { return {this, use.image}; }
+  template <typename T>  // the pass's parameters and tables, as they are
+  static const T& bind(const T& argument) {
+    return argument;
+  }
 
   size_t pixels(Image image) const { return imageShape(image).half ? half_pixels_ : full_pixels_; }
   size_t bytes(Image image) const {

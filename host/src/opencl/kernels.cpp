@@ -1,13 +1,11 @@
 #include "opencl/kernels.hpp"
 
+#include <cassert>
 #include <cstdio>
 #include <cstring>
 #include <string>
 
 #include "frame/passes.hpp"
-#include "ssao/error.hpp"
-#include "ssao/method.hpp"
-#include "ssao/settings.hpp"
 
 namespace ssao {
 namespace {
@@ -39,12 +37,10 @@ std::string defineFloats(const char* name, const std::vector<float>& values) {
 }
 
 // The build options of the ray casting's compile-time fields, and its direction set.
-std::string raycastDefines(const RaycastParams& p) {
-  RayMarch march{p.ray_count, p.step_count, p.thickness_scale, p.normal_bias, p.depth_epsilon};
-  validate(march);
+std::string raycastDefines(const RaycastParams& p, const std::vector<glm::vec4>& ray_directions) {
+  assert(ray_directions.size() == static_cast<size_t>(p.ray_count));
   std::vector<float> directions;
-  for (const glm::vec4& d : cosineDirections(p.ray_count))
-    directions.insert(directions.end(), {d.x, d.y, d.z});
+  for (const glm::vec4& d : ray_directions) directions.insert(directions.end(), {d.x, d.y, d.z});
   return define("RAY_COUNT", p.ray_count) + define("STEP_COUNT", p.step_count) +
          (p.tiled ? " -D TILED_RANDOMIZATION" : "") + defineFloats("RAY_DIRECTIONS", directions);
 }
@@ -115,42 +111,42 @@ cl::Event Kernels::normals(const NormalsParams& p, const cl::Buffer& depth,
   return launch(k, p.screen.width, p.screen.height);
 }
 
-cl::Event Kernels::raycast(const RaycastParams& p, const cl::Buffer& depth,
-                           const cl::Buffer& normals, cl::Buffer& ao) {
+cl::Event Kernels::raycast(const RaycastParams& p, const RaycastTables& tables,
+                           const cl::Buffer& depth, const cl::Buffer& normals, cl::Buffer& ao) {
+  assert(tables.tone.size() == static_cast<size_t>(p.ray_count) + 1);
   // Ray and step counts are compile-time constants so the loops unroll; each variant is built
   // once per process and cached on disk.
-  cl::Kernel& k = kernel(PassInfo<RaycastOp>::kernel, raycastDefines(p), p.screen.width);
-  setArgs(k, depth, normals, table("tone", toneTable(p.ray_count, p.brightness, p.contrast)), ao,
-          p);
+  cl::Kernel& k =
+      kernel(PassInfo<RaycastOp>::kernel, raycastDefines(p, tables.directions), p.screen.width);
+  setArgs(k, depth, normals, table("tone", tables.tone), ao, p);
   return launch(k, p.screen.width, p.screen.height);
 }
 
-cl::Event Kernels::gtao(const GtaoParams& p, const cl::Buffer& depth, const cl::Buffer& normals,
-                        cl::Buffer& ao) {
-  validate(HorizonSearch{p.slice_count, p.step_count, p.falloff, p.thin_occluder, p.depth_epsilon});
+cl::Event Kernels::gtao(const GtaoParams& p, const GtaoTables& tables, const cl::Buffer& depth,
+                        const cl::Buffer& normals, cl::Buffer& ao) {
+  assert(tables.rotations.size() == 2 * static_cast<size_t>(p.slice_count));
+  assert(tables.tone.size() == static_cast<size_t>(kGtaoToneSteps) + 1);
   const std::string defines = define("SLICE_COUNT", p.slice_count) +
                               define("STEP_COUNT", p.step_count) +
                               (p.tiled ? " -D TILED_RANDOMIZATION" : "") +
-                              defineFloats("SLICE_ROTATIONS", sliceRotations(p.slice_count));
+                              defineFloats("SLICE_ROTATIONS", tables.rotations);
   cl::Kernel& k = kernel(PassInfo<GtaoOp>::kernel, defines, p.screen.width);
-  setArgs(k, depth, normals,
-          table("gtao_tone", toneTable(kGtaoToneSteps, p.brightness, p.contrast)), ao, p);
+  setArgs(k, depth, normals, table("gtao_tone", tables.tone), ao, p);
   return launch(k, p.screen.width, p.screen.height);
 }
 
-cl::Event Kernels::detail(const DetailParams& p, const cl::Buffer& depth, const cl::Buffer& normals,
-                          cl::Buffer& ao) {
+cl::Event Kernels::detail(const DetailParams& p, const DetailTables& tables,
+                          const cl::Buffer& depth, const cl::Buffer& normals, cl::Buffer& ao) {
   const RaycastParams& r = p.rays;
-  cl::Kernel& k =
-      kernel(PassInfo<DetailOp>::kernel, " -D DETAIL_PATH" + raycastDefines(r), r.screen.width);
+  cl::Kernel& k = kernel(PassInfo<DetailOp>::kernel,
+                         " -D DETAIL_PATH" + raycastDefines(r, tables.directions), r.screen.width);
   setArgs(k, depth, normals, ao, p);
   return launch(k, r.screen.width, r.screen.height);
 }
 
 cl::Event Kernels::blur(const BlurParams& p, const cl::Buffer& ao_in, const cl::Buffer& depth,
                         cl::Buffer& ao_out) {
-  if (p.taps < 1 || p.taps > kMaxBlurTapCount)
-    throw Error("blur: taps must be in [1, " + std::to_string(kMaxBlurTapCount) + "]");
+  assert(p.taps >= 1 && p.taps <= SSAO_MAX_BLUR_TAPS);
   // The tap count is a compile-time constant so the loop unrolls (one variant per count).
   cl::Kernel& k =
       kernel(PassInfo<BlurOp>::kernel,

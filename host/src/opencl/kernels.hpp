@@ -1,8 +1,10 @@
 #pragma once
 // Typed launchers of the kernels in cl/, one per kernel, on caller-owned buffers, each taking
-// the kernel's parameter struct (cl/params.h). The OpenCL backend runs the frame's passes with
-// them; the kernel tests call them one by one against the C++ reference. Each returns the event
-// of its enqueue (for profiling); none waits.
+// the kernel's parameter struct (cl/params.h) and, where the kernel reads any, its tables
+// (frame/params.hpp). The OpenCL backend runs the frame's passes with them; the kernel tests call
+// them one by one against the C++ reference. Both come from the planner's functions
+// (frame/plan.hpp) and are valid by then: the launchers only assert that the tables fit. Each
+// returns the event of its enqueue (for profiling); none waits.
 // Normals travel between kernels as planes (all x, then all y, then all z): on CPUs the
 // work-item loop then loads and stores whole vectors instead of gathering float4s.
 #include <CL/opencl.hpp>
@@ -30,14 +32,14 @@ class Kernels {
   cl::Event normals(const NormalsParams& p, const cl::Buffer& depth, const cl::Buffer* normals_in,
                     cl::Buffer& out);
   // normals: planar, from normals(); ao: float[w*h].
-  cl::Event raycast(const RaycastParams& p, const cl::Buffer& depth, const cl::Buffer& normals,
-                    cl::Buffer& ao);
+  cl::Event raycast(const RaycastParams& p, const RaycastTables& tables, const cl::Buffer& depth,
+                    const cl::Buffer& normals, cl::Buffer& ao);
   // normals: planar, from normals(); ao: float[w*h].
-  cl::Event gtao(const GtaoParams& p, const cl::Buffer& depth, const cl::Buffer& normals,
-                 cl::Buffer& ao);
+  cl::Event gtao(const GtaoParams& p, const GtaoTables& tables, const cl::Buffer& depth,
+                 const cl::Buffer& normals, cl::Buffer& ao);
   // ao (float[w*h]) is multiplied in place by the detail shadowing.
-  cl::Event detail(const DetailParams& p, const cl::Buffer& depth, const cl::Buffer& normals,
-                   cl::Buffer& ao);
+  cl::Event detail(const DetailParams& p, const DetailTables& tables, const cl::Buffer& depth,
+                   const cl::Buffer& normals, cl::Buffer& ao);
   // One 1-D pass; ao_in and ao_out must differ.
   cl::Event blur(const BlurParams& p, const cl::Buffer& ao_in, const cl::Buffer& depth,
                  cl::Buffer& ao_out);

@@ -11,7 +11,8 @@
 namespace ssao {
 namespace {
 
-// The reference function of each pass; its images come in the order of the pass's descriptor.
+// The reference function of each pass; it takes the pass's arguments (passArguments), its images
+// as host arrays.
 template <typename Op>
 constexpr auto kCompute = nullptr;
 template <>
@@ -64,8 +65,7 @@ class ReferenceBackend final : public Backend {
     std::visit(
         [this](const auto& op) {
           using Op = std::decay_t<decltype(op)>;
-          std::apply([&](const auto&... use) { kCompute<Op>(op.params, bind(use)...); },
-                     PassInfo<Op>::images(op));
+          std::apply([&](const auto&... arg) { kCompute<Op>(bind(arg)...); }, passArguments(op));
         },
         pass.op);
     const std::chrono::duration<double, std::milli> ms = std::chrono::steady_clock::now() - start;
@@ -93,6 +93,10 @@ class ReferenceBackend final : public Backend {
   };
   Required bind(const ImageUse& use) { return {this, use.image}; }
   Optional bind(const OptionalImageUse& use) { return {this, use.image}; }
+  template <typename T>  // the pass's parameters and tables, as they are
+  static const T& bind(const T& argument) {
+    return argument;
+  }
 
   size_t pixels(Image image) const { return imageShape(image).half ? half_pixels_ : full_pixels_; }
   // The image's storage at its current size (new images start as 0, or as zero vectors).

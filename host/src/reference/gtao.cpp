@@ -15,10 +15,11 @@ using std::sqrt;
 
 }  // namespace
 
-void gtao(const GtaoParams& a, const float* depth, const glm::vec3* normals, float* ao) {
+void gtao(const GtaoParams& a, const GtaoTables& tables, const float* depth,
+          const glm::vec3* normals, float* ao) {
   const ScreenParams& s = a.screen;
-  const std::vector<float> rotation = sliceRotations(a.slice_count);
-  const std::vector<float> tone = toneTable(kGtaoToneSteps, a.brightness, a.contrast);
+  const std::vector<float>& rotation = tables.rotations;
+  const std::vector<float>& tone = tables.tone;
   for (int y = 0; y < s.height; ++y) {
     for (int x = 0; x < s.width; ++x) {
       const int idx = y * s.width + x;
@@ -30,7 +31,9 @@ void gtao(const GtaoParams& a, const float* depth, const glm::vec3* normals, flo
       const glm::vec3 p = viewPosition(s, x + 0.5f, y + 0.5f, d);
       const glm::vec3 n = normals[idx];
       const glm::vec3 v = towardsEye(s, p);
-      const float r = a.radius * (1.0f + a.expand_coef * std::max(0.0f, d - a.expand_start));
+      const float r =
+          a.hemisphere.radius *
+          (1.0f + a.hemisphere.expand_coef * std::max(0.0f, d - a.hemisphere.expand_start));
       const float radius_px = r * 0.5f * s.width / (s.scale_x * (s.ortho ? 1.0f : d));
 
       const unsigned h = ssao_noise_rotation(x, y, a.seed, a.tiled);
@@ -63,7 +66,7 @@ void gtao(const GtaoParams& a, const float* depth, const glm::vec3* normals, flo
             const glm::vec3 delta = viewPosition(s, ix + 0.5f, iy + 0.5f, db) - p;
             if (!isSurface(db, s.sky_depth) || !(glm::dot(delta, delta) > 0.0f)) continue;
             const float elevation = glm::dot(delta, v) / glm::length(delta);  // cos to v
-            const glm::vec3 scaled(delta.x, delta.y, delta.z / a.depth_range);
+            const glm::vec3 scaled(delta.x, delta.y, delta.z / a.hemisphere.depth_range);
             const float w = std::clamp((r - glm::length(scaled)) / (a.falloff * r), 0.0f, 1.0f);
             // Only points above the tangent plane raise the horizon; the others stand at the
             // lowest one, and may let it sink back (see cl/gtao.cl).

@@ -1,9 +1,9 @@
 #pragma once
 // A plain, scalar C++ version of every kernel in cl/: the oracle of the kernel tests and the
 // `--device reference` path. Written to be read; each function mirrors one kernel and takes
-// the same parameter struct (cl/params.h). Normals are interleaved here. The kernels of
-// cl/<file>.cl are defined in host/src/reference/<file>.cpp, the helpers they share in
-// reference/common.hpp.
+// the same parameter struct (cl/params.h) and tables (frame/params.hpp). Normals are interleaved
+// here. The kernels of cl/<file>.cl are defined in host/src/reference/<file>.cpp, the helpers they
+// share in reference/common.hpp.
 #include <glm/glm.hpp>
 
 #include "frame/params.hpp"
@@ -16,13 +16,16 @@ void normals(const NormalsParams& p, const float* depth, const glm::vec3* normal
              glm::vec3* out);
 
 // cl/raycast.cl.
-void raycast(const RaycastParams& p, const float* depth, const glm::vec3* normals, float* ao);
+void raycast(const RaycastParams& p, const RaycastTables& tables, const float* depth,
+             const glm::vec3* normals, float* ao);
 
 // cl/gtao.cl.
-void gtao(const GtaoParams& p, const float* depth, const glm::vec3* normals, float* ao);
+void gtao(const GtaoParams& p, const GtaoTables& tables, const float* depth,
+          const glm::vec3* normals, float* ao);
 
 // cl/raycast.cl built with DETAIL_PATH: multiplies ao in place by the detail shadowing.
-void detail(const DetailParams& p, const float* depth, const glm::vec3* normals, float* ao);
+void detail(const DetailParams& p, const DetailTables& tables, const float* depth,
+            const glm::vec3* normals, float* ao);
 
 // cl/blur.cl: one 1-D pass.
 void blur(const BlurParams& p, const float* ao_in, const float* depth, float* ao_out);

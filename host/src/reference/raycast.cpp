@@ -35,7 +35,8 @@ int blockedRays(const RaycastParams& a, const std::vector<glm::vec4>& directions
   glm::vec3 t, b;
   basisAround(n, &t, &b);
 
-  const float r = a.radius * (1.0f + a.expand_coef * std::max(0.0f, d - a.expand_start));
+  const float r = a.hemisphere.radius *
+                  (1.0f + a.hemisphere.expand_coef * std::max(0.0f, d - a.hemisphere.expand_start));
   const float thickness = a.thickness_scale * r;
   const glm::vec3 origin = p + n * a.normal_bias * r;
 
@@ -48,7 +49,7 @@ int blockedRays(const RaycastParams& a, const std::vector<glm::vec4>& directions
   for (const glm::vec4& tap : directions) {
     const float ru = ca * tap.x - sa * tap.y, rv = sa * tap.x + ca * tap.y;
     glm::vec3 dir = (t * ru + b * rv + n * tap.z) * r;
-    dir.z *= a.depth_range;
+    dir.z *= a.hemisphere.depth_range;
     bool hit = false;
     for (int k = 0; k < steps && !hit; ++k) {
       const glm::vec3 q = origin + dir * ((k + jitter) * (1.0f / steps));
@@ -72,30 +73,29 @@ int blockedRays(const RaycastParams& a, const std::vector<glm::vec4>& directions
 
 }  // namespace
 
-void raycast(const RaycastParams& a, const float* depth, const glm::vec3* normals, float* ao) {
+void raycast(const RaycastParams& a, const RaycastTables& tables, const float* depth,
+             const glm::vec3* normals, float* ao) {
   const ScreenParams& s = a.screen;
-  const std::vector<glm::vec4> directions = cosineDirections(a.ray_count);
-  const std::vector<float> tone = toneTable(a.ray_count, a.brightness, a.contrast);
   for (int y = 0; y < s.height; ++y) {
     for (int x = 0; x < s.width; ++x) {
       const int idx = y * s.width + x;
       ao[idx] = isSurface(depth[idx], s.sky_depth)
-                    ? tone[blockedRays(a, directions, depth, normals, x, y)]
+                    ? tables.tone[blockedRays(a, tables.directions, depth, normals, x, y)]
                     : 1.0f;
     }
   }
 }
 
-void detail(const DetailParams& a, const float* depth, const glm::vec3* normals, float* ao) {
+void detail(const DetailParams& a, const DetailTables& tables, const float* depth,
+            const glm::vec3* normals, float* ao) {
   const ScreenParams& s = a.rays.screen;
-  const std::vector<glm::vec4> directions = cosineDirections(a.rays.ray_count);
   for (int y = 0; y < s.height; ++y) {
     for (int x = 0; x < s.width; ++x) {
       const int idx = y * s.width + x;
       const float d = depth[idx];
       if (!isSurface(d, s.sky_depth)) continue;  // sky keeps its 1
       const float occlusion =
-          static_cast<float>(blockedRays(a.rays, directions, depth, normals, x, y)) /
+          static_cast<float>(blockedRays(a.rays, tables.directions, depth, normals, x, y)) /
           a.rays.ray_count;
       const float fade = std::max(0.0f, 1.0f - a.fade_out * d);
       ao[idx] *= 1.0f - a.strength * fade * occlusion;
