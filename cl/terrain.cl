@@ -6,6 +6,7 @@
 // normals belong to the facets, so they are marked unusable (NaN) and the normals pass
 // reconstructs them from the smoothed depth.
 #include "half_resolution.h"
+#include "pass_axis.h"
 #include "screen.h"
 
 #ifndef TAPS
@@ -106,13 +107,9 @@ __kernel void ssao_terrain_blur(__global const float* terrain, __global float* o
   const int extent = horizontal ? width : height;
   const int pos = horizontal ? x : y;
   const int stride = horizontal ? 1 : width;
-  // View-space position as (along the pass, across it, depth): along = ndc(t) * m(d) with
-  // ndc(t) = along_a * t + along_b, across = across_ndc * m(d), m(d) = ortho ? 1 : d.
-  const float along_a = horizontal ? 2.0f * scale_x / width : -2.0f * scale_y / height;
-  const float along_b =
-      horizontal ? scale_x * (1.0f / width - 1.0f) : scale_y * (1.0f - 1.0f / height);
-  const float across_ndc = horizontal ? scale_y * (1.0f - 2.0f * (y + 0.5f) / height)
-                                      : scale_x * (2.0f * (x + 0.5f) / width - 1.0f);
+  // View-space position as (along the pass, across it, depth), as in pass_axis.h.
+  const PassAxis axis = ssao_pass_axis(horizontal, x, y, width, height, scale_x, scale_y);
+  const float along_a = axis.along_a, along_b = axis.along_b, across_ndc = axis.across;
   const float m0 = ortho ? 1.0f : d0;
   const float a0 = (along_a * pos + along_b) * m0, c0 = across_ndc * m0;
 

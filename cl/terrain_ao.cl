@@ -12,6 +12,7 @@
 // the terrain) shortens the radius to object_scale times its distance, so the contact
 // occlusion it casts on the terrain stays where it is.
 #include "half_resolution.h"
+#include "pass_axis.h"
 #include "screen.h"
 #include "terrain_ao.h"
 
@@ -67,14 +68,13 @@ __kernel void ssao_terrain_ao_blur(__global const float* geometry, __global cons
   const int on_terrain = ssao_is_surface(g0, sky_depth);
   const float d0 = on_terrain ? g0 : 1.0f;
 #ifdef HORIZONTAL
-  const int pos = x;
-  const float along_a = 2.0f * scale_x / width, along_b = scale_x * (1.0f / width - 1.0f);
-  const float across_ndc = scale_y * (1.0f - 2.0f * (y + 0.5f) / height);
+  const int horizontal = 1;
 #else
-  const int pos = y;
-  const float along_a = -2.0f * scale_y / height, along_b = scale_y * (1.0f - 1.0f / height);
-  const float across_ndc = scale_x * (2.0f * (x + 0.5f) / width - 1.0f);
+  const int horizontal = 0;
 #endif
+  const int pos = horizontal ? x : y;
+  const PassAxis axis = ssao_pass_axis(horizontal, x, y, width, height, scale_x, scale_y);
+  const float along_a = axis.along_a, along_b = axis.along_b, across_ndc = axis.across;
   const float m0 = ortho ? 1.0f : d0;
   const float e0 = (along_a * pos + along_b) * m0;
   const float across2 = ortho ? 1.0f : 1.0f + across_ndc * across_ndc;

@@ -1,7 +1,7 @@
 #pragma once
 // The helpers more than one of the reference kernels (host/src/reference/*.cpp) uses: the
-// conventions of cl/screen.h and the half-resolution taps of cl/half_resolution.h. Private to
-// the reference.
+// conventions of cl/screen.h, the half-resolution taps of cl/half_resolution.h and the 1-D pass
+// axes of cl/pass_axis.h. Private to the reference.
 #include <algorithm>
 #include <array>
 #include <glm/glm.hpp>
@@ -9,6 +9,8 @@
 #include "frame/params.hpp"
 
 namespace ssao::reference {
+
+#include "pass_axis.h"  // shared verbatim
 
 inline bool isSurface(float d, float sky_depth) {
   return ssao_is_surface(d, sky_depth);

@@ -19,10 +19,6 @@ void terrainBlur(const TerrainBlurParams& p, const float* in, float* out) {
   const bool horizontal = p.horizontal != 0, ortho = s.ortho != 0;
   const int extent = horizontal ? s.width : s.height;
   auto value = [&](float d) { return ortho ? d : 1.0f / d; };  // affine on planes
-  // View-space position of coordinate t along the pass at depth d, as (along, across, depth).
-  const float along_a = horizontal ? 2.0f * s.scale_x / s.width : -2.0f * s.scale_y / s.height;
-  const float along_b =
-      horizontal ? s.scale_x * (1.0f / s.width - 1.0f) : s.scale_y * (1.0f - 1.0f / s.height);
   for (int y = 0; y < s.height; ++y) {
     for (int x = 0; x < s.width; ++x) {
       const int idx = y * s.width + x;
@@ -33,11 +29,12 @@ void terrainBlur(const TerrainBlurParams& p, const float* in, float* out) {
         out[idx] = d0;
         continue;
       }
-      const float across_ndc = horizontal ? s.scale_y * (1.0f - 2.0f * (y + 0.5f) / s.height)
-                                          : s.scale_x * (2.0f * (x + 0.5f) / s.width - 1.0f);
+      // View-space position of coordinate t along the pass at depth d, as (along, across, depth).
+      const PassAxis axis =
+          ssao_pass_axis(horizontal, x, y, s.width, s.height, s.scale_x, s.scale_y);
       auto position = [&](float t, float d) {
         const float m = ortho ? 1.0f : d;
-        return glm::vec3((along_a * t + along_b) * m, across_ndc * m, d);
+        return glm::vec3((axis.along_a * t + axis.along_b) * m, axis.across * m, d);
       };
       const glm::vec3 p0 = position(static_cast<float>(pos), d0);
       // The footprint: world units per pixel along the surface, from the shorter chord to the

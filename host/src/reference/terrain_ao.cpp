@@ -40,9 +40,6 @@ void terrainAoBlur(const TerrainAoParams& p, const float* geometry, const float*
   const int width = p.half_width, height = p.half_height;
   const bool horizontal = p.horizontal != 0, ortho = s.ortho != 0;
   const int extent = horizontal ? width : height;
-  const float along_a = horizontal ? 2.0f * s.scale_x / width : -2.0f * s.scale_y / height;
-  const float along_b =
-      horizontal ? s.scale_x * (1.0f / width - 1.0f) : s.scale_y * (1.0f - 1.0f / height);
   constexpr int offsets[SSAO_TERRAIN_AO_TAPS] = SSAO_TERRAIN_AO_OFFSETS;
   constexpr float shares[SSAO_TERRAIN_AO_TAPS] = SSAO_TERRAIN_AO_SHARES;
   struct Tap {
@@ -62,8 +59,8 @@ void terrainAoBlur(const TerrainAoParams& p, const float* geometry, const float*
         return horizontal ? static_cast<size_t>(y) * width + q : static_cast<size_t>(q) * width + x;
       };
       const int pos = horizontal ? x : y;
-      const float across_ndc = horizontal ? s.scale_y * (1.0f - 2.0f * (y + 0.5f) / height)
-                                          : s.scale_x * (2.0f * (x + 0.5f) / width - 1.0f);
+      const PassAxis axis = ssao_pass_axis(horizontal, x, y, width, height, s.scale_x, s.scale_y);
+      const float along_a = axis.along_a, along_b = axis.along_b, across_ndc = axis.across;
       const float m0 = ortho ? 1.0f : g0;
       const float e0 = (along_a * pos + along_b) * m0;
       const float across2 = ortho ? 1.0f : 1.0f + across_ndc * across_ndc;
