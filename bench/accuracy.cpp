@@ -1,8 +1,12 @@
 // Error against ground truth, per scene and per mode: every data/scenes/*.json ray traced by the
 // scene renderer, and the Blender/Cycles fixtures in data/blender. Neutral settings with
-// Radius = the scene's AO distance (BlurPassCount 0) unless --blur; Markdown tables on stdout.
+// Radius = the scene's AO distance; no blur, or one pass (--blur), or each mode's preset blur
+// (--preset-blur: its instance's BlurPassCount and BlurTapCount). Markdown tables on stdout.
 //
-//   ssao_accuracy DATA_DIR [--width 640 --height 360 --spp 256] [--blur] [--device SUBSTRING]
+//   ssao_accuracy DATA_DIR [--width 640 --height 360 --spp 256] [--blur | --preset-blur]
+//                 [--scenes SUBSTRING] [--device SUBSTRING]
+//
+// --scenes: only the scenes (and fixtures) whose name contains SUBSTRING.
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -61,10 +65,10 @@ struct Frame {
   float radius;
 };
 
-void report(ssao::Device& device, const Frame& f, bool blur) {
+enum class Blur { kNone, kOnePass, kPreset };
+
+void report(ssao::Device& device, const Frame& f, Blur blur) {
   const ssao::GBuffer& g = f.g;
-  ssao::SSAOSettings settings = ssao::neutralSSAOSettings(f.radius);
-  if (blur) settings.BlurPassCount = 1;
   const std::vector<float> open(g.depth.size(), 1.0f);
   const auto base = ssao::compareAO(g.width, g.height, open, f.truth, g.depth).interior;
   std::cout << "| " << f.name << " | no AO | " << fmt(base.rmse) << " | " << fmt(base.mae_open)
@@ -72,8 +76,14 @@ void report(ssao::Device& device, const Frame& f, bool blur) {
   auto effect = ssao::makeOpenCLEffect(device, g.width, g.height);
   for (const Mode& m : modes()) {
     if (m.needs_terrain && g.terrain_depth.empty()) continue;
-    ssao::SSAOSettings s = ssao::neutralSSAOSettings(f.radius, ssao::settingsFor(m.vars));
-    s.BlurPassCount = settings.BlurPassCount;
+    const ssao::SSAOSettings& instance = ssao::settingsFor(m.vars);
+    ssao::SSAOSettings s = ssao::neutralSSAOSettings(f.radius, instance);
+    if (blur == Blur::kOnePass) s.BlurPassCount = 1;
+    if (blur == Blur::kPreset) {
+      s.BlurPassCount = instance.BlurPassCount;
+      s.BlurTapCount = instance.BlurTapCount;
+      s.BlurDepthSensitivity = instance.BlurDepthSensitivity;
+    }
     ssao::FrameOptions options;
     options.terrain = m.needs_terrain;
     effect->RenderSSAOEffect(g.view(f.camera, options), s, m.vars);
@@ -88,13 +98,14 @@ void report(ssao::Device& device, const Frame& f, bool blur) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::cerr << "usage: ssao_accuracy DATA_DIR [--width W --height H --spp N] [--blur]\n";
+    std::cerr << "usage: ssao_accuracy DATA_DIR [--width W --height H --spp N] [--blur | "
+                 "--preset-blur] [--scenes SUBSTRING] [--device SUBSTRING]\n";
     return 2;
   }
   const std::filesystem::path data = argv[1];
   int width = 640, height = 360, spp = 256;
-  bool blur = false;
-  std::string device_selector;
+  Blur blur = Blur::kNone;
+  std::string device_selector, only;
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&] { return i + 1 < argc ? std::string(argv[++i]) : std::string(); };
@@ -105,7 +116,11 @@ int main(int argc, char** argv) {
     else if (a == "--spp")
       spp = std::atoi(next().c_str());
     else if (a == "--blur")
-      blur = true;
+      blur = Blur::kOnePass;
+    else if (a == "--preset-blur")
+      blur = Blur::kPreset;
+    else if (a == "--scenes")
+      only = next();
     else if (a == "--device")
       device_selector = next();
     else {
@@ -118,7 +133,9 @@ int main(int argc, char** argv) {
     std::cout << "| scene | mode | RMSE | MAE_open | MAE_occluded |\n|---|---|---|---|---|\n";
     std::vector<std::filesystem::path> scenes;
     for (const auto& e : std::filesystem::directory_iterator(data / "scenes"))
-      if (e.path().extension() == ".json") scenes.push_back(e.path());
+      if (e.path().extension() == ".json" &&
+          e.path().stem().string().find(only) != std::string::npos)
+        scenes.push_back(e.path());
     std::sort(scenes.begin(), scenes.end());
     for (const auto& path : scenes) {
       ssao::SceneRenderOptions options;
@@ -130,6 +147,7 @@ int main(int argc, char** argv) {
              blur);
     }
     for (const char* name : {"sphere_on_floor", "crease_box", "pillars_wall"}) {
+      if (std::string(name).find(only) == std::string::npos) continue;
       const std::string base = (data / "blender" / name).string();
       std::ifstream json_file(base + ".json");
       std::stringstream text;

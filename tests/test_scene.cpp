@@ -591,7 +591,7 @@ TEST(SceneFiles, EveryCommittedSceneRenders) {
     }
     EXPECT_GT(hits, static_cast<int>(r.depth.size()) / 4);
   }
-  EXPECT_GE(count, 12);
+  EXPECT_GE(count, 22);
 }
 
 }  // namespace
