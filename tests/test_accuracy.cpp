@@ -78,7 +78,12 @@ INSTANTIATE_TEST_SUITE_P(
                       SceneCase{"pillars_wall", -1, -1}, SceneCase{"foreground_wall", -1, -1},
                       SceneCase{"terrain_rocks", -1, -1}, SceneCase{"coarse_terrain", -1, -1},
                       SceneCase{"screen_edge", -1, -1}, SceneCase{"far_field", -1, -1},
-                      SceneCase{"near_plane", -1, -1}),
+                      SceneCase{"near_plane", -1, -1},
+                      // Fine detail, measured 0.28, 0.59, 0.47, 0.52 and 0.75 of no AO's RMSE:
+                      // the bounds catch a change that loses the small-scale occlusion.
+                      SceneCase{"fine_fins", -1, 0.35}, SceneCase{"fine_grille", -1, 0.65},
+                      SceneCase{"fine_gears", -1, 0.55}, SceneCase{"fine_panel", -1, 0.6},
+                      SceneCase{"fine_legs", -1, 0.85}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
