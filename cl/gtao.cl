@@ -46,7 +46,7 @@
 __constant float slice_rotation[2 * SLICE_COUNT] = {SLICE_ROTATIONS};
 
 __kernel void ssao_gtao(__global const float* depth, __global const float* normals,
-                        __constant float* tone_table, __global float* ao_out, GtaoParams p) {
+                        __global float* ao_out, GtaoParams p, __constant float* tone_table) {
   SSAO_SCREEN(p.screen);
   SSAO_PIXEL(width, height);
   const float d_raw = depth[idx];

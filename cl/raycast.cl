@@ -62,7 +62,7 @@ __kernel void ssao_detail(__global const float* depth, __global const float* nor
   const RaycastParams p = dp.rays;
 #else
 __kernel void ssao_raycast(__global const float* depth, __global const float* normals,
-                           __constant float* tone_table, __global float* ao_out, RaycastParams p) {
+                           __global float* ao_out, RaycastParams p, __constant float* tone_table) {
 #endif
   SSAO_SCREEN(p.screen);
   SSAO_PIXEL(width, height);

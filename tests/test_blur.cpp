@@ -31,9 +31,13 @@ TEST(Blur, DoesNotLeakAcrossADepthDiscontinuity) {
                      depth.data());
   cl::Buffer a(dev.state().context(), CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR, bytes, ao.data());
   cl::Buffer b(dev.state().context(), CL_MEM_READ_WRITE, bytes);
+  const BlurOp blur_h{blurParams(s, kDefaultSSAOSettings, true), Image::Ao, Image::Depth,
+                      Image::AoScratch};
+  const BlurOp blur_v{blurParams(s, kDefaultSSAOSettings, false), Image::AoScratch, Image::Depth,
+                      Image::Ao};
   for (int pass = 0; pass < 4; ++pass) {
-    kernels.blur(blurParams(s, kDefaultSSAOSettings, true), a, d_depth, b);
-    kernels.blur(blurParams(s, kDefaultSSAOSettings, false), b, d_depth, a);
+    kernels.run(blur_h, {&a, &d_depth, &b});
+    kernels.run(blur_v, {&b, &d_depth, &a});
   }
   std::vector<float> out(w * h);
   dev.state().queue().enqueueReadBuffer(a, CL_TRUE, 0, bytes, out.data());

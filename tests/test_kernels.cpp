@@ -1,6 +1,7 @@
 // Each OpenCL kernel against its C++ reference (host/src/reference/), on structured
 // random inputs at sizes that are and are not multiples of the work-group size, with guard bands
-// around every output to catch out-of-bounds writes.
+// around every output to catch out-of-bounds writes. Each pass is the op a frame's plan would
+// hold (its images named as there) run on the test's buffers, in its descriptor's image order.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -46,7 +47,9 @@ void runNormalsCase(const ScreenParams& s, bool with_input, const glm::mat3& to_
   GuardedBuffer<float> d_depth(dev, n, depth.data());
   GuardedBuffer<float> d_in(dev, 3 * n, normals_in_planar.data());
   GuardedBuffer<float> d_out(dev, 3 * n);
-  kernels.normals(args, d_depth.buffer(), with_input ? &d_in.buffer() : nullptr, d_out.buffer());
+  const Image input = with_input ? Image::NormalsIn : Image::None;
+  kernels.run(NormalsOp{args, Image::Depth, input, Image::Normals},
+              {&d_depth.buffer(), with_input ? &d_in.buffer() : nullptr, &d_out.buffer()});
   const auto got = interleavedNormals(d_out.read());
   std::vector<glm::vec3> want(n);
   reference::normals(args, depth.data(), with_input ? normals_in.data() : nullptr, want.data());
@@ -77,7 +80,8 @@ TEST_P(KernelVsReference, LinearizeDepth) {
       camera.near_clip = 0.25f;
       camera.far_clip = 40.0f;
       const LinearizeDepthParams args = linearizeDepthParams(s, camera, encoding);
-      kernels.linearizeDepth(args, d_raw.buffer(), d_out.buffer());
+      kernels.run(LinearizeDepthOp{args, Image::DepthIn, Image::Depth},
+                  {&d_raw.buffer(), &d_out.buffer()});
       std::vector<float> want(n());
       reference::linearizeDepth(args, raw.data(), want.data());
       const auto got = d_out.read();
@@ -128,7 +132,8 @@ void runRaycastCase(const ScreenParams& s, const SSAOSettings& settings, const R
   GuardedBuffer<float> d_depth(dev, n, depth.data());
   GuardedBuffer<float> d_normals(dev, 3 * n, normals_planar.data());
   GuardedBuffer<float> d_ao(dev, n);
-  kernels.raycast(args, tables, d_depth.buffer(), d_normals.buffer(), d_ao.buffer());
+  kernels.run(RaycastOp{args, tables, Image::Depth, Image::Normals, Image::Ao},
+              {&d_depth.buffer(), &d_normals.buffer(), &d_ao.buffer()});
   const auto got = d_ao.read();
   std::vector<float> want(n);
   reference::raycast(args, tables, depth.data(), normals.data(), want.data());
@@ -198,7 +203,8 @@ TEST_P(KernelVsReference, DetailPath) {
   GuardedBuffer<float> d_depth(dev, n(), depth.data());
   GuardedBuffer<float> d_normals(dev, 3 * n(), normals_planar.data());
   GuardedBuffer<float> d_ao(dev, n(), base.data());
-  kernels.detail(args, tables, d_depth.buffer(), d_normals.buffer(), d_ao.buffer());
+  kernels.run(DetailOp{args, tables, Image::Depth, Image::Normals, Image::Ao},
+              {&d_depth.buffer(), &d_normals.buffer(), &d_ao.buffer()});
   const auto got = d_ao.read();
   std::vector<float> want = base;
   reference::detail(args, tables, depth.data(), normals.data(), want.data());
@@ -237,7 +243,8 @@ TEST_P(KernelVsReference, GtaoEveryQualityAndTiled) {
       GuardedBuffer<float> d_depth(dev, n(), depth.data());
       GuardedBuffer<float> d_normals(dev, 3 * n(), normals_planar.data());
       GuardedBuffer<float> d_ao(dev, n());
-      kernels.gtao(args, tables, d_depth.buffer(), d_normals.buffer(), d_ao.buffer());
+      kernels.run(GtaoOp{args, tables, Image::Depth, Image::Normals, Image::Ao},
+                  {&d_depth.buffer(), &d_normals.buffer(), &d_ao.buffer()});
       const auto got = d_ao.read();
       std::vector<float> want(n());
       reference::gtao(args, tables, depth.data(), normals.data(), want.data());
@@ -279,7 +286,8 @@ TEST_P(KernelVsReference, BlurBothDirections) {
       GuardedBuffer<float> d_ao(dev, n(), ao.data());
       GuardedBuffer<float> d_depth(dev, n(), depth.data());
       GuardedBuffer<float> d_out(dev, n());
-      kernels.blur(args, d_ao.buffer(), d_depth.buffer(), d_out.buffer());
+      kernels.run(BlurOp{args, Image::Ao, Image::Depth, Image::AoScratch},
+                  {&d_ao.buffer(), &d_depth.buffer(), &d_out.buffer()});
       const auto got = d_out.read();
       std::vector<float> want(n());
       reference::blur(args, ao.data(), depth.data(), want.data());
@@ -324,8 +332,9 @@ TEST_P(ResampleVsReference, DownsampleAndUpsample) {
   GuardedBuffer<float> d_depth(dev, n, depth.data()), d_normals(dev, 3 * n, normals_planar.data());
   GuardedBuffer<float> d_half_depth(dev, m), d_half_normals(dev, 3 * m);
   const ResampleParams down = resampleParams(full, true), up = resampleParams(full, false);
-  kernels.downsample(down, d_depth.buffer(), &d_normals.buffer(), d_half_depth.buffer(),
-                     d_half_normals.buffer());
+  kernels.run(
+      DownsampleOp{down, Image::Depth, Image::NormalsIn, Image::HalfDepth, Image::HalfNormalsIn},
+      {&d_depth.buffer(), &d_normals.buffer(), &d_half_depth.buffer(), &d_half_normals.buffer()});
   std::vector<float> want_depth(m);
   std::vector<glm::vec3> want_normals(m);
   reference::downsample(down, depth.data(), normals.data(), want_depth.data(), want_normals.data());
@@ -341,7 +350,8 @@ TEST_P(ResampleVsReference, DownsampleAndUpsample) {
   std::vector<float> half_ao(m);
   for (size_t i = 0; i < m; ++i) half_ao[i] = static_cast<float>((i * 40503u) % 997) / 996.0f;
   GuardedBuffer<float> d_half_ao(dev, m, half_ao.data()), d_ao(dev, n);
-  kernels.upsample(up, d_half_ao.buffer(), d_half_depth.buffer(), d_depth.buffer(), d_ao.buffer());
+  kernels.run(UpsampleOp{up, Image::HalfAo, Image::HalfDepth, Image::Depth, Image::Ao},
+              {&d_half_ao.buffer(), &d_half_depth.buffer(), &d_depth.buffer(), &d_ao.buffer()});
   std::vector<float> want_ao(n);
   reference::upsample(up, half_ao.data(), want_depth.data(), depth.data(), want_ao.data());
   const auto got_ao = d_ao.read();
@@ -378,8 +388,10 @@ TEST_P(ResampleVsReference, CombineTerrain) {
   GuardedBuffer<float> d_smooth(dev, half_n, smooth.data()), d_out(dev, n);
   GuardedBuffer<float> d_normals(dev, 3 * n, normals_planar.data());
   const CombineTerrainParams args = combineTerrainParams(s, true);
-  kernels.combineTerrain(args, d_depth.buffer(), d_terrain.buffer(), d_smooth.buffer(),
-                         d_out.buffer(), &d_normals.buffer());
+  kernels.run(CombineTerrainOp{args, Image::Depth, Image::Terrain, Image::TerrainSmooth,
+                               Image::Combined, Image::NormalsIn},
+              {&d_depth.buffer(), &d_terrain.buffer(), &d_smooth.buffer(), &d_out.buffer(),
+               &d_normals.buffer()});
   std::vector<float> want(n);
   std::vector<glm::vec3> want_normals = normals;
   reference::combineTerrain(args, depth.data(), terrain.data(), smooth.data(), want.data(),
@@ -405,7 +417,8 @@ TEST_P(ResampleVsReference, TerrainDownsample) {
   const size_t half_n = static_cast<size_t>(args.half_width) * args.half_height;
   const auto terrain = structuredRandomDepth(w, h, 43);
   GuardedBuffer<float> d_in(dev, n, terrain.data()), d_out(dev, half_n);
-  kernels.terrainDownsample(args, d_in.buffer(), d_out.buffer());
+  kernels.run(TerrainDownsampleOp{args, Image::Terrain, Image::HalfTerrain},
+              {&d_in.buffer(), &d_out.buffer()});
   std::vector<float> want(half_n);
   reference::terrainDownsample(args, terrain.data(), want.data());
   const auto got = d_out.read();
@@ -432,7 +445,8 @@ TEST_P(ResampleVsReference, TerrainBlurBothDirections) {
     for (const bool horizontal : {true, false}) {
       const TerrainBlurParams args = terrainBlurParams(s, radius, horizontal);
       GuardedBuffer<float> d_in(dev, half_n, terrain.data()), d_out(dev, half_n);
-      kernels.terrainBlur(args, d_in.buffer(), d_out.buffer());
+      kernels.run(TerrainBlurOp{args, Image::HalfTerrain, Image::TerrainScratch},
+                  {&d_in.buffer(), &d_out.buffer()});
       std::vector<float> want(half_n);
       reference::terrainBlur(args, terrain.data(), want.data());
       const auto got = d_out.read();
@@ -478,8 +492,10 @@ TEST_P(ResampleVsReference, TerrainAoBlur) {
     GuardedBuffer<float> d_depth(dev, n, depth.data()), d_terrain(dev, n, terrain.data());
     GuardedBuffer<float> d_ao(dev, n, ao.data());
     GuardedBuffer<float> d_geometry(dev, half_n), d_half_ao(dev, half_n);
-    kernels.terrainAoDown(ph, d_depth.buffer(), d_terrain.buffer(), d_ao.buffer(),
-                          d_geometry.buffer(), d_half_ao.buffer());
+    kernels.run(TerrainAoDownOp{ph, Image::Depth, Image::Terrain, Image::Ao, Image::TerrainGeometry,
+                                Image::TerrainAo},
+                {&d_depth.buffer(), &d_terrain.buffer(), &d_ao.buffer(), &d_geometry.buffer(),
+                 &d_half_ao.buffer()});
     std::vector<float> geometry(half_n), half_ao(half_n);
     reference::terrainAoDown(ph, depth.data(), terrain.data(), ao.data(), geometry.data(),
                              half_ao.data());
@@ -494,13 +510,17 @@ TEST_P(ResampleVsReference, TerrainAoBlur) {
     constexpr float kAoTolerance = 1e-4f;
     GuardedBuffer<float> d_geo(dev, half_n, geometry.data()), d_base(dev, half_n, half_ao.data());
     GuardedBuffer<float> d_h(dev, half_n), d_change(dev, half_n);
-    kernels.terrainAoBlur(ph, d_geo.buffer(), d_base.buffer(), d_base.buffer(), d_h.buffer());
+    kernels.run(TerrainAoBlurOp{ph, Image::TerrainGeometry, Image::TerrainAo, Image::TerrainAo,
+                                Image::TerrainAoScratch},
+                {&d_geo.buffer(), &d_base.buffer(), &d_base.buffer(), &d_h.buffer()});
     std::vector<float> blurred_h(half_n), change(half_n);
     reference::terrainAoBlur(ph, geometry.data(), half_ao.data(), half_ao.data(), blurred_h.data());
     const auto got_h = d_h.read();
     for (size_t i = 0; i < half_n; ++i) ASSERT_NEAR(got_h[i], blurred_h[i], kAoTolerance) << i;
     GuardedBuffer<float> d_h_in(dev, half_n, blurred_h.data());
-    kernels.terrainAoBlur(pv, d_geo.buffer(), d_h_in.buffer(), d_base.buffer(), d_change.buffer());
+    kernels.run(TerrainAoBlurOp{pv, Image::TerrainGeometry, Image::TerrainAoScratch,
+                                Image::TerrainAo, Image::TerrainAoChange},
+                {&d_geo.buffer(), &d_h_in.buffer(), &d_base.buffer(), &d_change.buffer()});
     reference::terrainAoBlur(pv, geometry.data(), blurred_h.data(), half_ao.data(), change.data());
     const auto got_change = d_change.read();
     EXPECT_TRUE(d_h.intact() && d_change.intact());
@@ -517,8 +537,10 @@ TEST_P(ResampleVsReference, TerrainAoBlur) {
     }
 
     GuardedBuffer<float> d_change_in(dev, half_n, change.data()), d_out(dev, n);
-    kernels.terrainAoUp(ph, d_depth.buffer(), d_terrain.buffer(), d_change_in.buffer(),
-                        d_ao.buffer(), d_out.buffer());
+    kernels.run(TerrainAoUpOp{ph, Image::Depth, Image::Terrain, Image::TerrainAoChange, Image::Ao,
+                              Image::AoScratch},
+                {&d_depth.buffer(), &d_terrain.buffer(), &d_change_in.buffer(), &d_ao.buffer(),
+                 &d_out.buffer()});
     std::vector<float> want(n);
     reference::terrainAoUp(ph, depth.data(), terrain.data(), change.data(), ao.data(), want.data());
     const auto got = d_out.read();

@@ -1,14 +1,18 @@
 #pragma once
 // The passes a frame is made of, one descriptor each: the kernel it runs (cl/FILE.cl, its entry
 // point), its parameter struct (cl/params.h) and the constant tables the planner derived for it
-// (frame/params.hpp), its images in the kernel's argument order with their roles, and what it
-// costs (the bench's roofline bounds). Both backends dispatch through the descriptor and the
-// kernel launchers name their kernel from it, so a pass's argument list is written here alone.
+// (frame/params.hpp), its images in the kernel's argument order with their roles, the kernel's
+// build options and launch grid, and what it costs (the bench's roofline bounds). Both backends
+// dispatch through the descriptor, and one OpenCL launcher enqueues any pass from it, so how a
+// pass is launched is written here alone.
 // Adding a pass: its kernel and C++ reference, an Op struct and a PassInfo below, one line in
-// each backend's launcher table, the planner's line, a test.
+// the reference backend's table, the planner's line, a test.
+#include <cassert>
+#include <string>
 #include <tuple>
 #include <type_traits>
 #include <variant>
+#include <vector>
 
 #include "frame/images.hpp"
 #include "frame/params.hpp"
@@ -21,8 +25,9 @@ struct KernelName {
 };
 
 // How a pass uses one of its images: read, written, or both (in place). An optional image
-// (its own type, so that launchers take it by pointer) may be Image::None: an input the frame
-// does not have, or (Update) normals a pass marks when the frame has them.
+// (its own type: the reference takes it by pointer, the OpenCL launcher binds a dummy buffer
+// for it) may be Image::None: an input the frame does not have, or (Update) normals a pass
+// marks when the frame has them.
 enum class Access { Read, Write, Update };
 struct ImageUse {
   Image image;
@@ -55,6 +60,33 @@ inline double pixels(int width, int height) {
   return static_cast<double>(width) * height;
 }
 
+// The pixels a kernel is launched over, one work-item each: its screen, the half-resolution
+// screen of a ResampleParams or TerrainAoParams, or the full one.
+struct LaunchGrid {
+  int width, height;
+};
+inline LaunchGrid gridOf(const ScreenParams& s) {
+  return {s.width, s.height};
+}
+template <typename P>
+LaunchGrid halfGrid(const P& p) {
+  return {p.half_width, p.half_height};
+}
+
+// Build options (frame/passes.cpp): " -D NAME" where `on`; " -D NAME=value"; a list of floats
+// as exact hexadecimal literals, which the kernel declares as a program-scope constant array
+// that the compiler folds into its unrolled loops; and the ray casting's compile-time fields
+// with its direction set (the base pass's and the detail path's).
+std::string defineIf(const char* name, bool on);
+std::string define(const char* name, int value);
+std::string defineFloats(const char* name, const std::vector<float>& values);
+std::string rayDefines(const RaycastParams& p, const std::vector<glm::vec4>& directions);
+
+// The descriptor of each pass. Besides its kernel and images: defines(op), the kernel's build
+// options (the parameters it needs at compile time, so that loops unroll: each value is one
+// program variant, built once per process and cached on disk); grid(op); and, for a pass with
+// tables, tableArguments(op), the tables the kernel reads from memory (the others are build
+// options). The kernel takes its images, then its parameter struct, then those tables.
 template <typename Op>
 struct PassInfo;
 
@@ -66,6 +98,8 @@ template <>
 struct PassInfo<LinearizeDepthOp> {
   static constexpr KernelName kernel{"depth", "ssao_linearize_depth"};
   static auto images(const LinearizeDepthOp& o) { return std::tuple(in(o.raw), out(o.depth)); }
+  static std::string defines(const LinearizeDepthOp&) { return {}; }
+  static LaunchGrid grid(const LinearizeDepthOp& o) { return gridOf(o.params.screen); }
   static PassCost cost(const LinearizeDepthOp& o) { return {2 * pixels(o.params.screen)}; }
 };
 
@@ -79,6 +113,11 @@ struct PassInfo<NormalsOp> {
   static auto images(const NormalsOp& o) {
     return std::tuple(in(o.depth), optional(o.normals_in), out(o.out));
   }
+  // Without HAS_INPUT the kernel does not read normals_in.
+  static std::string defines(const NormalsOp& o) {
+    return defineIf("HAS_INPUT", o.params.has_input);
+  }
+  static LaunchGrid grid(const NormalsOp& o) { return gridOf(o.params.screen); }
   static PassCost cost(const NormalsOp& o) { return {7 * pixels(o.params.screen)}; }
 };
 
@@ -92,6 +131,14 @@ struct PassInfo<RaycastOp> {
   static constexpr KernelName kernel{"raycast", "ssao_raycast"};
   static auto images(const RaycastOp& o) {
     return std::tuple(in(o.depth), in(o.normals), out(o.ao));
+  }
+  static std::string defines(const RaycastOp& o) {
+    return rayDefines(o.params, o.tables.directions);
+  }
+  static LaunchGrid grid(const RaycastOp& o) { return gridOf(o.params.screen); }
+  static auto tableArguments(const RaycastOp& o) {
+    assert(o.tables.tone.size() == static_cast<size_t>(o.params.ray_count) + 1);
+    return std::tie(o.tables.tone);
   }
   static PassCost cost(const RaycastOp& o) {
     return {0.0, pixels(o.params.screen) * o.params.ray_count * o.params.step_count};
@@ -107,6 +154,18 @@ template <>
 struct PassInfo<GtaoOp> {
   static constexpr KernelName kernel{"gtao", "ssao_gtao"};
   static auto images(const GtaoOp& o) { return std::tuple(in(o.depth), in(o.normals), out(o.ao)); }
+  static std::string defines(const GtaoOp& o) {
+    const GtaoParams& p = o.params;
+    assert(o.tables.rotations.size() == 2 * static_cast<size_t>(p.slice_count));
+    return define("SLICE_COUNT", p.slice_count) + define("STEP_COUNT", p.step_count) +
+           defineIf("TILED_RANDOMIZATION", p.tiled) +
+           defineFloats("SLICE_ROTATIONS", o.tables.rotations);
+  }
+  static LaunchGrid grid(const GtaoOp& o) { return gridOf(o.params.screen); }
+  static auto tableArguments(const GtaoOp& o) {
+    assert(o.tables.tone.size() == static_cast<size_t>(kGtaoToneSteps) + 1);
+    return std::tie(o.tables.tone);
+  }
   static PassCost cost(const GtaoOp& o) {  // both sides of each slice
     return {0.0, pixels(o.params.screen) * 2 * o.params.slice_count * o.params.step_count};
   }
@@ -123,6 +182,11 @@ struct PassInfo<DetailOp> {
   static auto images(const DetailOp& o) {
     return std::tuple(in(o.depth), in(o.normals), inOut(o.ao));
   }
+  static std::string defines(const DetailOp& o) {
+    return defineIf("DETAIL_PATH", true) + rayDefines(o.params.rays, o.tables.directions);
+  }
+  static LaunchGrid grid(const DetailOp& o) { return gridOf(o.params.rays.screen); }
+  static std::tuple<> tableArguments(const DetailOp&) { return {}; }
   static PassCost cost(const DetailOp& o) {
     const RaycastParams& r = o.params.rays;
     return {0.0, pixels(r.screen) * r.ray_count * r.step_count};
@@ -139,6 +203,11 @@ struct PassInfo<BlurOp> {
   static auto images(const BlurOp& o) {
     return std::tuple(in(o.ao_in), in(o.depth), out(o.ao_out));
   }
+  static std::string defines(const BlurOp& o) {
+    assert(o.params.taps >= 1 && o.params.taps <= SSAO_MAX_BLUR_TAPS);
+    return define("TAPS", o.params.taps) + defineIf("HORIZONTAL", o.params.horizontal);
+  }
+  static LaunchGrid grid(const BlurOp& o) { return gridOf(o.params.screen); }
   static PassCost cost(const BlurOp& o) { return {3 * pixels(o.params.screen)}; }
 };
 
@@ -152,6 +221,11 @@ struct PassInfo<DownsampleOp> {
   static auto images(const DownsampleOp& o) {
     return std::tuple(in(o.depth), optional(o.normals_in), out(o.half_depth), out(o.half_normals));
   }
+  static std::string defines(const DownsampleOp& o) {
+    return defineIf("HAS_NORMALS", o.params.has_normals) +
+           defineIf("ODD_WIDTH", o.params.full.width % 2);
+  }
+  static LaunchGrid grid(const DownsampleOp& o) { return halfGrid(o.params); }
   static PassCost cost(const DownsampleOp& o) {  // depth + normals at both sizes
     return {4 * pixels(o.params.full) + 4 * pixels(o.params.half_width, o.params.half_height)};
   }
@@ -167,6 +241,8 @@ struct PassInfo<UpsampleOp> {
   static auto images(const UpsampleOp& o) {
     return std::tuple(in(o.half_ao), in(o.half_depth), in(o.depth), out(o.ao));
   }
+  static std::string defines(const UpsampleOp&) { return {}; }
+  static LaunchGrid grid(const UpsampleOp& o) { return gridOf(o.params.full); }
   static PassCost cost(const UpsampleOp& o) {  // half ao + depth, depth -> ao
     return {2 * pixels(o.params.half_width, o.params.half_height) + 2 * pixels(o.params.full)};
   }
@@ -183,6 +259,8 @@ struct PassInfo<TerrainDownsampleOp> {
   static auto images(const TerrainDownsampleOp& o) {
     return std::tuple(in(o.terrain), out(o.half_terrain));
   }
+  static std::string defines(const TerrainDownsampleOp&) { return {}; }
+  static LaunchGrid grid(const TerrainDownsampleOp& o) { return halfGrid(o.params); }
   static PassCost cost(const TerrainDownsampleOp&) { return {}; }
 };
 
@@ -194,6 +272,8 @@ template <>
 struct PassInfo<TerrainBlurOp> {
   static constexpr KernelName kernel{"terrain", "ssao_terrain_blur"};
   static auto images(const TerrainBlurOp& o) { return std::tuple(in(o.in), out(o.out)); }
+  static std::string defines(const TerrainBlurOp& o) { return define("TAPS", o.params.taps); }
+  static LaunchGrid grid(const TerrainBlurOp& o) { return gridOf(o.params.screen); }
   static PassCost cost(const TerrainBlurOp&) { return {}; }
 };
 
@@ -209,6 +289,8 @@ struct PassInfo<CombineTerrainOp> {
     return std::tuple(in(o.depth), in(o.terrain), in(o.terrain_smooth), out(o.combined),
                       optional(o.normals, Access::Update));
   }
+  static std::string defines(const CombineTerrainOp&) { return {}; }
+  static LaunchGrid grid(const CombineTerrainOp& o) { return gridOf(o.params.screen); }
   static PassCost cost(const CombineTerrainOp&) { return {}; }
 };
 
@@ -222,6 +304,8 @@ struct PassInfo<TerrainAoDownOp> {
   static auto images(const TerrainAoDownOp& o) {
     return std::tuple(in(o.depth), in(o.terrain), in(o.ao), out(o.half_geometry), out(o.half_ao));
   }
+  static std::string defines(const TerrainAoDownOp&) { return {}; }
+  static LaunchGrid grid(const TerrainAoDownOp& o) { return halfGrid(o.params); }
   static PassCost cost(const TerrainAoDownOp&) { return {}; }
 };
 
@@ -235,6 +319,10 @@ struct PassInfo<TerrainAoBlurOp> {
   static auto images(const TerrainAoBlurOp& o) {
     return std::tuple(in(o.geometry), in(o.ao_in), in(o.ao_base), out(o.out));
   }
+  static std::string defines(const TerrainAoBlurOp& o) {
+    return defineIf("HORIZONTAL", o.params.horizontal);
+  }
+  static LaunchGrid grid(const TerrainAoBlurOp& o) { return halfGrid(o.params); }
   static PassCost cost(const TerrainAoBlurOp&) { return {}; }
 };
 
@@ -248,6 +336,8 @@ struct PassInfo<TerrainAoUpOp> {
   static auto images(const TerrainAoUpOp& o) {
     return std::tuple(in(o.depth), in(o.terrain), in(o.half_change), in(o.ao_in), out(o.ao_out));
   }
+  static std::string defines(const TerrainAoUpOp&) { return {}; }
+  static LaunchGrid grid(const TerrainAoUpOp& o) { return gridOf(o.params.full); }
   static PassCost cost(const TerrainAoUpOp&) { return {}; }
 };
 
@@ -261,8 +351,8 @@ struct Pass {
   Operation op;
 };
 
-// What a pass's launcher (or reference function) takes, in order: its parameters, its tables
-// where it has any (an Op's `tables`, built by the planner), then its descriptor's images.
+// What a pass's reference function takes, in order: its parameters, its tables where it has
+// any (an Op's `tables`, built by the planner), then its descriptor's images.
 template <typename Op, typename = void>
 struct HasTables : std::false_type {};
 template <typename Op>

@@ -5,7 +5,6 @@
 #include <CL/opencl.hpp>
 #include <algorithm>
 #include <limits>
-#include <type_traits>
 
 #include "opencl/device_state.hpp"
 #include "opencl/kernels.hpp"
@@ -13,39 +12,6 @@
 
 namespace ssao {
 namespace {
-
-// The launcher of each pass; it takes the pass's arguments (passArguments), its images as
-// buffers.
-template <typename Op>
-constexpr auto kLauncher = nullptr;
-template <>
-constexpr auto kLauncher<NormalsOp> = &Kernels::normals;
-template <>
-constexpr auto kLauncher<RaycastOp> = &Kernels::raycast;
-template <>
-constexpr auto kLauncher<GtaoOp> = &Kernels::gtao;
-template <>
-constexpr auto kLauncher<DetailOp> = &Kernels::detail;
-template <>
-constexpr auto kLauncher<BlurOp> = &Kernels::blur;
-template <>
-constexpr auto kLauncher<DownsampleOp> = &Kernels::downsample;
-template <>
-constexpr auto kLauncher<UpsampleOp> = &Kernels::upsample;
-template <>
-constexpr auto kLauncher<LinearizeDepthOp> = &Kernels::linearizeDepth;
-template <>
-constexpr auto kLauncher<TerrainDownsampleOp> = &Kernels::terrainDownsample;
-template <>
-constexpr auto kLauncher<TerrainBlurOp> = &Kernels::terrainBlur;
-template <>
-constexpr auto kLauncher<CombineTerrainOp> = &Kernels::combineTerrain;
-template <>
-constexpr auto kLauncher<TerrainAoDownOp> = &Kernels::terrainAoDown;
-template <>
-constexpr auto kLauncher<TerrainAoBlurOp> = &Kernels::terrainAoBlur;
-template <>
-constexpr auto kLauncher<TerrainAoUpOp> = &Kernels::terrainAoUp;
 
 // f(), its OpenCL errors as ssao::Error: no cl::Error leaves the library.
 template <typename F>
@@ -86,14 +52,10 @@ class OpenCLBackend final : public Backend, public DeviceBuffersIO {
 
   void run(const Pass& pass) override {
     events_.push_back(checked([&] {
-      return std::visit(
-          [this](const auto& op) {
-            using Op = std::decay_t<decltype(op)>;
-            return std::apply(
-                [&](const auto&... arg) { return (kernels_.*kLauncher<Op>)(bind(arg)...); },
-                passArguments(op));
-          },
-          pass.op);
+      std::vector<const cl::Buffer*> images;
+      forEachImage(pass.op,
+                   [&](const ImageUse& use) { images.push_back(bufferOrNull(use.image)); });
+      return kernels_.run(pass.op, images);
     }));
   }
 
@@ -190,25 +152,6 @@ class OpenCLBackend final : public Backend, public DeviceBuffersIO {
     return b;
   }
 
-  // An image as a launcher's argument: its buffer, or for an optional image a pointer to it
-  // (null for Image::None).
-  struct Required {
-    OpenCLBackend* backend;
-    Image image;
-    operator cl::Buffer&() const { return backend->buffer(image); }
-  };
-  struct Optional {
-    OpenCLBackend* backend;
-    Image image;
-    operator cl::Buffer*() const { return backend->optional(image); }
-  };
-  Required bind(const ImageUse& use) { return {this, use.image}; }
-  Optional bind(const OptionalImageUse& use) { return {this, use.image}; }
-  template <typename T>  // the pass's parameters and tables, as they are
-  static const T& bind(const T& argument) {
-    return argument;
-  }
-
   size_t pixels(Image image) const { return imageShape(image).half ? half_pixels_ : full_pixels_; }
   size_t bytes(Image image) const {
     return pixels(image) * imageShape(image).channels * sizeof(float);
@@ -221,7 +164,8 @@ class OpenCLBackend final : public Backend, public DeviceBuffersIO {
     }
     return slot.buffer;
   }
-  cl::Buffer* optional(Image image) { return image == Image::None ? nullptr : &buffer(image); }
+  // Null for Image::None, an absent optional image.
+  cl::Buffer* bufferOrNull(Image image) { return image == Image::None ? nullptr : &buffer(image); }
 
   struct Slot {
     cl::Buffer buffer;

@@ -1,0 +1,33 @@
+#include "frame/passes.hpp"
+
+#include <cstdio>
+
+namespace ssao {
+
+std::string defineIf(const char* name, bool on) {
+  return on ? std::string(" -D ") + name : std::string();
+}
+
+std::string define(const char* name, int value) {
+  return std::string(" -D ") + name + "=" + std::to_string(value);
+}
+
+std::string defineFloats(const char* name, const std::vector<float>& values) {
+  std::string list;
+  char literal[32];
+  for (const float v : values) {
+    std::snprintf(literal, sizeof literal, "%s%af", list.empty() ? "" : ",", v);
+    list += literal;
+  }
+  return std::string(" -D ") + name + "=" + list;
+}
+
+std::string rayDefines(const RaycastParams& p, const std::vector<glm::vec4>& directions) {
+  assert(directions.size() == static_cast<size_t>(p.ray_count));
+  std::vector<float> xyz;
+  for (const glm::vec4& d : directions) xyz.insert(xyz.end(), {d.x, d.y, d.z});
+  return define("RAY_COUNT", p.ray_count) + define("STEP_COUNT", p.step_count) +
+         defineIf("TILED_RANDOMIZATION", p.tiled) + defineFloats("RAY_DIRECTIONS", xyz);
+}
+
+}  // namespace ssao
