@@ -64,6 +64,24 @@ void runNormalsCase(const ScreenParams& s, bool with_input, const glm::mat3& to_
   EXPECT_EQ(bad, 0u) << "of " << n << " pixels";
 }
 
+// A parameter flag that disagrees with the pass's optional image, or an image without its
+// buffer, is an error before anything is enqueued: the kernel would read past the stand-in.
+TEST(KernelLaunch, AnOptionalImageMustAgreeWithItsFlagAndBuffer) {
+  Device& dev = testDevice();
+  Kernels kernels(dev);
+  const ScreenParams s = testScreen(16, 8);
+  GuardedBuffer<float> d_depth(dev, 16 * 8), d_in(dev, 3 * 16 * 8), d_out(dev, 3 * 16 * 8);
+  const NormalsParams with_input = normalsParams(s, true, glm::mat3(1.0f));
+  EXPECT_THROW(kernels.run(NormalsOp{with_input, Image::Depth, Image::None, Image::Normals},
+                           {&d_depth.buffer(), nullptr, &d_out.buffer()}),
+               Error);
+  EXPECT_THROW(kernels.run(NormalsOp{with_input, Image::Depth, Image::NormalsIn, Image::Normals},
+                           {&d_depth.buffer(), nullptr, &d_out.buffer()}),
+               Error);
+  EXPECT_NO_THROW(kernels.run(NormalsOp{with_input, Image::Depth, Image::NormalsIn, Image::Normals},
+                              {&d_depth.buffer(), &d_in.buffer(), &d_out.buffer()}));
+}
+
 // Hardware depth: both compute the same expressions; OpenCL C's division may be 2.5 ulp off.
 TEST_P(KernelVsReference, LinearizeDepth) {
   Device& dev = testDevice();

@@ -1,11 +1,23 @@
 #include "frame/passes.hpp"
 
+#include <cassert>
 #include <cstdio>
+
+#include "ssao/error.hpp"
 
 namespace ssao {
 
 std::string defineIf(const char* name, bool on) {
   return on ? std::string(" -D ") + name : std::string();
+}
+
+bool boundFlag(int flag, Image image, const char* pass) {
+  const bool bound = image != Image::None;
+  if ((flag != 0) != bound)
+    throw Error(std::string(pass) + ": the parameters say the optional image is " +
+                (flag ? "bound" : "absent") + ", the pass says it is " +
+                (bound ? "bound" : "absent"));
+  return bound;
 }
 
 std::string define(const char* name, int value) {

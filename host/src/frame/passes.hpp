@@ -78,6 +78,10 @@ LaunchGrid halfGrid(const P& p) {
 // that the compiler folds into its unrolled loops; and the ray casting's compile-time fields
 // with its direction set (the base pass's and the detail path's).
 std::string defineIf(const char* name, bool on);
+// A parameter's flag that says an optional image is bound (has_input, has_normals): checked
+// against the image on every launch, since a kernel that believed it would read or write past
+// the 3-float stand-in. Throws ssao::Error naming the pass when the two disagree.
+bool boundFlag(int flag, Image image, const char* pass);
 std::string define(const char* name, int value);
 std::string defineFloats(const char* name, const std::vector<float>& values);
 std::string rayDefines(const RaycastParams& p, const std::vector<glm::vec4>& directions);
@@ -115,7 +119,7 @@ struct PassInfo<NormalsOp> {
   }
   // Without HAS_INPUT the kernel does not read normals_in.
   static std::string defines(const NormalsOp& o) {
-    return defineIf("HAS_INPUT", o.params.has_input);
+    return defineIf("HAS_INPUT", boundFlag(o.params.has_input, o.normals_in, "normals"));
   }
   static LaunchGrid grid(const NormalsOp& o) { return gridOf(o.params.screen); }
   static PassCost cost(const NormalsOp& o) { return {7 * pixels(o.params.screen)}; }
@@ -222,7 +226,7 @@ struct PassInfo<DownsampleOp> {
     return std::tuple(in(o.depth), optional(o.normals_in), out(o.half_depth), out(o.half_normals));
   }
   static std::string defines(const DownsampleOp& o) {
-    return defineIf("HAS_NORMALS", o.params.has_normals) +
+    return defineIf("HAS_NORMALS", boundFlag(o.params.has_normals, o.normals_in, "downsample")) +
            defineIf("ODD_WIDTH", o.params.full.width % 2);
   }
   static LaunchGrid grid(const DownsampleOp& o) { return halfGrid(o.params); }
@@ -289,7 +293,10 @@ struct PassInfo<CombineTerrainOp> {
     return std::tuple(in(o.depth), in(o.terrain), in(o.terrain_smooth), out(o.combined),
                       optional(o.normals, Access::Update));
   }
-  static std::string defines(const CombineTerrainOp&) { return {}; }
+  static std::string defines(const CombineTerrainOp& o) {
+    boundFlag(o.params.has_normals, o.normals, "combine_terrain");
+    return {};
+  }
   static LaunchGrid grid(const CombineTerrainOp& o) { return gridOf(o.params.screen); }
   static PassCost cost(const CombineTerrainOp&) { return {}; }
 };

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "frame/passes.hpp"
+#include "ssao/error.hpp"
 
 namespace ssao {
 namespace {
@@ -19,9 +20,11 @@ const cl::Buffer& bound(const ImageUse&, const cl::Buffer* buffer, const cl::Buf
   assert(buffer);
   return *buffer;
 }
-const cl::Buffer& bound([[maybe_unused]] const OptionalImageUse& use, const cl::Buffer* buffer,
+const cl::Buffer& bound(const OptionalImageUse& use, const cl::Buffer* buffer,
                         const cl::Buffer& dummy) {
-  assert((use.image == Image::None) == !buffer);
+  if ((use.image == Image::None) != !buffer)
+    throw Error(std::string("an optional image is ") + (buffer ? "absent" : "bound") +
+                " in the pass but its buffer is " + (buffer ? "given" : "missing"));
   return buffer ? *buffer : dummy;
 }
 
