@@ -19,6 +19,16 @@ export POCL_CACHE_DIR="$cache_root/pocl-cache"
 export ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=1:abort_on_error=1"
 export LSAN_OPTIONS="${LSAN_OPTIONS:-}:suppressions=$PWD/tests/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-}:print_stacktrace=1"
+# Every installed OpenCL driver but Mesa's Clover (mesa.icd, which the project does not use): it
+# leaks 128 bytes from a library it unloads before the leak check, so LeakSanitizer cannot name
+# the library and no suppression can match it. The ICD loader opens every driver it lists in
+# every process that enumerates the platforms.
+vendors="$PWD/$build/opencl-vendors"
+rm -rf "$vendors" && mkdir -p "$vendors"
+for icd in /etc/OpenCL/vendors/*.icd; do
+  if [ -e "$icd" ] && [ "$(basename "$icd")" != mesa.icd ]; then cp "$icd" "$vendors/"; fi
+done
+export OCL_ICD_VENDORS="$vendors"
 # Not under the sanitizers: the Oclgrind test (it runs the suite inside Oclgrind's own binary);
 # the installed-package test (programs built against the instrumented libssao.a would need the
 # sanitizer runtimes, which the package does not ask for; scripts/test.sh checks the package in
