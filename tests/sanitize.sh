@@ -19,23 +19,21 @@ export POCL_CACHE_DIR="$cache_root/pocl-cache"
 export ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=1:abort_on_error=1"
 export LSAN_OPTIONS="${LSAN_OPTIONS:-}:suppressions=$PWD/tests/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-}:print_stacktrace=1"
-# Every installed OpenCL driver but Mesa's Clover (mesa.icd, which the project does not use): it
-# leaks 128 bytes from a library it unloads before the leak check, so LeakSanitizer cannot name
-# the library and no suppression can match it. The ICD loader opens every driver it lists in
-# every process that enumerates the platforms.
+# PoCL alone, the suite's device here. The ICD loader opens every driver it lists in every
+# process that enumerates the platforms, and Mesa's two would fail tests that pass: Clover
+# (mesa.icd) leaks 128 bytes from a library it unloads before the leak check, which no
+# suppression can name, and with rusticl loaded LeakSanitizer's tracer crashes at exit
+# (ProgramCache.DeviceRebuildsFromACorruptEntry, every run).
 vendors="$PWD/$build/opencl-vendors"
 rm -rf "$vendors" && mkdir -p "$vendors"
-for icd in /etc/OpenCL/vendors/*.icd; do
-  if [ -e "$icd" ] && [ "$(basename "$icd")" != mesa.icd ]; then cp "$icd" "$vendors/"; fi
-done
+if [ -e /etc/OpenCL/vendors/pocl.icd ]; then cp /etc/OpenCL/vendors/pocl.icd "$vendors/"; fi
 export OCL_ICD_VENDORS="$vendors"
 # Not under the sanitizers: the Oclgrind test (it runs the suite inside Oclgrind's own binary);
 # the installed-package test (programs built against the instrumented libssao.a would need the
 # sanitizer runtimes, which the package does not ask for; scripts/test.sh checks the package in
-# build/ and build-variant/); the rusticl tests (the host code of the PoCL runs, inside a
-# driver whose own leaks the sanitizers would report). The 1921x1081 kernel cases run the same
-# code as the smaller sizes on 20 times the pixels: they are left to the normal suite, to keep
-# CI short.
+# build/ and build-variant/); the rusticl tests (their driver is not listed, above). The
+# 1921x1081 kernel cases run the same code as the smaller sizes on 20 times the pixels: they are
+# left to the normal suite, to keep CI short.
 # LeakSanitizer's end-of-process scan can crash in its own tracer ("Tracer caught signal 11")
 # while PoCL's worker threads wind down, after the test has passed: a failed test gets one
 # more run, and a real failure fails both.

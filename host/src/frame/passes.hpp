@@ -78,13 +78,14 @@ LaunchGrid halfGrid(const P& p) {
 // that the compiler folds into its unrolled loops; and the ray casting's compile-time fields
 // with its direction set (the base pass's and the detail path's).
 std::string defineIf(const char* name, bool on);
+std::string define(const char* name, int value);
+std::string defineFloats(const char* name, const std::vector<float>& values);
+std::string rayDefines(const RaycastParams& p, const std::vector<glm::vec4>& directions);
+
 // A parameter's flag that says an optional image is bound (has_input, has_normals): checked
 // against the image on every launch, since a kernel that believed it would read or write past
 // the 3-float stand-in. Throws ssao::Error naming the pass when the two disagree.
 bool boundFlag(int flag, Image image, const char* pass);
-std::string define(const char* name, int value);
-std::string defineFloats(const char* name, const std::vector<float>& values);
-std::string rayDefines(const RaycastParams& p, const std::vector<glm::vec4>& directions);
 
 // The descriptor of each pass. Besides its kernel and images: defines(op), the kernel's build
 // options (the parameters it needs at compile time, so that loops unroll: each value is one
