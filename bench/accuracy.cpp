@@ -79,11 +79,7 @@ void report(ssao::Device& device, const Frame& f, Blur blur) {
     const ssao::SSAOSettings& instance = ssao::settingsFor(m.vars);
     ssao::SSAOSettings s = ssao::neutralSSAOSettings(f.radius, instance);
     if (blur == Blur::kOnePass) s.BlurPassCount = 1;
-    if (blur == Blur::kPreset) {
-      s.BlurPassCount = instance.BlurPassCount;
-      s.BlurTapCount = instance.BlurTapCount;
-      s.BlurDepthSensitivity = instance.BlurDepthSensitivity;
-    }
+    if (blur == Blur::kPreset) s = ssao::withBlurOf(s, instance);
     ssao::FrameOptions options;
     options.terrain = m.needs_terrain;
     effect->RenderSSAOEffect(g.view(f.camera, options), s, m.vars);

@@ -52,6 +52,24 @@ TEST(Settings, NeutralSettingsAreThePhysicalOnes) {
   EXPECT_EQ(s.BlurPassCount, 0);
 }
 
+TEST(Settings, WithBlurOfTakesTheInstancesBlurAndNothingElse) {
+  const SSAOSettings neutral = neutralSSAOSettings(0.75f, kHQSSAOSettings);
+  const SSAOSettings s = withBlurOf(neutral, kHQSSAOSettings);
+  EXPECT_EQ(s.BlurPassCount, kHQSSAOSettings.BlurPassCount);
+  EXPECT_EQ(s.BlurTapCount, kHQSSAOSettings.BlurTapCount);
+  EXPECT_EQ(s.BlurDepthSensitivity, kHQSSAOSettings.BlurDepthSensitivity);
+  SSAOSettings rest = s;
+  rest.BlurPassCount = neutral.BlurPassCount;
+  rest.BlurTapCount = neutral.BlurTapCount;
+  rest.BlurDepthSensitivity = neutral.BlurDepthSensitivity;
+  const auto got = settingsFields(rest), want = settingsFields(neutral);
+  ASSERT_EQ(got.size(), want.size());
+  for (size_t i = 0; i < got.size(); ++i) {
+    EXPECT_EQ(got[i].name, want[i].name);
+    EXPECT_EQ(got[i].value, want[i].value) << got[i].name;
+  }
+}
+
 void expectRejected(const std::string& name, const std::string& value) {
   SSAOSettings s = kDefaultSSAOSettings;
   try {

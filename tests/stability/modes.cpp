@@ -40,13 +40,8 @@ const Mode& modeNamed(const std::string& name) {
 
 SSAOSettings modeSettings(const Mode& mode, float radius) {
   const SSAOSettings& instance = settingsFor(mode.vars);
-  SSAOSettings s = neutralSSAOSettings(radius, instance);
-  if (mode.blur) {
-    s.BlurPassCount = instance.BlurPassCount;
-    s.BlurTapCount = instance.BlurTapCount;
-    s.BlurDepthSensitivity = instance.BlurDepthSensitivity;
-  }
-  return s;
+  const SSAOSettings s = neutralSSAOSettings(radius, instance);
+  return mode.blur ? withBlurOf(s, instance) : s;
 }
 
 }  // namespace ssao::stability

@@ -37,6 +37,9 @@ extern const SSAOSettings kHQSSAOSettings;
 // (Brightness = Contrast = DepthRange = 1, no radius expansion, no blur), with the detail path
 // of `instance` (DetailPathEnable, DetailStrength, DetailRadius, DetailFadeOut) on top.
 SSAOSettings neutralSSAOSettings(float radius, const SSAOSettings& instance = kDefaultSSAOSettings);
+// `settings` with the blur of `instance` (BlurPassCount, BlurTapCount, BlurDepthSensitivity):
+// neutral settings blurred as a preset blurs.
+SSAOSettings withBlurOf(SSAOSettings settings, const SSAOSettings& instance);
 
 constexpr int kMaxBlurTapCount = 16;
 constexpr int kMaxBlurPassCount = 8;

@@ -67,6 +67,13 @@ SSAOSettings neutralSSAOSettings(float radius, const SSAOSettings& instance) {
   return s;
 }
 
+SSAOSettings withBlurOf(SSAOSettings settings, const SSAOSettings& instance) {
+  settings.BlurPassCount = instance.BlurPassCount;
+  settings.BlurTapCount = instance.BlurTapCount;
+  settings.BlurDepthSensitivity = instance.BlurDepthSensitivity;
+  return settings;
+}
+
 namespace {
 
 // One row per field: its name, where it lives, and its documented range.
