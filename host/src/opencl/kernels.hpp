@@ -2,7 +2,8 @@
 // The launcher of the kernels in cl/ on caller-owned buffers: any pass, from its descriptor
 // (frame/passes.hpp). The OpenCL backend runs the frame's passes with it; the kernel tests run
 // them one by one against the C++ reference. Both take the passes from the planner's functions
-// (frame/plan.hpp), valid by then: the launcher only asserts that they fit their descriptors.
+// (frame/plan.hpp), valid by then: the launcher asserts that the buffers fit the descriptor,
+// and throws where an optional image, its buffer and its parameter flag disagree.
 // Normals travel between kernels as planes (all x, then all y, then all z): on CPUs the
 // work-item loop then loads and stores whole vectors instead of gathering float4s.
 #include <CL/opencl.hpp>
