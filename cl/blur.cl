@@ -2,10 +2,16 @@
 // vertically, BlurPassCount times). Tap i is weighted by
 //   spatial[|i|]                        a Gaussian with sigma = TAPS / 2 pixels (BlurParams)
 // * max(0, 1 - S * |d_i - (d_0 + i * slope)| / d_0)
+// * clamp(1 + T - |n_i - n_0|, 0, 1)
 // where S = BlurDepthSensitivity and slope is the centre's one-sided depth slope along the pass
 // (from the neighbour nearer in depth). Measuring the distance to that plane instead of to d_0
 // lets sloped surfaces blur like flat ones, while a depth discontinuity (more than 1/S of the
 // depth away from the plane) stops the blur: occlusion does not leak onto unrelated geometry.
+// n is the view-space normal's component along the pass (x for rows, y for columns), T how far
+// it may change at full weight (BlurParams.normal_tolerance; the weight is 0 one unit further):
+// fins, vents, grooves and folds are one continuous surface in depth, but their walls turn the
+// normal, and the weight keeps the dark gap from being averaged with the ridges beside it
+// (docs/ACCURACY.md, fine detail).
 // Taps outside the image or on sky get weight 0. Result: mix(ao_0, weighted mean, strength).
 //
 // The direction is a build option (HORIZONTAL; SSAO_PASS_TAP in screen.h). The spatial weights
@@ -17,7 +23,7 @@
 #endif
 
 __kernel void ssao_blur(__global const float* ao_in, __global const float* depth,
-                        __global float* ao_out, BlurParams p) {
+                        __global const float* normals, __global float* ao_out, BlurParams p) {
   const int width = p.screen.width, height = p.screen.height;
   const float sky_depth = p.screen.sky_depth;
   SSAO_PIXEL(width, height);
@@ -34,6 +40,13 @@ __kernel void ssao_blur(__global const float* ao_in, __global const float* depth
   const float slope = hi ? g_hi : (use_lo ? g_lo : 0.0f);
 
   const float sensitivity = p.depth_sensitivity / d0;
+  // The normals are planar (x, then y, then z): the component along the pass is one plane.
+#ifdef HORIZONTAL
+  __global const float* normal_along = normals;
+#else
+  __global const float* normal_along = normals + (size_t)width * height;
+#endif
+  const float n0 = normal_along[idx];
   // The weights copied out of the argument first: Mesa's rusticl 22.3 (llvmpipe) crashes while
   // compiling reads of p.spatial[10] and beyond inside the tap loop. Unrolled, the copy is
   // the same registers on every driver.
@@ -48,7 +61,9 @@ __kernel void ssao_blur(__global const float* ao_in, __global const float* depth
     const float ai = SSAO_PASS_TAP(ao_in, i);
     const float off = di - (d0 + slope * (float)i);
     const float off_plane = fmax(off, -off);
-    const float w_depth = fmax(0.0f, 1.0f - sensitivity * off_plane);
+    const float dn = SSAO_PASS_TAP(normal_along, i) - n0;
+    const float w_depth = fmax(0.0f, 1.0f - sensitivity * off_plane) *
+                          fmin(1.0f, fmax(0.0f, 1.0f + p.normal_tolerance - fmax(dn, -dn)));
     const float w = (SSAO_PASS_ON_IMAGE(i) & ssao_is_surface(di, sky_depth))
                         ? spatial[i < 0 ? -i : i] * w_depth
                         : 0.0f;

@@ -82,6 +82,7 @@ typedef struct {
   ScreenParams screen;
   int horizontal;                     // build option HORIZONTAL: 1 along rows, 0 along columns
   float strength, depth_sensitivity;  // BlurStrength, BlurDepthSensitivity
+  float normal_tolerance;             // a change of the normal a tap takes at full weight
   int taps;                           // build option TAPS: BlurTapCount
   // Spatial weight of tap |i|, i <= taps: a Gaussian with sigma = taps / 2 pixels. A field, not
   // a table in memory: a load from a buffer cannot leave PoCL's work-item loop (the store may

@@ -1,5 +1,6 @@
 // BlurSSAO's promise: it smooths the ray-casting noise within a surface but does not carry
-// occlusion across a depth discontinuity.
+// occlusion across a depth discontinuity, nor across a turn of the surface that keeps its depth
+// (the walls of a groove).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,6 +13,13 @@
 
 namespace ssao::testing {
 namespace {
+
+// Planar view-space normals (x, y, z planes) all facing the camera.
+std::vector<float> facingNormals(int w, int h) {
+  std::vector<float> n(3 * static_cast<size_t>(w) * h, 0.0f);
+  std::fill(n.begin() + 2 * static_cast<size_t>(w) * h, n.end(), 1.0f);
+  return n;
+}
 
 // A dark foreground square (depth 3, AO 0.2) before a fully lit wall (depth 10, AO 1).
 TEST(Blur, DoesNotLeakAcrossADepthDiscontinuity) {
@@ -31,13 +39,16 @@ TEST(Blur, DoesNotLeakAcrossADepthDiscontinuity) {
                      depth.data());
   cl::Buffer a(dev.state().context(), CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR, bytes, ao.data());
   cl::Buffer b(dev.state().context(), CL_MEM_READ_WRITE, bytes);
+  const std::vector<float> normals = facingNormals(w, h);
+  cl::Buffer d_normals(dev.state().context(), CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, 3 * bytes,
+                       const_cast<float*>(normals.data()));
   const BlurOp blur_h{blurParams(s, kDefaultSSAOSettings, true), Image::Ao, Image::Depth,
-                      Image::AoScratch};
+                      Image::Normals, Image::AoScratch};
   const BlurOp blur_v{blurParams(s, kDefaultSSAOSettings, false), Image::AoScratch, Image::Depth,
-                      Image::Ao};
+                      Image::Normals, Image::Ao};
   for (int pass = 0; pass < 4; ++pass) {
-    kernels.run(blur_h, {&a, &d_depth, &b});
-    kernels.run(blur_v, {&b, &d_depth, &a});
+    kernels.run(blur_h, {&a, &d_depth, &d_normals, &b});
+    kernels.run(blur_v, {&b, &d_depth, &d_normals, &a});
   }
   std::vector<float> out(w * h);
   dev.state().queue().enqueueReadBuffer(a, CL_TRUE, 0, bytes, out.data());
@@ -45,6 +56,53 @@ TEST(Blur, DoesNotLeakAcrossADepthDiscontinuity) {
     const float want = ao[i];  // each side is uniform: blurring within it changes nothing
     ASSERT_NEAR(out[i], want, 1e-5f) << "pixel " << i % w << "," << i / w;
   }
+}
+
+// A zigzag relief seen from the front: facets 4 columns wide that turn left (n.x = -0.8, AO 0.3)
+// and right (n.x = 0.8, AO 1), all at the same depth. The depth weight alone averages the two;
+// the normal weight keeps each facet's own occlusion, as it keeps the dark walls of fins and
+// grooves.
+TEST(Blur, KeepsTheOcclusionOfFacetsThatTurnTheNormal) {
+  const int w = 64, h = 8;
+  const ScreenParams s = testScreen(w, h);
+  const size_t n = static_cast<size_t>(w) * h;
+  std::vector<float> depth(n, 10.0f), ao(n), normals = facingNormals(w, h);
+  auto dark_facet = [](int x) { return x % 8 < 4; };
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const size_t i = static_cast<size_t>(y) * w + x;
+      ao[i] = dark_facet(x) ? 0.3f : 1.0f;
+      normals[i] = dark_facet(x) ? -0.8f : 0.8f;
+      normals[2 * n + i] = 0.6f;
+    }
+  Device& dev = testDevice();
+  Kernels kernels(dev);
+  auto upload = [&](std::vector<float>& v) {
+    return cl::Buffer(dev.state().context(), CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR,
+                      v.size() * sizeof(float), v.data());
+  };
+  cl::Buffer d_depth = upload(depth), d_ao = upload(ao), d_normals = upload(normals);
+  cl::Buffer d_out(dev.state().context(), CL_MEM_READ_WRITE, n * sizeof(float));
+  auto darkFacetMean = [&](float normal_tolerance) {
+    BlurParams p = blurParams(s, kDefaultSSAOSettings, true);
+    p.normal_tolerance = normal_tolerance;
+    kernels.run(BlurOp{p, Image::Ao, Image::Depth, Image::Normals, Image::AoScratch},
+                {&d_ao, &d_depth, &d_normals, &d_out});
+    std::vector<float> out(n);
+    dev.state().queue().enqueueReadBuffer(d_out, CL_TRUE, 0, n * sizeof(float), out.data());
+    double sum = 0;
+    int count = 0;
+    for (int y = 0; y < h; ++y)
+      for (int x = 8; x < w - 8; ++x)
+        if (dark_facet(x)) sum += out[static_cast<size_t>(y) * w + x], ++count;
+    return sum / count;
+  };
+  // A tolerance of 2 takes any change of a unit normal's component: the depth weight alone.
+  const double depth_only = darkFacetMean(2.0f);
+  const double with_normals =
+      darkFacetMean(blurParams(s, kDefaultSSAOSettings, true).normal_tolerance);
+  EXPECT_GT(depth_only, 0.45) << "the depth weight alone averages the facets";
+  EXPECT_NEAR(with_normals, 0.3, 1e-4);
 }
 
 // High-frequency energy: mean |difference| between horizontal neighbours. The AO's own

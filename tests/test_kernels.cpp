@@ -291,24 +291,31 @@ TEST_P(KernelVsReference, BlurBothDirections) {
   Kernels kernels(dev);
   const ScreenParams s = testScreen(w(), h());
   const auto depth = structuredRandomDepth(w(), h(), 5);
+  std::vector<glm::vec3> normals(n());
+  reference::normals(normalsParams(s, false, glm::mat3(1.0f)), depth.data(), nullptr,
+                     normals.data());
+  const auto normals_planar = planarNormals(normals.data(), n());
   std::vector<float> ao(n());
   for (size_t i = 0; i < n(); ++i) ao[i] = static_cast<float>((i * 2654435761u) % 1000) / 999.0f;
-  for (const auto& [taps, strength, sensitivity] :
-       {std::tuple{4, 1.0f, 40.0f}, std::tuple{1, 0.5f, 0.0f}, std::tuple{16, 0.8f, 400.0f}}) {
+  for (const auto& [taps, strength, sensitivity, normal_tolerance] :
+       {std::tuple{4, 1.0f, 40.0f, 0.6f}, std::tuple{1, 0.5f, 0.0f, 2.0f},
+        std::tuple{16, 0.8f, 400.0f, 0.0f}}) {
     for (const int horizontal : {1, 0}) {
       SSAOSettings settings = kDefaultSSAOSettings;
       settings.BlurTapCount = taps;
       settings.BlurStrength = strength;
       settings.BlurDepthSensitivity = sensitivity;
-      const BlurParams args = blurParams(s, settings, horizontal);
+      BlurParams args = blurParams(s, settings, horizontal);
+      args.normal_tolerance = normal_tolerance;
       GuardedBuffer<float> d_ao(dev, n(), ao.data());
       GuardedBuffer<float> d_depth(dev, n(), depth.data());
+      GuardedBuffer<float> d_normals(dev, 3 * n(), normals_planar.data());
       GuardedBuffer<float> d_out(dev, n());
-      kernels.run(BlurOp{args, Image::Ao, Image::Depth, Image::AoScratch},
-                  {&d_ao.buffer(), &d_depth.buffer(), &d_out.buffer()});
+      kernels.run(BlurOp{args, Image::Ao, Image::Depth, Image::Normals, Image::AoScratch},
+                  {&d_ao.buffer(), &d_depth.buffer(), &d_normals.buffer(), &d_out.buffer()});
       const auto got = d_out.read();
       std::vector<float> want(n());
-      reference::blur(args, ao.data(), depth.data(), want.data());
+      reference::blur(args, ao.data(), depth.data(), normals.data(), want.data());
       EXPECT_TRUE(d_out.intact());
       size_t bad = 0;
       for (size_t i = 0; i < n(); ++i)

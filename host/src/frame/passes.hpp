@@ -200,20 +200,20 @@ struct PassInfo<DetailOp> {
 
 struct BlurOp {
   BlurParams params;
-  Image ao_in, depth, ao_out;
+  Image ao_in, depth, normals, ao_out;
 };
 template <>
 struct PassInfo<BlurOp> {
   static constexpr KernelName kernel{"blur", "ssao_blur"};
   static auto images(const BlurOp& o) {
-    return std::tuple(in(o.ao_in), in(o.depth), out(o.ao_out));
+    return std::tuple(in(o.ao_in), in(o.depth), in(o.normals), out(o.ao_out));
   }
   static std::string defines(const BlurOp& o) {
     assert(o.params.taps >= 1 && o.params.taps <= SSAO_MAX_BLUR_TAPS);
     return define("TAPS", o.params.taps) + defineIf("HORIZONTAL", o.params.horizontal);
   }
   static LaunchGrid grid(const BlurOp& o) { return gridOf(o.params.screen); }
-  static PassCost cost(const BlurOp& o) { return {3 * pixels(o.params.screen)}; }
+  static PassCost cost(const BlurOp& o) { return {4 * pixels(o.params.screen)}; }
 };
 
 struct DownsampleOp {

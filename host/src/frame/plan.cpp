@@ -12,6 +12,12 @@ namespace {
 // Upsample: half-resolution samples within this relative depth of the pixel's are blended.
 constexpr float kUpsampleDepthTolerance = 0.05f;
 
+// The blur's weight on the change of the normal along the pass (cl/blur.cl): full up to a
+// change of kBlurNormalTolerance in the normal's component, none from one more. Sharper or
+// earlier cut-offs gained little more over data/ and made the stairs flicker beyond the
+// stability suite's thresholds (docs/ACCURACY.md, fine detail).
+constexpr float kBlurNormalTolerance = 0.6f;
+
 // Double depth: the terrain blur (cl/terrain.cl), at half resolution, reaches kTerrainBlurSpan
 // AO radii each side along the surface with kTerrainBlurTaps taps (h then v); a tap
 // farther from the centre than kTerrainBlurContinuity times its span lies on another surface.
@@ -138,6 +144,7 @@ FramePlan planFrame(const FrameInput& frame, const FrameInputs& inputs,
     plan.scratch = Image::HalfAoScratch;
   }
   plan.depth = depth;
+  plan.normals = normals;
 
   p.add("normals", NormalsOp{normalsParams(work, has_normals, normalsToView(frame)), depth,
                              work_normals_in, normals});
@@ -158,10 +165,10 @@ std::vector<Pass> planBlur(const FramePlan& plan, const SSAOSettings& settings, 
   if (plan.off) return passes;
   const ScreenParams& work = plan.half_scale ? plan.half : plan.full;
   for (int pass = 0; pass < pass_count; ++pass) {
-    passes.push_back(
-        {"blur_h", BlurOp{blurParams(work, settings, true), plan.ao, plan.depth, plan.scratch}});
-    passes.push_back(
-        {"blur_v", BlurOp{blurParams(work, settings, false), plan.scratch, plan.depth, plan.ao}});
+    passes.push_back({"blur_h", BlurOp{blurParams(work, settings, true), plan.ao, plan.depth,
+                                       plan.normals, plan.scratch}});
+    passes.push_back({"blur_v", BlurOp{blurParams(work, settings, false), plan.scratch, plan.depth,
+                                       plan.normals, plan.ao}});
   }
   if (plan.half_scale)
     passes.push_back({"upsample", UpsampleOp{resampleParams(plan.full, false), plan.ao, plan.depth,
@@ -238,8 +245,13 @@ GtaoTables gtaoTables(const SSAOSettings& st, const HorizonSearch& search) {
 
 BlurParams blurParams(const ScreenParams& screen, const SSAOSettings& st, bool horizontal) {
   static_assert(kMaxBlurTapCount == SSAO_MAX_BLUR_TAPS);
-  BlurParams p{
-      screen, horizontal ? 1 : 0, st.BlurStrength, st.BlurDepthSensitivity, st.BlurTapCount, {}};
+  BlurParams p{screen,
+               horizontal ? 1 : 0,
+               st.BlurStrength,
+               st.BlurDepthSensitivity,
+               kBlurNormalTolerance,
+               st.BlurTapCount,
+               {}};
   const std::vector<float> spatial = blurSpatialWeights(st.BlurTapCount);
   std::copy(spatial.begin(), spatial.end(), p.spatial);
   return p;

@@ -23,7 +23,8 @@ struct FramePlan {
   // double-depth combine: what the blur and the upsample read.
   Image ao = Image::Ao, scratch = Image::AoScratch, depth = Image::Depth;
   Image full_depth = Image::Depth;
-  Image output = Image::Ao;  // where the frame's AO ends up
+  Image normals = Image::Normals;  // the work resolution's view-space normals (the blur reads them)
+  Image output = Image::Ao;        // where the frame's AO ends up
   bool half_scale = false;
 };
 

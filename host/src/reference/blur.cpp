@@ -7,10 +7,12 @@
 
 namespace ssao::reference {
 
-void blur(const BlurParams& a, const float* ao_in, const float* depth, float* ao_out) {
+void blur(const BlurParams& a, const float* ao_in, const float* depth, const glm::vec3* normals,
+          float* ao_out) {
   const ScreenParams& s = a.screen;
   const int step_x = a.horizontal, step_y = 1 - a.horizontal;
   const float* spatial = a.spatial;
+  const int axis = a.horizontal ? 0 : 1;  // the normal's component along the pass
   auto surfaceAt = [&](int x, int y, float* d) {
     if (x < 0 || x >= s.width || y < 0 || y >= s.height) return false;
     *d = depth[y * s.width + x];
@@ -34,13 +36,17 @@ void blur(const BlurParams& a, const float* ao_in, const float* depth, float* ao
       const float slope = use_hi ? g_hi : (ok_lo ? g_lo : 0.0f);
 
       const float sensitivity = a.depth_sensitivity / d0;
+      const float n0 = normals[idx][axis];
       float sum = a0 * spatial[0], weight_sum = spatial[0];
       for (int i = -a.taps; i <= a.taps; ++i) {
         float di = 0;
         if (i == 0 || !surfaceAt(x + i * step_x, y + i * step_y, &di)) continue;
+        const int tap = (y + i * step_y) * s.width + x + i * step_x;
         const float off_plane = std::fabs(di - (d0 + slope * i));
-        const float w = spatial[std::abs(i)] * std::max(0.0f, 1.0f - sensitivity * off_plane);
-        sum += w * ao_in[(y + i * step_y) * s.width + x + i * step_x];
+        const float dn = std::fabs(normals[tap][axis] - n0);
+        const float w = spatial[std::abs(i)] * std::max(0.0f, 1.0f - sensitivity * off_plane) *
+                        std::clamp(1.0f + a.normal_tolerance - dn, 0.0f, 1.0f);
+        sum += w * ao_in[tap];
         weight_sum += w;
       }
       ao_out[idx] = a0 + (sum / weight_sum - a0) * a.strength;

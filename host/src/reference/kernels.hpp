@@ -28,7 +28,8 @@ void detail(const DetailParams& p, const DetailTables& tables, const float* dept
             const glm::vec3* normals, float* ao);
 
 // cl/blur.cl: one 1-D pass.
-void blur(const BlurParams& p, const float* ao_in, const float* depth, float* ao_out);
+void blur(const BlurParams& p, const float* ao_in, const float* depth, const glm::vec3* normals,
+          float* ao_out);
 
 // cl/resample.cl. normals may be null (half_normals is then left as it is).
 void downsample(const ResampleParams& p, const float* depth, const glm::vec3* normals,
