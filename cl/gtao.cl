@@ -63,8 +63,7 @@ __kernel void ssao_gtao(__global const float* depth, __global const float* norma
   const float vy = ortho ? 0.0f : -py * inv_p;
   const float vz = ortho ? 1.0f : -pz * inv_p;
 
-  const float r = p.hemisphere.radius *
-                  (1.0f + p.hemisphere.expand_coef * fmax(0.0f, d - p.hemisphere.expand_start));
+  const float r = ssao_hemisphere_radius(p.hemisphere, d);
   const float radius_px = r * 0.5f * width / (scale_x * persp);
   const float falloff_mul = 1.0f / (p.falloff * r);
   const float inv_depth_range2 = 1.0f / (p.hemisphere.depth_range * p.hemisphere.depth_range);

@@ -32,13 +32,19 @@ typedef struct {
   float to_view[9];  // row-major rotation of the input normals into view space
 } NormalsParams;
 
-// The hemisphere raycast.cl and gtao.cl sample around a pixel at depth d: radius r =
-// radius * (1 + expand_coef * max(0, d - expand_start)), scaled by depth_range along the view
-// axis. SSAOSettings' Radius, DepthRange, RadiusExpandStart and RadiusExpandCoef, or their
-// Detail* fields.
+// The hemisphere raycast.cl and gtao.cl sample around a pixel at depth d: its radius is
+// ssao_hemisphere_radius below, scaled by depth_range along the view axis. SSAOSettings' Radius,
+// DepthRange, RadiusExpandStart and RadiusExpandCoef, or their Detail* fields.
 typedef struct {
   float radius, depth_range, expand_start, expand_coef;
 } HemisphereParams;
+
+// radius * (1 + expand_coef * max(0, d - expand_start)), 1 + 0 for a NaN depth; the kernels and
+// the references call this one.
+static inline float ssao_hemisphere_radius(HemisphereParams h, float d) {
+  const float beyond = d > h.expand_start ? d - h.expand_start : 0.0f;
+  return h.radius * (1.0f + h.expand_coef * beyond);
+}
 
 // raycast.cl, ssao_raycast: the base ray casting. Also the ray set of the detail path. Its
 // direction set and tone table (Brightness, Contrast) come from the host, built by the planner.

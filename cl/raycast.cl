@@ -81,8 +81,7 @@ __kernel void ssao_raycast(__global const float* depth, __global const float* no
   const float tx = 1.0f + sign * nx * nx * ba, ty = sign * bc, tz = -sign * nx;
   const float bx = bc, by = sign + ny * ny * ba, bz = -ny;
 
-  const float r = p.hemisphere.radius *
-                  (1.0f + p.hemisphere.expand_coef * fmax(0.0f, d - p.hemisphere.expand_start));
+  const float r = ssao_hemisphere_radius(p.hemisphere, d);
   const float thickness = p.thickness_scale * r;
   const float ox = px + nx * p.normal_bias * r;
   const float oy = py + ny * p.normal_bias * r;

@@ -31,9 +31,7 @@ void gtao(const GtaoParams& a, const GtaoTables& tables, const float* depth,
       const glm::vec3 p = viewPosition(s, x + 0.5f, y + 0.5f, d);
       const glm::vec3 n = normals[idx];
       const glm::vec3 v = towardsEye(s, p);
-      const float r =
-          a.hemisphere.radius *
-          (1.0f + a.hemisphere.expand_coef * std::max(0.0f, d - a.hemisphere.expand_start));
+      const float r = ssao_hemisphere_radius(a.hemisphere, d);
       const float radius_px = r * 0.5f * s.width / (s.scale_x * (s.ortho ? 1.0f : d));
 
       const unsigned h = ssao_noise_rotation(x, y, a.seed, a.tiled);

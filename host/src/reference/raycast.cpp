@@ -35,8 +35,7 @@ int blockedRays(const RaycastParams& a, const std::vector<glm::vec4>& directions
   glm::vec3 t, b;
   basisAround(n, &t, &b);
 
-  const float r = a.hemisphere.radius *
-                  (1.0f + a.hemisphere.expand_coef * std::max(0.0f, d - a.hemisphere.expand_start));
+  const float r = ssao_hemisphere_radius(a.hemisphere, d);
   const float thickness = a.thickness_scale * r;
   const glm::vec3 origin = p + n * a.normal_bias * r;
 
