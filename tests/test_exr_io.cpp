@@ -422,17 +422,42 @@ TEST_F(ExrIo, TruncatedFiles) {
 
 // Rewrites the dataWindow attribute of an EXR in place (name, type "box2i", size 16, then
 // xMin, yMin, xMax, yMax as little-endian int32).
-void patchDataWindow(const std::string& file, int32_t width, int32_t height) {
+// The file's dataWindow attribute rewritten in place: (min_x, min_y) to (max_x, max_y).
+void patchDataWindowBox(const std::string& file, const int32_t (&box_values)[4]) {
   std::string bytes = readBytes(file);
   const std::string tag("dataWindow\0box2i\0", 17);
   const auto at = std::search(bytes.begin(), bytes.end(), tag.begin(), tag.end());
   ASSERT_NE(at, bytes.end()) << file << " has no dataWindow attribute";
   const size_t box = size_t(at - bytes.begin()) + tag.size() + 4;
-  const int32_t values[4] = {0, 0, width - 1, height - 1};
   for (int i = 0; i < 4; ++i)
     for (int b = 0; b < 4; ++b)
-      bytes[box + 4 * i + b] = char((uint32_t(values[i]) >> (8 * b)) & 0xff);
+      bytes[box + 4 * i + b] = char((uint32_t(box_values[i]) >> (8 * b)) & 0xff);
   writeBytes(file, bytes);
+}
+
+void patchDataWindow(const std::string& file, int32_t width, int32_t height) {
+  patchDataWindowBox(file, {0, 0, width - 1, height - 1});
+}
+
+// A data window from INT32_MIN to INT32_MAX on both axes: 2^32 on each side, whose pixel count
+// overflows 64 bits. It is one line naming the file (the sanitizer suite would see an overflow).
+TEST_F(ExrIo, DataWindowOfTheWholeIntRangeIsRefused) {
+  TestImage image;
+  image.width = 4;
+  image.height = 4;
+  image.channels = {{"Z", std::vector<float>(16, 1.0f)}};
+  writeExr(path("whole_range.exr"), image);
+  const int32_t lo = std::numeric_limits<int32_t>::min(), hi = std::numeric_limits<int32_t>::max();
+  patchDataWindowBox(path("whole_range.exr"), {lo, lo, hi, hi});
+  try {
+    readGBuffer(path("whole_range.exr"), {});
+    ADD_FAILURE() << "read a 2^32 x 2^32 data window";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("whole_range.exr"), std::string::npos) << what;
+    EXPECT_NE(what.find("4294967296x4294967296"), std::string::npos) << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+  }
 }
 
 // A small file whose header declares a huge image is refused from its size, before the pixels

@@ -21,6 +21,12 @@ namespace {
 // Far beyond any G-buffer; a corrupt header claiming more is refused before allocating.
 constexpr int64_t kMaxPixels = int64_t{1} << 28;
 
+// width * height > kMaxPixels for positive sizes, without the product: each side of a data
+// window may be 2^32 - 1, and the product of two such overflows.
+bool tooManyPixels(int64_t width, int64_t height) {
+  return width > kMaxPixels / height;
+}
+
 // Scan lines per chunk of a compression (OpenEXR's numLinesInBuffer); unknown ones count as
 // the largest, which keeps the bound below conservative.
 int64_t linesPerChunk(Imf::Compression compression) {
@@ -81,7 +87,7 @@ void checkFileSize(const std::string& path, const Imf::Header& header) {
   const Imath::Box2i window = header.dataWindow();
   const int64_t width = int64_t{window.max.x} - window.min.x + 1;
   const int64_t height = int64_t{window.max.y} - window.min.y + 1;
-  if (width <= 0 || height <= 0 || width * height > kMaxPixels) return;  // said elsewhere
+  if (width <= 0 || height <= 0 || tooManyPixels(width, height)) return;  // said elsewhere
   int64_t chunks = 0, needed = 0;
   if (header.hasTileDescription()) {
     const Imf::TileDescription& tiles = header.tileDescription();
@@ -219,7 +225,7 @@ ImageSize dataWindowSize(const std::string& path, const Imath::Box2i& window) {
   const int64_t width = int64_t{window.max.x} - window.min.x + 1;
   const int64_t height = int64_t{window.max.y} - window.min.y + 1;
   if (width <= 0 || height <= 0) throw Error("EXR '" + path + "' has an empty data window");
-  if (width * height > kMaxPixels) {
+  if (tooManyPixels(width, height)) {
     throw Error("EXR '" + path + "' data window " + std::to_string(width) + "x" +
                 std::to_string(height) + " is too large");
   }
