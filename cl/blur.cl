@@ -62,10 +62,10 @@ __kernel void ssao_blur(__global const float* ao_in, __global const float* depth
     const float off = di - (d0 + slope * (float)i);
     const float off_plane = fmax(off, -off);
     const float dn = SSAO_PASS_TAP(normal_along, i) - n0;
-    const float w_depth = fmax(0.0f, 1.0f - sensitivity * off_plane) *
-                          fmin(1.0f, fmax(0.0f, 1.0f + p.normal_tolerance - fmax(dn, -dn)));
+    const float w_surface = fmax(0.0f, 1.0f - sensitivity * off_plane) *
+                            fmin(1.0f, fmax(0.0f, 1.0f + p.normal_tolerance - fmax(dn, -dn)));
     const float w = (SSAO_PASS_ON_IMAGE(i) & ssao_is_surface(di, sky_depth))
-                        ? spatial[i < 0 ? -i : i] * w_depth
+                        ? spatial[i < 0 ? -i : i] * w_surface
                         : 0.0f;
     sum += w * ai;
     weight_sum += w;

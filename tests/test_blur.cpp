@@ -39,9 +39,9 @@ TEST(Blur, DoesNotLeakAcrossADepthDiscontinuity) {
                      depth.data());
   cl::Buffer a(dev.state().context(), CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR, bytes, ao.data());
   cl::Buffer b(dev.state().context(), CL_MEM_READ_WRITE, bytes);
-  const std::vector<float> normals = facingNormals(w, h);
+  std::vector<float> normals = facingNormals(w, h);
   cl::Buffer d_normals(dev.state().context(), CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, 3 * bytes,
-                       const_cast<float*>(normals.data()));
+                       normals.data());
   const BlurOp blur_h{blurParams(s, kDefaultSSAOSettings, true), Image::Ao, Image::Depth,
                       Image::Normals, Image::AoScratch};
   const BlurOp blur_v{blurParams(s, kDefaultSSAOSettings, false), Image::AoScratch, Image::Depth,

@@ -421,8 +421,7 @@ TEST_F(ExrIo, TruncatedFiles) {
 }
 
 // Rewrites the dataWindow attribute of an EXR in place (name, type "box2i", size 16, then
-// xMin, yMin, xMax, yMax as little-endian int32).
-// The file's dataWindow attribute rewritten in place: (min_x, min_y) to (max_x, max_y).
+// xMin, yMin, xMax, yMax as little-endian int32): box_values is {xMin, yMin, xMax, yMax}.
 void patchDataWindowBox(const std::string& file, const int32_t (&box_values)[4]) {
   std::string bytes = readBytes(file);
   const std::string tag("dataWindow\0box2i\0", 17);
