@@ -2,11 +2,12 @@
 // profiling events, on an analytic frame (a sphere and a box-like crease on a floor). With
 // --reference it also times the scalar C++ reference on the same frame and prints the ratio.
 //
-//   ssao_bench [--width 1920] [--height 1080] [--repeat 15] [--warmup 3] [--device SUBSTRING]
-//              [--preset NAME] [--set NAME=VALUE ...] [--reference]
+//   ssao_bench [--width 1920] [--height 1080] [--input FILE.exr] [--repeat 15] [--warmup 3]
+//              [--device SUBSTRING] [--preset NAME] [--set NAME=VALUE ...] [--reference]
 // --preset and --set choose the settings and config variables exactly as `ssao render` does
 // (ssao::configure): the preset defaults to the method of r_ssao_method. The frame's floor
-// doubles as its terrain for r_double_depth_ssao.
+// doubles as its terrain for r_double_depth_ssao. --input FILE.exr times a G-buffer of one's
+// own instead, at its size, with its camera found as `ssao render` finds it.
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
@@ -18,9 +19,11 @@
 #include <vector>
 
 #include "bench_frame.hpp"
+#include "ssao/camera_source.hpp"
 #include "ssao/device.hpp"
 #include "ssao/effect.hpp"
 #include "ssao/error.hpp"
+#include "ssao/frame_io.hpp"
 
 namespace {
 
@@ -35,7 +38,7 @@ std::map<std::string, double> passMedians(const ssao::bench::FrameSamples& sampl
 
 int main(int argc, char** argv) {
   int width = 1920, height = 1080, repeat = 15, warmup = 3;
-  std::string device_selector, preset;
+  std::string device_selector, preset, input;
   bool with_reference = false;
   std::vector<std::pair<std::string, std::string>> sets;
   for (int i = 1; i < argc; ++i) {
@@ -51,6 +54,8 @@ int main(int argc, char** argv) {
       width = std::atoi(next().c_str());
     else if (a == "--height")
       height = std::atoi(next().c_str());
+    else if (a == "--input")
+      input = next();
     else if (a == "--repeat")
       repeat = std::max(1, std::atoi(next().c_str()));
     else if (a == "--warmup")
@@ -84,7 +89,15 @@ int main(int argc, char** argv) {
   const ssao::SSAOSettings& settings = config.settings;
   const ssao::ConfigVars& vars = config.vars;
   try {
-    const ssao::bench::BenchFrame bench = ssao::bench::benchFrame(width, height);
+    ssao::bench::BenchFrame bench;
+    if (input.empty()) {
+      bench = ssao::bench::benchFrame(width, height);
+    } else {
+      bench.gbuffer = ssao::readFrame(input, {});
+      bench.camera = ssao::resolveCamera({}, input, bench.gbuffer).camera;
+      width = bench.width = bench.gbuffer.width;
+      height = bench.height = bench.gbuffer.height;
+    }
     const ssao::FrameInput frame = bench.input();
 
     ssao::Device device(device_selector);
@@ -93,8 +106,8 @@ int main(int argc, char** argv) {
     const auto per_kernel = passMedians(samples);
     const double total = ssao::bench::median(samples.totals);
     std::cout << "device: " << effect->deviceName() << "\n"
-              << "frame: " << width << "x" << height << ", preset " << config.preset
-              << ", median of " << repeat << " after " << warmup
+              << "frame: " << (input.empty() ? "" : input + ", ") << width << "x" << height
+              << ", preset " << config.preset << ", median of " << repeat << " after " << warmup
               << " warm-up (OpenCL profiling events)\n";
     std::cout << "config:";
     for (const auto& v : ssao::configVarValues(vars)) std::cout << " " << v.name << "=" << v.value;

@@ -17,59 +17,65 @@
 // The direction is a build option (HORIZONTAL; SSAO_PASS_TAP in screen.h). The spatial weights
 // are a field of BlurParams (see there).
 #include "screen.h"
+#include "tiles.h"
 
 #ifndef TAPS
 #define TAPS 4
 #endif
 
 __kernel void ssao_blur(__global const float* ao_in, __global const float* depth,
-                        __global const float* normals, __global float* ao_out, BlurParams p) {
+                        __global const float* normals, __global const int* tiles,
+                        __global float* ao_out, BlurParams p) {
   const int width = p.screen.width, height = p.screen.height;
   const float sky_depth = p.screen.sky_depth;
   SSAO_PIXEL(width, height);
   const float a0 = ao_in[idx];
-  const float d_raw = depth[idx];
-  const int surface = ssao_is_surface(d_raw, sky_depth);
-  const float d0 = surface ? d_raw : 1.0f;
+  float out = a0;  // sky keeps its AO
+  // A work-group within a tile of sky has nothing to blur (tiles.h).
+  if (ssao_group_has_surface(tiles, width)) {
+    const float d_raw = depth[idx];
+    const int surface = ssao_is_surface(d_raw, sky_depth);
+    const float d0 = surface ? d_raw : 1.0f;
 
-  const float d_lo = SSAO_PASS_TAP(depth, -1), d_hi = SSAO_PASS_TAP(depth, 1);
-  const int use_lo = SSAO_PASS_ON_IMAGE(-1) & ssao_is_surface(d_lo, sky_depth);
-  const int use_hi = SSAO_PASS_ON_IMAGE(1) & ssao_is_surface(d_hi, sky_depth);
-  const float g_lo = d0 - d_lo, g_hi = d_hi - d0;
-  const int hi = use_hi & (!use_lo | (g_hi * g_hi < g_lo * g_lo));
-  const float slope = hi ? g_hi : (use_lo ? g_lo : 0.0f);
+    const float d_lo = SSAO_PASS_TAP(depth, -1), d_hi = SSAO_PASS_TAP(depth, 1);
+    const int use_lo = SSAO_PASS_ON_IMAGE(-1) & ssao_is_surface(d_lo, sky_depth);
+    const int use_hi = SSAO_PASS_ON_IMAGE(1) & ssao_is_surface(d_hi, sky_depth);
+    const float g_lo = d0 - d_lo, g_hi = d_hi - d0;
+    const int hi = use_hi & (!use_lo | (g_hi * g_hi < g_lo * g_lo));
+    const float slope = hi ? g_hi : (use_lo ? g_lo : 0.0f);
 
-  const float sensitivity = p.depth_sensitivity / d0;
-  // The normals are planar (x, then y, then z): the component along the pass is one plane.
+    const float sensitivity = p.depth_sensitivity / d0;
+    // The normals are planar (x, then y, then z): the component along the pass is one plane.
 #ifdef HORIZONTAL
-  __global const float* normal_along = normals;
+    __global const float* normal_along = normals;
 #else
-  __global const float* normal_along = normals + (size_t)width * height;
+    __global const float* normal_along = normals + (size_t)width * height;
 #endif
-  const float n0 = normal_along[idx];
-  // The weights copied out of the argument first: Mesa's rusticl 22.3 (llvmpipe) crashes while
-  // compiling reads of p.spatial[10] and beyond inside the tap loop. Unrolled, the copy is
-  // the same registers on every driver.
-  float spatial[TAPS + 1];
+    const float n0 = normal_along[idx];
+    // The weights copied out of the argument first: Mesa's rusticl 22.3 (llvmpipe) crashes while
+    // compiling reads of p.spatial[10] and beyond inside the tap loop. Unrolled, the copy is
+    // the same registers on every driver.
+    float spatial[TAPS + 1];
 #pragma unroll
-  for (int k = 0; k <= TAPS; ++k) spatial[k] = p.spatial[k];
-  float sum = a0 * spatial[0], weight_sum = spatial[0];
+    for (int k = 0; k <= TAPS; ++k) spatial[k] = p.spatial[k];
+    float sum = a0 * spatial[0], weight_sum = spatial[0];
 #pragma unroll
-  for (int i = -TAPS; i <= TAPS; ++i) {
-    if (i == 0) continue;  // resolved at compile time: the loop is unrolled
-    const float di = SSAO_PASS_TAP(depth, i);
-    const float ai = SSAO_PASS_TAP(ao_in, i);
-    const float off = di - (d0 + slope * (float)i);
-    const float off_plane = fmax(off, -off);
-    const float dn = SSAO_PASS_TAP(normal_along, i) - n0;
-    const float w_surface = fmax(0.0f, 1.0f - sensitivity * off_plane) *
-                            fmin(1.0f, fmax(0.0f, 1.0f + p.normal_tolerance - fmax(dn, -dn)));
-    const float w = (SSAO_PASS_ON_IMAGE(i) & ssao_is_surface(di, sky_depth))
-                        ? spatial[i < 0 ? -i : i] * w_surface
-                        : 0.0f;
-    sum += w * ai;
-    weight_sum += w;
+    for (int i = -TAPS; i <= TAPS; ++i) {
+      if (i == 0) continue;  // resolved at compile time: the loop is unrolled
+      const float di = SSAO_PASS_TAP(depth, i);
+      const float ai = SSAO_PASS_TAP(ao_in, i);
+      const float off = di - (d0 + slope * (float)i);
+      const float off_plane = fmax(off, -off);
+      const float dn = SSAO_PASS_TAP(normal_along, i) - n0;
+      const float w_surface = fmax(0.0f, 1.0f - sensitivity * off_plane) *
+                              fmin(1.0f, fmax(0.0f, 1.0f + p.normal_tolerance - fmax(dn, -dn)));
+      const float w = (SSAO_PASS_ON_IMAGE(i) & ssao_is_surface(di, sky_depth))
+                          ? spatial[i < 0 ? -i : i] * w_surface
+                          : 0.0f;
+      sum += w * ai;
+      weight_sum += w;
+    }
+    out = surface ? a0 + (sum / weight_sum - a0) * p.strength : a0;
   }
-  const float out = surface ? a0 + (sum / weight_sum - a0) * p.strength : a0;
   if (gx < width && gy < height) ao_out[idx] = out;
 }

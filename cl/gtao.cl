@@ -30,6 +30,7 @@
 #include "horizon.h"
 #include "rotation.h"
 #include "screen.h"
+#include "tiles.h"
 
 #ifndef SLICE_COUNT
 #define SLICE_COUNT 2
@@ -46,113 +47,119 @@
 __constant float slice_rotation[2 * SLICE_COUNT] = {SLICE_ROTATIONS};
 
 __kernel void ssao_gtao(__global const float* depth, __global const float* normals,
-                        __global float* ao_out, GtaoParams p, __constant float* tone_table) {
+                        __global const int* tiles, __global float* ao_out, GtaoParams p,
+                        __constant float* tone_table) {
   SSAO_SCREEN(p.screen);
   SSAO_PIXEL(width, height);
-  const float d_raw = depth[idx];
-  const int surface = ssao_is_surface(d_raw, sky_depth);
-  const float d = surface ? d_raw : 1.0f;
+  float ao = 1.0f;  // sky: open, exactly
+  // A work-group within a tile of sky has nothing to sample (tiles.h).
+  if (ssao_group_has_surface(tiles, width)) {
+    const float d_raw = depth[idx];
+    const int surface = ssao_is_surface(d_raw, sky_depth);
+    const float d = surface ? d_raw : 1.0f;
 
-  const float persp = ortho ? 1.0f : d;
-  const float px = SSAO_VIEW_X(x, d), py = SSAO_VIEW_Y(y, d), pz = -d;
-  const int plane = width * height;
-  const float nx = normals[idx], ny = normals[plane + idx], nz = normals[2 * plane + idx];
-  // Towards the eye: +Z for orthographic cameras.
-  const float inv_p = 1.0f / sqrt(px * px + py * py + pz * pz);
-  const float vx = ortho ? 0.0f : -px * inv_p;
-  const float vy = ortho ? 0.0f : -py * inv_p;
-  const float vz = ortho ? 1.0f : -pz * inv_p;
+    const float persp = ortho ? 1.0f : d;
+    const float px = SSAO_VIEW_X(x, d), py = SSAO_VIEW_Y(y, d), pz = -d;
+    const int plane = width * height;
+    const float nx = normals[idx], ny = normals[plane + idx], nz = normals[2 * plane + idx];
+    // Towards the eye: +Z for orthographic cameras.
+    const float inv_p = 1.0f / sqrt(px * px + py * py + pz * pz);
+    const float vx = ortho ? 0.0f : -px * inv_p;
+    const float vy = ortho ? 0.0f : -py * inv_p;
+    const float vz = ortho ? 1.0f : -pz * inv_p;
 
-  const float r = ssao_hemisphere_radius(p.hemisphere, d);
-  const float radius_px = r * 0.5f * width / (scale_x * persp);
-  const float falloff_mul = 1.0f / (p.falloff * r);
-  const float inv_depth_range2 = 1.0f / (p.hemisphere.depth_range * p.hemisphere.depth_range);
+    const float r = ssao_hemisphere_radius(p.hemisphere, d);
+    const float radius_px = r * 0.5f * width / (scale_x * persp);
+    const float falloff_mul = 1.0f / (p.falloff * r);
+    const float inv_depth_range2 = 1.0f / (p.hemisphere.depth_range * p.hemisphere.depth_range);
 
-  const uint h = ssao_noise_rotation((uint)x, (uint)y, p.seed, SSAO_TILED);
-  const float jitter = ssao_noise_jitter((uint)x, (uint)y, p.seed, SSAO_TILED, h);
-  const float c0 = ssao_rotation_cos(h), s0 = ssao_rotation_sin(h);
+    const uint h = ssao_noise_rotation((uint)x, (uint)y, p.seed, SSAO_TILED);
+    const float jitter = ssao_noise_jitter((uint)x, (uint)y, p.seed, SSAO_TILED, h);
+    const float c0 = ssao_rotation_cos(h), s0 = ssao_rotation_sin(h);
 
-  // view.x of pixel column ix at depth 1 is ix * cx1 + cx0 (rows likewise).
-  const float cx1 = 2.0f * scale_x / width, cx0 = (1.0f / width - 1.0f) * scale_x;
-  const float cy1 = -2.0f * scale_y / height, cy0 = (1.0f - 1.0f / height) * scale_y;
-  const float fx_c = x + 0.5f, fy_c = y + 0.5f;
-  const float plane_epsilon = p.depth_epsilon * d;
+    // view.x of pixel column ix at depth 1 is ix * cx1 + cx0 (rows likewise).
+    const float cx1 = 2.0f * scale_x / width, cx0 = (1.0f / width - 1.0f) * scale_x;
+    const float cy1 = -2.0f * scale_y / height, cy0 = (1.0f - 1.0f / height) * scale_y;
+    const float fx_c = x + 0.5f, fy_c = y + 0.5f;
+    const float plane_epsilon = p.depth_epsilon * d;
 
-  float visible = 0.0f, open = 0.0f;
+    float visible = 0.0f, open = 0.0f;
 #pragma unroll
-  for (int s = 0; s < SLICE_COUNT; ++s) {
-    // The slice's direction in view space (x right, y up); on screen rows grow downwards.
-    const float cr = slice_rotation[2 * s], sr = slice_rotation[2 * s + 1];
-    const float dx = c0 * cr - s0 * sr, dy = s0 * cr + c0 * sr;
-    // Its in-plane direction orthogonal to the view vector, and the plane's axis.
-    const float dv = dx * vx + dy * vy;
-    const float ox = dx - dv * vx, oy = dy - dv * vy, oz = -dv * vz;
-    float ax = oy * vz - oz * vy, ay = oz * vx - ox * vz, az = ox * vy - oy * vx;
-    const float inv_a = 1.0f / sqrt(ax * ax + ay * ay + az * az);
-    ax *= inv_a;
-    ay *= inv_a;
-    az *= inv_a;
-    // The normal projected into the slice: its length weights the slice, its angle n to the
-    // view vector (signed towards +direction; only its cosine and sine are needed) centres the
-    // visible half circle.
-    const float na = nx * ax + ny * ay + nz * az;
-    const float qx = nx - ax * na, qy = ny - ay * na, qz = nz - az * na;
-    const float q_len = sqrt(qx * qx + qy * qy + qz * qz);
-    const float cos_n = fmin(1.0f, fmax(0.0f, (qx * vx + qy * vy + qz * vz) / fmax(q_len, 1e-20f)));
-    const float sign_n = qx * ox + qy * oy + qz * oz < 0.0f ? -1.0f : 1.0f;
-    const float sin_n = sign_n * sqrt(1.0f - cos_n * cos_n);
-    // The lowest horizons: the tangent plane, cos(n + pi/2) and cos(n - pi/2).
-    const float low0 = -sin_n, low1 = sin_n;
-    float hc0 = low0, hc1 = low1;
+    for (int s = 0; s < SLICE_COUNT; ++s) {
+      // The slice's direction in view space (x right, y up); on screen rows grow downwards.
+      const float cr = slice_rotation[2 * s], sr = slice_rotation[2 * s + 1];
+      const float dx = c0 * cr - s0 * sr, dy = s0 * cr + c0 * sr;
+      // Its in-plane direction orthogonal to the view vector, and the plane's axis.
+      const float dv = dx * vx + dy * vy;
+      const float ox = dx - dv * vx, oy = dy - dv * vy, oz = -dv * vz;
+      float ax = oy * vz - oz * vy, ay = oz * vx - ox * vz, az = ox * vy - oy * vx;
+      const float inv_a = 1.0f / sqrt(ax * ax + ay * ay + az * az);
+      ax *= inv_a;
+      ay *= inv_a;
+      az *= inv_a;
+      // The normal projected into the slice: its length weights the slice, its angle n to the
+      // view vector (signed towards +direction; only its cosine and sine are needed) centres the
+      // visible half circle.
+      const float na = nx * ax + ny * ay + nz * az;
+      const float qx = nx - ax * na, qy = ny - ay * na, qz = nz - az * na;
+      const float q_len = sqrt(qx * qx + qy * qy + qz * qz);
+      const float cos_n =
+          fmin(1.0f, fmax(0.0f, (qx * vx + qy * vy + qz * vz) / fmax(q_len, 1e-20f)));
+      const float sign_n = qx * ox + qy * oy + qz * oz < 0.0f ? -1.0f : 1.0f;
+      const float sin_n = sign_n * sqrt(1.0f - cos_n * cos_n);
+      // The lowest horizons: the tangent plane, cos(n + pi/2) and cos(n - pi/2).
+      const float low0 = -sin_n, low1 = sin_n;
+      float hc0 = low0, hc1 = low1;
 #pragma unroll
-    for (int j = 0; j < STEP_COUNT; ++j) {
-      const float off = fmax(((float)j + jitter) * (1.0f / STEP_COUNT) * radius_px, 1.0f);
+      for (int j = 0; j < STEP_COUNT; ++j) {
+        const float off = fmax(((float)j + jitter) * (1.0f / STEP_COUNT) * radius_px, 1.0f);
 #pragma unroll
-      for (int side = 0; side < 2; ++side) {
-        const float dir = side == 0 ? 1.0f : -1.0f;
-        const float fx = fx_c + dir * off * dx, fy = fy_c - dir * off * dy;
-        const int inside = fx >= 0.0f && fx < width && fy >= 0.0f && fy < height;
-        const int ix = inside ? (int)fx : x, iy = inside ? (int)fy : y;
-        const float db = depth[iy * width + ix];
-        const float persp_b = ortho ? 1.0f : db;
-        const float sx = ((float)ix * cx1 + cx0) * persp_b - px;
-        const float sy = ((float)iy * cy1 + cy0) * persp_b - py;
-        const float sz = -db - pz;
-        const float len2 = sx * sx + sy * sy + sz * sz;
-        // Only a point above the tangent plane raises the horizon. Steps snap to pixel centres,
-        // off the slice by up to half a pixel: on a plane at a grazing angle that alone would
-        // lift the horizon, as it would for the ray casting (raycast.cl).
-        const float above = sx * nx + sy * ny + sz * nz;
-        const int valid = inside && ssao_is_surface(db, sky_depth) && len2 > 0.0f;
-        const int raises = valid && above > plane_epsilon;
-        const float shc_raw = (sx * vx + sy * vy + sz * vz) / sqrt(valid ? len2 : 1.0f);
-        const float dist = sqrt(sx * sx + sy * sy + sz * sz * inv_depth_range2);
-        const float w = valid ? fmin(1.0f, fmax(0.0f, (r - dist) * falloff_mul)) : 0.0f;
-        const float low = side == 0 ? low0 : low1;
-        // A sample on or below the tangent plane stands at the lowest horizon: it cannot raise
-        // the horizon, but it does let it sink back (thin occluders).
-        const float shc = raises ? low + (shc_raw - low) * w : low;
-        const float hc = side == 0 ? hc0 : hc1;
-        const float next = valid ? fmax(shc, hc + (shc - hc) * p.thin_occluder * w) : hc;
-        hc0 = side == 0 ? next : hc0;
-        hc1 = side == 0 ? hc1 : next;
+        for (int side = 0; side < 2; ++side) {
+          const float dir = side == 0 ? 1.0f : -1.0f;
+          const float fx = fx_c + dir * off * dx, fy = fy_c - dir * off * dy;
+          const int inside = fx >= 0.0f && fx < width && fy >= 0.0f && fy < height;
+          const int ix = inside ? (int)fx : x, iy = inside ? (int)fy : y;
+          const float db = depth[iy * width + ix];
+          const float persp_b = ortho ? 1.0f : db;
+          const float sx = ((float)ix * cx1 + cx0) * persp_b - px;
+          const float sy = ((float)iy * cy1 + cy0) * persp_b - py;
+          const float sz = -db - pz;
+          const float len2 = sx * sx + sy * sy + sz * sz;
+          // Only a point above the tangent plane raises the horizon. Steps snap to pixel centres,
+          // off the slice by up to half a pixel: on a plane at a grazing angle that alone would
+          // lift the horizon, as it would for the ray casting (raycast.cl).
+          const float above = sx * nx + sy * ny + sz * nz;
+          const int valid = inside && ssao_is_surface(db, sky_depth) && len2 > 0.0f;
+          const int raises = valid && above > plane_epsilon;
+          const float shc_raw = (sx * vx + sy * vy + sz * vz) / sqrt(valid ? len2 : 1.0f);
+          const float dist = sqrt(sx * sx + sy * sy + sz * sz * inv_depth_range2);
+          const float w = valid ? fmin(1.0f, fmax(0.0f, (r - dist) * falloff_mul)) : 0.0f;
+          const float low = side == 0 ? low0 : low1;
+          // A sample on or below the tangent plane stands at the lowest horizon: it cannot raise
+          // the horizon, but it does let it sink back (thin occluders).
+          const float shc = raises ? low + (shc_raw - low) * w : low;
+          const float hc = side == 0 ? hc0 : hc1;
+          const float next = valid ? fmax(shc, hc + (shc - hc) * p.thin_occluder * w) : hc;
+          hc0 = side == 0 ? next : hc0;
+          hc1 = side == 0 ? hc1 : next;
+        }
       }
+      // Horizons within [n - pi/2, n + pi/2]: no lower than the tangent plane.
+      hc0 = fmin(1.0f, fmax(hc0, low0));
+      hc1 = fmin(1.0f, fmax(hc1, low1));
+      const float h1 = ssao_acos(hc0), sin_h1 = sqrt(1.0f - hc0 * hc0);
+      const float h0 = -ssao_acos(hc1), sin_h0 = -sqrt(1.0f - hc1 * hc1);
+      const float arc0 = ssao_horizon_arc(h0, hc1, sin_h0, cos_n, sin_n);
+      const float arc1 = ssao_horizon_arc(h1, hc0, sin_h1, cos_n, sin_n);
+      visible += q_len * (arc0 + arc1);
+      open += q_len * (cos_n + sign_n * ssao_acos(cos_n) * sin_n);
     }
-    // Horizons within [n - pi/2, n + pi/2]: no lower than the tangent plane.
-    hc0 = fmin(1.0f, fmax(hc0, low0));
-    hc1 = fmin(1.0f, fmax(hc1, low1));
-    const float h1 = ssao_acos(hc0), sin_h1 = sqrt(1.0f - hc0 * hc0);
-    const float h0 = -ssao_acos(hc1), sin_h0 = -sqrt(1.0f - hc1 * hc1);
-    const float arc0 = ssao_horizon_arc(h0, hc1, sin_h0, cos_n, sin_n);
-    const float arc1 = ssao_horizon_arc(h1, hc0, sin_h1, cos_n, sin_n);
-    visible += q_len * (arc0 + arc1);
-    open += q_len * (cos_n + sign_n * ssao_acos(cos_n) * sin_n);
+    const float visibility = fmin(1.0f, fmax(0.0f, visible / fmax(open, 1e-20f)));
+    const float u = (1.0f - visibility) * 255.0f;
+    const int i0 = min((int)u, 254);
+    const float f = u - (float)i0;
+    const float toned = tone_table[i0] + (tone_table[i0 + 1] - tone_table[i0]) * f;
+    ao = surface ? toned : 1.0f;
   }
-  const float visibility = fmin(1.0f, fmax(0.0f, visible / fmax(open, 1e-20f)));
-  const float u = (1.0f - visibility) * 255.0f;
-  const int i0 = min((int)u, 254);
-  const float f = u - (float)i0;
-  const float toned = tone_table[i0] + (tone_table[i0 + 1] - tone_table[i0]) * f;
-  const float ao = surface ? toned : 1.0f;  // sky: open, exactly
   if (gx < width && gy < height) ao_out[idx] = ao;
 }

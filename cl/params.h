@@ -32,6 +32,17 @@ typedef struct {
   float to_view[9];  // row-major rotation of the input normals into view space
 } NormalsParams;
 
+// tiles.cl: which tiles of SSAO_TILE_WIDTH x SSAO_TILE_HEIGHT pixels hold a surface (tile
+// (tx, ty) covers columns tx * SSAO_TILE_WIDTH onwards, rows ty * SSAO_TILE_HEIGHT onwards). A
+// work-group of the ray casting or the horizon search that lies within a tile of sky skips all
+// of its work (tiles.h).
+#define SSAO_TILE_WIDTH 64
+#define SSAO_TILE_HEIGHT 4
+typedef struct {
+  ScreenParams screen;
+  int tiles_x, tiles_y;  // ceil(width / SSAO_TILE_WIDTH), ceil(height / SSAO_TILE_HEIGHT)
+} SurfaceTilesParams;
+
 // The hemisphere raycast.cl and gtao.cl sample around a pixel at depth d: its radius is
 // ssao_hemisphere_radius below, scaled by depth_range along the view axis. SSAOSettings' Radius,
 // DepthRange, RadiusExpandStart and RadiusExpandCoef, or their Detail* fields.

@@ -29,13 +29,14 @@
 // Written for PoCL's work-item loop vectoriser as much as for GPUs: scalar float arithmetic
 // only, no calls to transcendental functions (the rotation comes from polynomials), fully
 // unrolled loops (RAY_COUNT and STEP_COUNT are build options), one body in the kernel itself
-// (moved into a helper function, the same code stops vectorising), and no branch but the final
-// masked store. Brightness/Contrast come from a table indexed by the number of blocked rays
-// (tone_table[b] = clamp(Brightness * (1 - b / RAY_COUNT)^Contrast, 0, 1), built on the host):
-// exact, and no pow().
+// (moved into a helper function, the same code stops vectorising), and no branch but the
+// work-group's (tiles.h) and the final masked store. Brightness/Contrast come from a table
+// indexed by the number of blocked rays (tone_table[b] = clamp(Brightness * (1 - b /
+// RAY_COUNT)^Contrast, 0, 1), built on the host): exact, and no pow().
 #include "hash.h"
 #include "rotation.h"
 #include "screen.h"
+#include "tiles.h"
 
 #ifndef RAY_COUNT
 #define RAY_COUNT 8
@@ -58,101 +59,115 @@ __constant float ray_directions[3 * RAY_COUNT] = {RAY_DIRECTIONS};
 
 #ifdef DETAIL_PATH
 __kernel void ssao_detail(__global const float* depth, __global const float* normals,
-                          __global float* ao_out, DetailParams dp) {
+                          __global const int* tiles, __global float* ao_out, DetailParams dp) {
   const RaycastParams p = dp.rays;
 #else
 __kernel void ssao_raycast(__global const float* depth, __global const float* normals,
-                           __global float* ao_out, RaycastParams p, __constant float* tone_table) {
+                           __global const int* tiles, __global float* ao_out, RaycastParams p,
+                           __constant float* tone_table) {
 #endif
   SSAO_SCREEN(p.screen);
   SSAO_PIXEL(width, height);
-  const float d_raw = depth[idx];
-  const int surface = ssao_is_surface(d_raw, sky_depth);
-  const float d = surface ? d_raw : 1.0f;
+#ifdef DETAIL_PATH
+  float factor = 1.0f;  // sky keeps its AO
+#else
+  float ao = 1.0f;  // sky: open, exactly
+#endif
+  // A work-group within a tile of sky has nothing to sample (tiles.h).
+  if (ssao_group_has_surface(tiles, width)) {
+    const float d_raw = depth[idx];
+    const int surface = ssao_is_surface(d_raw, sky_depth);
+    const float d = surface ? d_raw : 1.0f;
 
-  const float px = SSAO_VIEW_X(x, d), py = SSAO_VIEW_Y(y, d), pz = -d;
-  const int plane = width * height;  // normals are planar: x, then y, then z
-  const float nx = normals[idx], ny = normals[plane + idx], nz = normals[2 * plane + idx];
+    const float px = SSAO_VIEW_X(x, d), py = SSAO_VIEW_Y(y, d), pz = -d;
+    const int plane = width * height;  // normals are planar: x, then y, then z
+    const float nx = normals[idx], ny = normals[plane + idx], nz = normals[2 * plane + idx];
 
-  // Orthonormal basis (t, b, n) without branches on n (Duff et al., 2017).
-  const float sign = nz >= 0.0f ? 1.0f : -1.0f;
-  const float ba = -1.0f / (sign + nz);
-  const float bc = nx * ny * ba;
-  const float tx = 1.0f + sign * nx * nx * ba, ty = sign * bc, tz = -sign * nx;
-  const float bx = bc, by = sign + ny * ny * ba, bz = -ny;
+    // Orthonormal basis (t, b, n) without branches on n (Duff et al., 2017).
+    const float sign = nz >= 0.0f ? 1.0f : -1.0f;
+    const float ba = -1.0f / (sign + nz);
+    const float bc = nx * ny * ba;
+    const float tx = 1.0f + sign * nx * nx * ba, ty = sign * bc, tz = -sign * nx;
+    const float bx = bc, by = sign + ny * ny * ba, bz = -ny;
 
-  const float r = ssao_hemisphere_radius(p.hemisphere, d);
-  const float thickness = p.thickness_scale * r;
-  const float ox = px + nx * p.normal_bias * r;
-  const float oy = py + ny * p.normal_bias * r;
-  const float oz = pz + nz * p.normal_bias * r;
+    const float r = ssao_hemisphere_radius(p.hemisphere, d);
+    const float thickness = p.thickness_scale * r;
+    const float ox = px + nx * p.normal_bias * r;
+    const float oy = py + ny * p.normal_bias * r;
+    const float oz = pz + nz * p.normal_bias * r;
 
-  // Per-pixel rotation of the direction set and jitter of the step positions.
-  const uint h = ssao_noise_rotation((uint)x, (uint)y, p.seed, SSAO_TILED);
-  const float jitter = ssao_noise_jitter((uint)x, (uint)y, p.seed, SSAO_TILED, h);
-  const float ca = ssao_rotation_cos(h), sa = ssao_rotation_sin(h);
+    // Per-pixel rotation of the direction set and jitter of the step positions.
+    const uint h = ssao_noise_rotation((uint)x, (uint)y, p.seed, SSAO_TILED);
+    const float jitter = ssao_noise_jitter((uint)x, (uint)y, p.seed, SSAO_TILED, h);
+    const float ca = ssao_rotation_cos(h), sa = ssao_rotation_sin(h);
 
-  // Projection to pixels: pixel = offset + ndc * half_size, ndc = v.xy / (scale * w), with
-  // w = -v.z the distance along the view axis (1 for orthographic cameras).
-  const float half_w = 0.5f * width, half_h = 0.5f * height;
-  const float kx = half_w / scale_x, ky = -half_h / scale_y;  // rows grow downwards
-  const float okx = ox * kx, oky = oy * ky;
-  // The visible point at pixel (ix, iy) of depth db is (X(ix) pb, Y(iy) pb, -db), pb = db (1 for
-  // orthographic cameras), with X, Y affine (view.x of column ix at depth 1 is ix * cx1 + cx0).
-  // Its height above the tangent plane at p, dot(visible - p, n), is then
-  //   pb (ix ax + iy ay + a0) - db nz - dot(p, n):
-  // a few multiply-adds per step, and no division.
-  const float cx1 = 2.0f * scale_x / width, cx0 = (1.0f / width - 1.0f) * scale_x;
-  const float cy1 = -2.0f * scale_y / height, cy0 = (1.0f - 1.0f / height) * scale_y;
-  const float ax = cx1 * nx, ay = cy1 * ny, a0 = cx0 * nx + cy0 * ny;
-  const float above_min = px * nx + py * ny + pz * nz + p.depth_epsilon * d;
-  const float near_gap = 1.0f - p.depth_epsilon;  // the step's w must exceed db / near_gap
+    // Projection to pixels: pixel = offset + ndc * half_size, ndc = v.xy / (scale * w), with
+    // w = -v.z the distance along the view axis (1 for orthographic cameras).
+    const float half_w = 0.5f * width, half_h = 0.5f * height;
+    const float kx = half_w / scale_x, ky = -half_h / scale_y;  // rows grow downwards
+    const float okx = ox * kx, oky = oy * ky;
+    // The visible point at pixel (ix, iy) of depth db is (X(ix) pb, Y(iy) pb, -db), pb = db (1 for
+    // orthographic cameras), with X, Y affine (view.x of column ix at depth 1 is ix * cx1 + cx0).
+    // Its height above the tangent plane at p, dot(visible - p, n), is then
+    //   pb (ix ax + iy ay + a0) - db nz - dot(p, n):
+    // a few multiply-adds per step, and no division.
+    const float cx1 = 2.0f * scale_x / width, cx0 = (1.0f / width - 1.0f) * scale_x;
+    const float cy1 = -2.0f * scale_y / height, cy0 = (1.0f - 1.0f / height) * scale_y;
+    const float ax = cx1 * nx, ay = cy1 * ny, a0 = cx0 * nx + cy0 * ny;
+    const float above_min = px * nx + py * ny + pz * nz + p.depth_epsilon * d;
+    const float near_gap = 1.0f - p.depth_epsilon;  // the step's w must exceed db / near_gap
 
-  int blocked = 0;
+    int blocked = 0;
 #pragma unroll
-  for (int i = 0; i < RAY_COUNT; ++i) {
-    const float u = ray_directions[3 * i], v = ray_directions[3 * i + 1];
-    const float w = ray_directions[3 * i + 2];
-    const float ru = ca * u - sa * v, rv = sa * u + ca * v;
-    const float dx = (tx * ru + bx * rv + nx * w) * r;
-    const float dy = (ty * ru + by * rv + ny * w) * r;
-    const float dz = (tz * ru + bz * rv + nz * w) * r * p.hemisphere.depth_range;
-    const float dkx = dx * kx, dky = dy * ky;
-    float hit = -1.0f;  // > 0: some step blocks the ray
+    for (int i = 0; i < RAY_COUNT; ++i) {
+      const float u = ray_directions[3 * i], v = ray_directions[3 * i + 1];
+      const float w = ray_directions[3 * i + 2];
+      const float ru = ca * u - sa * v, rv = sa * u + ca * v;
+      const float dx = (tx * ru + bx * rv + nx * w) * r;
+      const float dy = (ty * ru + by * rv + ny * w) * r;
+      const float dz = (tz * ru + bz * rv + nz * w) * r * p.hemisphere.depth_range;
+      const float dkx = dx * kx, dky = dy * ky;
+      float hit = -1.0f;  // > 0: some step blocks the ray
 #pragma unroll
-    for (int k = 0; k < STEP_COUNT; ++k) {
-      const float s = ((float)k + jitter) * (1.0f / STEP_COUNT);
-      const float qw = -(oz + dz * s);  // the step's distance along the view axis
-      const float inv_w = ortho ? 1.0f : 1.0f / qw;
-      const float fx = half_w + (okx + dkx * s) * inv_w;
-      const float fy = half_h + (oky + dky * s) * inv_w;
-      // Off-screen steps carry no evidence either way: counted as open. The float test comes
-      // first so the int conversion never sees an out-of-range value.
-      const int inside = (fx >= 0.0f) & (fx < width) & (fy >= 0.0f) & (fy < height) & (qw > 0.0f);
-      const int ix = inside ? (int)fx : x, iy = inside ? (int)fy : y;
-      const float db = depth[iy * width + ix];
-      const float pb = ortho ? 1.0f : db;
-      const float above = pb * ((float)ix * ax + ((float)iy * ay + a0)) - db * nz;
-      // The step blocks the ray if the buffer there holds a surface (0 < db < sky), the step
-      // lies behind it by more than the depth epsilon (qw - db > eps qw) but by less than the
-      // occluder thickness, and that visible point lies above the tangent plane. Each test is
-      // a number, positive iff it holds, and the step blocks iff the least is positive: min and
-      // max instead of a chain of masks (which, 48 steps unrolled, spill). A NaN depth makes
-      // every number NaN, and SSAO_MIN passes it on, so it never blocks.
-      const float blocks = SSAO_MIN(SSAO_MIN(SSAO_MIN(db, sky_depth - db),
-                                             SSAO_MIN(qw * near_gap - db, thickness - (qw - db))),
-                                    above - above_min);
-      hit = SSAO_MAX(inside ? blocks : -1.0f, hit);  // keeps hit when blocks is NaN
+      for (int k = 0; k < STEP_COUNT; ++k) {
+        const float s = ((float)k + jitter) * (1.0f / STEP_COUNT);
+        const float qw = -(oz + dz * s);  // the step's distance along the view axis
+        const float inv_w = ortho ? 1.0f : 1.0f / qw;
+        const float fx = half_w + (okx + dkx * s) * inv_w;
+        const float fy = half_h + (oky + dky * s) * inv_w;
+        // Off-screen steps carry no evidence either way: counted as open. The float test comes
+        // first so the int conversion never sees an out-of-range value.
+        const int inside = (fx >= 0.0f) & (fx < width) & (fy >= 0.0f) & (fy < height) & (qw > 0.0f);
+        const int ix = inside ? (int)fx : x, iy = inside ? (int)fy : y;
+        const float db = depth[iy * width + ix];
+        const float pb = ortho ? 1.0f : db;
+        const float above = pb * ((float)ix * ax + ((float)iy * ay + a0)) - db * nz;
+        // The step blocks the ray if the buffer there holds a surface (0 < db < sky), the step
+        // lies behind it by more than the depth epsilon (qw - db > eps qw) but by less than the
+        // occluder thickness, and that visible point lies above the tangent plane. Each test is
+        // a number, positive iff it holds, and the step blocks iff the least is positive: min and
+        // max instead of a chain of masks (which, 48 steps unrolled, spill). A NaN depth makes
+        // every number NaN, and SSAO_MIN passes it on, so it never blocks.
+        const float blocks = SSAO_MIN(SSAO_MIN(SSAO_MIN(db, sky_depth - db),
+                                               SSAO_MIN(qw * near_gap - db, thickness - (qw - db))),
+                                      above - above_min);
+        hit = SSAO_MAX(inside ? blocks : -1.0f, hit);  // keeps hit when blocks is NaN
+      }
+      blocked += hit > 0.0f;
     }
-    blocked += hit > 0.0f;
+#ifdef DETAIL_PATH
+    const float occlusion = (float)blocked * (1.0f / RAY_COUNT);
+    const float fade = fmax(0.0f, 1.0f - dp.fade_out * d);
+    factor = surface ? 1.0f - dp.strength * fade * occlusion : 1.0f;
+#else
+    ao = surface ? tone_table[blocked] : 1.0f;
+#endif
   }
 #ifdef DETAIL_PATH
-  const float occlusion = (float)blocked * (1.0f / RAY_COUNT);
-  const float fade = fmax(0.0f, 1.0f - dp.fade_out * d);
-  const float factor = surface ? 1.0f - dp.strength * fade * occlusion : 1.0f;
-  const float ao = ao_out[idx] * factor;
+  // Read under the store's mask: the work-items past the image's edge read the clamped pixel,
+  // which its own work-item writes.
+  if (gx < width && gy < height) ao_out[idx] *= factor;
 #else
-  const float ao = surface ? tone_table[blocked] : 1.0f;  // sky: open, exactly
-#endif
   if (gx < width && gy < height) ao_out[idx] = ao;
+#endif
 }

@@ -21,6 +21,14 @@ std::vector<float> facingNormals(int w, int h) {
   return n;
 }
 
+// The surface tiles of a frame without sky: every tile works (ints, as cl/tiles.cl writes them).
+cl::Buffer surfaceEverywhere(Device& dev, const ScreenParams& s) {
+  const SurfaceTilesParams p = surfaceTilesParams(s);
+  std::vector<int> ones(static_cast<size_t>(p.tiles_x) * p.tiles_y, 1);
+  return cl::Buffer(dev.state().context(), CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
+                    ones.size() * sizeof(int), ones.data());
+}
+
 // A dark foreground square (depth 3, AO 0.2) before a fully lit wall (depth 10, AO 1).
 TEST(Blur, DoesNotLeakAcrossADepthDiscontinuity) {
   const int w = 96, h = 64;
@@ -42,13 +50,22 @@ TEST(Blur, DoesNotLeakAcrossADepthDiscontinuity) {
   std::vector<float> normals = facingNormals(w, h);
   cl::Buffer d_normals(dev.state().context(), CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, 3 * bytes,
                        normals.data());
-  const BlurOp blur_h{blurParams(s, kDefaultSSAOSettings, true), Image::Ao, Image::Depth,
-                      Image::Normals, Image::AoScratch};
-  const BlurOp blur_v{blurParams(s, kDefaultSSAOSettings, false), Image::AoScratch, Image::Depth,
-                      Image::Normals, Image::Ao};
+  const cl::Buffer tiles = surfaceEverywhere(dev, s);
+  const BlurOp blur_h{blurParams(s, kDefaultSSAOSettings, true),
+                      Image::Ao,
+                      Image::Depth,
+                      Image::Normals,
+                      Image::SurfaceTiles,
+                      Image::AoScratch};
+  const BlurOp blur_v{blurParams(s, kDefaultSSAOSettings, false),
+                      Image::AoScratch,
+                      Image::Depth,
+                      Image::Normals,
+                      Image::SurfaceTiles,
+                      Image::Ao};
   for (int pass = 0; pass < 4; ++pass) {
-    kernels.run(blur_h, {&a, &d_depth, &d_normals, &b});
-    kernels.run(blur_v, {&b, &d_depth, &d_normals, &a});
+    kernels.run(blur_h, {&a, &d_depth, &d_normals, &tiles, &b});
+    kernels.run(blur_v, {&b, &d_depth, &d_normals, &tiles, &a});
   }
   std::vector<float> out(w * h);
   dev.state().queue().enqueueReadBuffer(a, CL_TRUE, 0, bytes, out.data());
@@ -83,11 +100,13 @@ TEST(Blur, KeepsTheOcclusionOfFacetsThatTurnTheNormal) {
   };
   cl::Buffer d_depth = upload(depth), d_ao = upload(ao), d_normals = upload(normals);
   cl::Buffer d_out(dev.state().context(), CL_MEM_READ_WRITE, n * sizeof(float));
+  const cl::Buffer tiles = surfaceEverywhere(dev, s);
   auto darkFacetMean = [&](float normal_tolerance) {
     BlurParams p = blurParams(s, kDefaultSSAOSettings, true);
     p.normal_tolerance = normal_tolerance;
-    kernels.run(BlurOp{p, Image::Ao, Image::Depth, Image::Normals, Image::AoScratch},
-                {&d_ao, &d_depth, &d_normals, &d_out});
+    kernels.run(
+        BlurOp{p, Image::Ao, Image::Depth, Image::Normals, Image::SurfaceTiles, Image::AoScratch},
+        {&d_ao, &d_depth, &d_normals, &tiles, &d_out});
     std::vector<float> out(n);
     dev.state().queue().enqueueReadBuffer(d_out, CL_TRUE, 0, n * sizeof(float), out.data());
     double sum = 0;

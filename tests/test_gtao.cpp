@@ -117,7 +117,7 @@ TEST(Gtao, ThinOccluderDecayLightensTheWallBesideAPole) {
     std::vector<float> ao(w * h);
     const SSAOSettings st = neutralSSAOSettings(kR);
     reference::gtao(gtaoParams(s, st, search, false, 3u), gtaoTables(st, search), depth.data(),
-                    normals.data(), ao.data());
+                    normals.data(), surfaceTilesOf(s, depth).data(), ao.data());
     return ao;
   };
   const auto solid = run(0.0f), thin = run(1.0f);

@@ -135,13 +135,25 @@ TEST_P(KernelVsReference, NormalsOrthographic) {
   runNormalsCase(s, false, glm::mat3(1.0f));
 }
 
-void runRaycastCase(const ScreenParams& s, const SSAOSettings& settings, const RayMarch& march) {
+// The surface tiles of the depth in `d_depth`, by the kernel (KernelVsReference.SurfaceTiles
+// compares it with the reference).
+// The device's tiles are ints (cl/tiles.h), the reference's floats.
+GuardedBuffer<int> deviceTiles(Device& dev, Kernels& kernels, const ScreenParams& s,
+                               GuardedBuffer<float>& d_depth) {
+  const SurfaceTilesParams p = surfaceTilesParams(s);
+  GuardedBuffer<int> d_tiles(dev, static_cast<size_t>(p.tiles_x) * p.tiles_y);
+  kernels.run(SurfaceTilesOp{p, Image::Depth, Image::SurfaceTiles},
+              {&d_depth.buffer(), &d_tiles.buffer()});
+  return d_tiles;
+}
+
+void runRaycastCase(const ScreenParams& s, const SSAOSettings& settings, const RayMarch& march,
+                    const std::vector<float>& depth) {
   const RaycastParams args = raycastParams(s, settings, march, 1234u);
   const RaycastTables tables = raycastTables(settings, march);
   Device& dev = testDevice();
   Kernels kernels(dev);
   const size_t n = static_cast<size_t>(s.width) * s.height;
-  const auto depth = structuredRandomDepth(s.width, s.height, 3);
   std::vector<glm::vec3> normals(n);
   reference::normals(normalsParams(s, false, glm::mat3(1.0f)), depth.data(), nullptr,
                      normals.data());
@@ -150,11 +162,13 @@ void runRaycastCase(const ScreenParams& s, const SSAOSettings& settings, const R
   GuardedBuffer<float> d_depth(dev, n, depth.data());
   GuardedBuffer<float> d_normals(dev, 3 * n, normals_planar.data());
   GuardedBuffer<float> d_ao(dev, n);
-  kernels.run(RaycastOp{args, tables, Image::Depth, Image::Normals, Image::Ao},
-              {&d_depth.buffer(), &d_normals.buffer(), &d_ao.buffer()});
+  GuardedBuffer<int> d_tiles = deviceTiles(dev, kernels, s, d_depth);
+  kernels.run(RaycastOp{args, tables, Image::Depth, Image::Normals, Image::SurfaceTiles, Image::Ao},
+              {&d_depth.buffer(), &d_normals.buffer(), &d_tiles.buffer(), &d_ao.buffer()});
   const auto got = d_ao.read();
   std::vector<float> want(n);
-  reference::raycast(args, tables, depth.data(), normals.data(), want.data());
+  reference::raycast(args, tables, depth.data(), normals.data(), surfaceTilesOf(s, depth).data(),
+                     want.data());
 
   EXPECT_TRUE(d_ao.intact()) << "write outside the output";
   // Ray decisions are thresholds on floats: a fused multiply-add or a division rounded
@@ -178,13 +192,37 @@ void runRaycastCase(const ScreenParams& s, const SSAOSettings& settings, const R
 }
 
 TEST_P(KernelVsReference, RaycastNeutral) {
-  runRaycastCase(testScreen(w(), h()), neutralSSAOSettings(1.0f), rayMarchFor(ConfigVars{}));
+  runRaycastCase(testScreen(w(), h()), neutralSSAOSettings(1.0f), rayMarchFor(ConfigVars{}),
+                 structuredRandomDepth(w(), h(), 3));
+}
+
+// Most work-groups lie within tiles of sky and skip their work; the islands of surface in the
+// others must come out as if every group had worked.
+TEST_P(KernelVsReference, RaycastSkyWithIslands) {
+  runRaycastCase(testScreen(w(), h()), neutralSSAOSettings(1.0f), rayMarchFor(ConfigVars{}),
+                 skyWithIslands(w(), h(), 23));
+}
+
+TEST_P(KernelVsReference, SurfaceTiles) {
+  Device& dev = testDevice();
+  Kernels kernels(dev);
+  const ScreenParams s = testScreen(w(), h());
+  for (const auto& depth : {skyWithIslands(w(), h(), 29), structuredRandomDepth(w(), h(), 31)}) {
+    GuardedBuffer<float> d_depth(dev, n(), depth.data());
+    GuardedBuffer<int> d_tiles = deviceTiles(dev, kernels, s, d_depth);
+    EXPECT_TRUE(d_tiles.intact()) << "write outside the tiles";
+    const std::vector<float> want = surfaceTilesOf(s, depth);
+    const std::vector<int> got = d_tiles.read();
+    ASSERT_EQ(got.size(), want.size());
+    for (size_t i = 0; i < got.size(); ++i) EXPECT_EQ(got[i], want[i] != 0.0f ? 1 : 0) << i;
+  }
 }
 
 TEST_P(KernelVsReference, RaycastTiled) {
   ConfigVars optimized;
   optimized.r_optimized_ssao = 1;
-  runRaycastCase(testScreen(w(), h()), neutralSSAOSettings(1.0f), rayMarchFor(optimized));
+  runRaycastCase(testScreen(w(), h()), neutralSSAOSettings(1.0f), rayMarchFor(optimized),
+                 structuredRandomDepth(w(), h(), 3));
 }
 
 TEST_P(KernelVsReference, RaycastToneAndExpansion) {
@@ -194,14 +232,16 @@ TEST_P(KernelVsReference, RaycastToneAndExpansion) {
   st.DepthRange = 0.6f;
   st.RadiusExpandStart = 5.0f;
   st.RadiusExpandCoef = 0.2f;
-  runRaycastCase(testScreen(w(), h()), st, {12, 5, 0.5f, 0.02f, 1e-3f});
+  runRaycastCase(testScreen(w(), h()), st, {12, 5, 0.5f, 0.02f, 1e-3f},
+                 structuredRandomDepth(w(), h(), 3));
 }
 
 TEST_P(KernelVsReference, DetailPath) {
   Device& dev = testDevice();
   Kernels kernels(dev);
   const ScreenParams s = testScreen(w(), h());
-  const auto depth = structuredRandomDepth(w(), h(), 13);
+  // Sky with islands on odd heights: work-groups of sky skip the pass, the others do not.
+  const auto depth = h() % 2 ? skyWithIslands(w(), h(), 13) : structuredRandomDepth(w(), h(), 13);
   std::vector<glm::vec3> normals(n());
   reference::normals(normalsParams(s, false, glm::mat3(1.0f)), depth.data(), nullptr,
                      normals.data());
@@ -221,11 +261,13 @@ TEST_P(KernelVsReference, DetailPath) {
   GuardedBuffer<float> d_depth(dev, n(), depth.data());
   GuardedBuffer<float> d_normals(dev, 3 * n(), normals_planar.data());
   GuardedBuffer<float> d_ao(dev, n(), base.data());
-  kernels.run(DetailOp{args, tables, Image::Depth, Image::Normals, Image::Ao},
-              {&d_depth.buffer(), &d_normals.buffer(), &d_ao.buffer()});
+  GuardedBuffer<int> d_tiles = deviceTiles(dev, kernels, s, d_depth);
+  kernels.run(DetailOp{args, tables, Image::Depth, Image::Normals, Image::SurfaceTiles, Image::Ao},
+              {&d_depth.buffer(), &d_normals.buffer(), &d_tiles.buffer(), &d_ao.buffer()});
   const auto got = d_ao.read();
   std::vector<float> want = base;
-  reference::detail(args, tables, depth.data(), normals.data(), want.data());
+  reference::detail(args, tables, depth.data(), normals.data(), surfaceTilesOf(s, depth).data(),
+                    want.data());
   EXPECT_TRUE(d_ao.intact());
   // As for the base pass: a flipped ray changes the factor by strength / ray_count at most.
   const float one_ray = args.strength / args.rays.ray_count;
@@ -243,7 +285,7 @@ TEST_P(KernelVsReference, GtaoEveryQualityAndTiled) {
   Device& dev = testDevice();
   Kernels kernels(dev);
   const ScreenParams s = testScreen(w(), h());
-  const auto depth = structuredRandomDepth(w(), h(), 17);
+  const auto depth = h() % 2 ? skyWithIslands(w(), h(), 17) : structuredRandomDepth(w(), h(), 17);
   std::vector<glm::vec3> normals(n());
   reference::normals(normalsParams(s, false, glm::mat3(1.0f)), depth.data(), nullptr,
                      normals.data());
@@ -261,11 +303,14 @@ TEST_P(KernelVsReference, GtaoEveryQualityAndTiled) {
       GuardedBuffer<float> d_depth(dev, n(), depth.data());
       GuardedBuffer<float> d_normals(dev, 3 * n(), normals_planar.data());
       GuardedBuffer<float> d_ao(dev, n());
-      kernels.run(GtaoOp{args, tables, Image::Depth, Image::Normals, Image::Ao},
-                  {&d_depth.buffer(), &d_normals.buffer(), &d_ao.buffer()});
+      GuardedBuffer<int> d_tiles = deviceTiles(dev, kernels, s, d_depth);
+      kernels.run(
+          GtaoOp{args, tables, Image::Depth, Image::Normals, Image::SurfaceTiles, Image::Ao},
+          {&d_depth.buffer(), &d_normals.buffer(), &d_tiles.buffer(), &d_ao.buffer()});
       const auto got = d_ao.read();
       std::vector<float> want(n());
-      reference::gtao(args, tables, depth.data(), normals.data(), want.data());
+      reference::gtao(args, tables, depth.data(), normals.data(), surfaceTilesOf(s, depth).data(),
+                      want.data());
       EXPECT_TRUE(d_ao.intact());
       // Continuous in everything but the pixel a step lands on: a step on a pixel boundary may
       // snap to the other side on a few pixels. Elsewhere, float rounding.
@@ -290,13 +335,14 @@ TEST_P(KernelVsReference, BlurBothDirections) {
   Device& dev = testDevice();
   Kernels kernels(dev);
   const ScreenParams s = testScreen(w(), h());
-  const auto depth = structuredRandomDepth(w(), h(), 5);
+  const auto depth = h() % 2 ? skyWithIslands(w(), h(), 5) : structuredRandomDepth(w(), h(), 5);
   std::vector<glm::vec3> normals(n());
   reference::normals(normalsParams(s, false, glm::mat3(1.0f)), depth.data(), nullptr,
                      normals.data());
   const auto normals_planar = planarNormals(normals.data(), n());
   std::vector<float> ao(n());
   for (size_t i = 0; i < n(); ++i) ao[i] = static_cast<float>((i * 2654435761u) % 1000) / 999.0f;
+  const std::vector<float> tiles = surfaceTilesOf(s, depth);
   for (const auto& [taps, strength, sensitivity, normal_tolerance] :
        {std::tuple{4, 1.0f, 40.0f, 0.6f}, std::tuple{1, 0.5f, 0.0f, 2.0f},
         std::tuple{16, 0.8f, 400.0f, 0.0f}}) {
@@ -311,11 +357,14 @@ TEST_P(KernelVsReference, BlurBothDirections) {
       GuardedBuffer<float> d_depth(dev, n(), depth.data());
       GuardedBuffer<float> d_normals(dev, 3 * n(), normals_planar.data());
       GuardedBuffer<float> d_out(dev, n());
-      kernels.run(BlurOp{args, Image::Ao, Image::Depth, Image::Normals, Image::AoScratch},
-                  {&d_ao.buffer(), &d_depth.buffer(), &d_normals.buffer(), &d_out.buffer()});
+      GuardedBuffer<int> d_tiles = deviceTiles(dev, kernels, s, d_depth);
+      kernels.run(BlurOp{args, Image::Ao, Image::Depth, Image::Normals, Image::SurfaceTiles,
+                         Image::AoScratch},
+                  {&d_ao.buffer(), &d_depth.buffer(), &d_normals.buffer(), &d_tiles.buffer(),
+                   &d_out.buffer()});
       const auto got = d_out.read();
       std::vector<float> want(n());
-      reference::blur(args, ao.data(), depth.data(), normals.data(), want.data());
+      reference::blur(args, ao.data(), depth.data(), normals.data(), tiles.data(), want.data());
       EXPECT_TRUE(d_out.intact());
       size_t bad = 0;
       for (size_t i = 0; i < n(); ++i)

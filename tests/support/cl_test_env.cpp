@@ -52,5 +52,6 @@ bool GuardedBuffer<T>::intact() {
 }
 
 template class GuardedBuffer<float>;
+template class GuardedBuffer<int>;
 
 }  // namespace ssao::testing

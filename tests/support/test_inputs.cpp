@@ -5,6 +5,8 @@
 #include <limits>
 #include <random>
 
+#include "reference/kernels.hpp"
+
 namespace ssao::testing {
 
 std::vector<float> structuredRandomDepth(int width, int height, unsigned seed) {
@@ -32,6 +34,27 @@ std::vector<float> structuredRandomDepth(int width, int height, unsigned seed) {
     }
   }
   return d;
+}
+
+std::vector<float> skyWithIslands(int width, int height, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> column(0, width - 1), row(0, height - 1);
+  std::vector<float> d(static_cast<size_t>(width) * height, 1e10f);
+  const std::vector<float> ground = structuredRandomDepth(width, height, seed + 1);
+  for (int island = 0; island < 12; ++island) {
+    const int x0 = column(rng), y0 = row(rng), side = island % 3 == 0 ? 6 : 1;
+    for (int y = y0; y < std::min(height, y0 + side); ++y)
+      for (int x = x0; x < std::min(width, x0 + side); ++x)
+        d[y * width + x] = ground[y * width + x];
+  }
+  return d;
+}
+
+std::vector<float> surfaceTilesOf(const ScreenParams& s, const std::vector<float>& depth) {
+  const SurfaceTilesParams p = surfaceTilesParams(s);
+  std::vector<float> tiles(static_cast<size_t>(p.tiles_x) * p.tiles_y);
+  reference::surfaceTiles(p, depth.data(), tiles.data());
+  return tiles;
 }
 
 std::vector<glm::vec3> randomNormals(int width, int height, unsigned seed) {

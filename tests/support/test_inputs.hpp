@@ -10,6 +10,14 @@ namespace ssao::testing {
 // discontinuities, sky (1e10), and invalid depths (NaN, +Inf, 0, negative).
 std::vector<float> structuredRandomDepth(int width, int height, unsigned seed);
 
+// Sky (1e10) but for islands of surface: single pixels and a few small patches, so that most
+// tiles of cl/tiles.cl hold sky alone and some one surface pixel.
+std::vector<float> skyWithIslands(int width, int height, unsigned seed);
+
+// The surface tiles of `depth` (reference::surfaceTiles), what the ray casting and the horizon
+// search read beside it.
+std::vector<float> surfaceTilesOf(const ScreenParams& s, const std::vector<float>& depth);
+
 // Reproducible random unit-or-invalid normals (some zero or NaN, to hit the fallback).
 std::vector<glm::vec3> randomNormals(int width, int height, unsigned seed);
 

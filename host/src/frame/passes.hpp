@@ -126,16 +126,31 @@ struct PassInfo<NormalsOp> {
   static PassCost cost(const NormalsOp& o) { return {7 * pixels(o.params.screen)}; }
 };
 
+struct SurfaceTilesOp {
+  SurfaceTilesParams params;
+  Image depth, tiles;
+};
+template <>
+struct PassInfo<SurfaceTilesOp> {
+  static constexpr KernelName kernel{"tiles", "ssao_surface_tiles"};
+  static auto images(const SurfaceTilesOp& o) { return std::tuple(in(o.depth), out(o.tiles)); }
+  static std::string defines(const SurfaceTilesOp&) { return {}; }
+  static LaunchGrid grid(const SurfaceTilesOp& o) { return {o.params.tiles_x, o.params.tiles_y}; }
+  static PassCost cost(const SurfaceTilesOp& o) { return {pixels(o.params.screen)}; }
+};
+
+// The ray casting, the horizon search and the blur read the surface tiles (SurfaceTilesOp) of
+// their depth, to skip work-groups of sky.
 struct RaycastOp {
   RaycastParams params;
   RaycastTables tables;
-  Image depth, normals, ao;
+  Image depth, normals, tiles, ao;
 };
 template <>
 struct PassInfo<RaycastOp> {
   static constexpr KernelName kernel{"raycast", "ssao_raycast"};
   static auto images(const RaycastOp& o) {
-    return std::tuple(in(o.depth), in(o.normals), out(o.ao));
+    return std::tuple(in(o.depth), in(o.normals), in(o.tiles), out(o.ao));
   }
   static std::string defines(const RaycastOp& o) {
     return rayDefines(o.params, o.tables.directions);
@@ -153,12 +168,14 @@ struct PassInfo<RaycastOp> {
 struct GtaoOp {
   GtaoParams params;
   GtaoTables tables;
-  Image depth, normals, ao;
+  Image depth, normals, tiles, ao;
 };
 template <>
 struct PassInfo<GtaoOp> {
   static constexpr KernelName kernel{"gtao", "ssao_gtao"};
-  static auto images(const GtaoOp& o) { return std::tuple(in(o.depth), in(o.normals), out(o.ao)); }
+  static auto images(const GtaoOp& o) {
+    return std::tuple(in(o.depth), in(o.normals), in(o.tiles), out(o.ao));
+  }
   static std::string defines(const GtaoOp& o) {
     const GtaoParams& p = o.params;
     assert(o.tables.rotations.size() == 2 * static_cast<size_t>(p.slice_count));
@@ -179,13 +196,13 @@ struct PassInfo<GtaoOp> {
 struct DetailOp {  // multiplies ao in place
   DetailParams params;
   DetailTables tables;
-  Image depth, normals, ao;
+  Image depth, normals, tiles, ao;
 };
 template <>
 struct PassInfo<DetailOp> {
   static constexpr KernelName kernel{"raycast", "ssao_detail"};  // built with DETAIL_PATH
   static auto images(const DetailOp& o) {
-    return std::tuple(in(o.depth), in(o.normals), inOut(o.ao));
+    return std::tuple(in(o.depth), in(o.normals), in(o.tiles), inOut(o.ao));
   }
   static std::string defines(const DetailOp& o) {
     return defineIf("DETAIL_PATH", true) + rayDefines(o.params.rays, o.tables.directions);
@@ -200,13 +217,13 @@ struct PassInfo<DetailOp> {
 
 struct BlurOp {
   BlurParams params;
-  Image ao_in, depth, normals, ao_out;
+  Image ao_in, depth, normals, tiles, ao_out;
 };
 template <>
 struct PassInfo<BlurOp> {
   static constexpr KernelName kernel{"blur", "ssao_blur"};
   static auto images(const BlurOp& o) {
-    return std::tuple(in(o.ao_in), in(o.depth), in(o.normals), out(o.ao_out));
+    return std::tuple(in(o.ao_in), in(o.depth), in(o.normals), in(o.tiles), out(o.ao_out));
   }
   static std::string defines(const BlurOp& o) {
     assert(o.params.taps >= 1 && o.params.taps <= SSAO_MAX_BLUR_TAPS);
@@ -350,9 +367,10 @@ struct PassInfo<TerrainAoUpOp> {
 };
 
 // Every pass; a backend that cannot run one of them does not build.
-using Operation = std::variant<LinearizeDepthOp, NormalsOp, RaycastOp, GtaoOp, DetailOp, BlurOp,
-                               DownsampleOp, UpsampleOp, TerrainDownsampleOp, TerrainBlurOp,
-                               CombineTerrainOp, TerrainAoDownOp, TerrainAoBlurOp, TerrainAoUpOp>;
+using Operation =
+    std::variant<LinearizeDepthOp, NormalsOp, SurfaceTilesOp, RaycastOp, GtaoOp, DetailOp, BlurOp,
+                 DownsampleOp, UpsampleOp, TerrainDownsampleOp, TerrainBlurOp, CombineTerrainOp,
+                 TerrainAoDownOp, TerrainAoBlurOp, TerrainAoUpOp>;
 
 struct Pass {
   const char* name;  // its name in timings and reports

@@ -148,15 +148,17 @@ FramePlan planFrame(const FrameInput& frame, const FrameInputs& inputs,
 
   p.add("normals", NormalsOp{normalsParams(work, has_normals, normalsToView(frame)), depth,
                              work_normals_in, normals});
+  const Image tiles = plan.tiles;
+  p.add("tiles", SurfaceTilesOp{surfaceTilesParams(work), depth, tiles});
   if (horizon)
     p.add("gtao", GtaoOp{gtaoParams(work, settings, search, vars.r_optimized_ssao != 0, frame.seed),
-                         gtaoTables(settings, search), depth, normals, plan.ao});
+                         gtaoTables(settings, search), depth, normals, tiles, plan.ao});
   else
     p.add("raycast", RaycastOp{raycastParams(work, settings, rays, frame.seed),
-                               raycastTables(settings, rays), depth, normals, plan.ao});
+                               raycastTables(settings, rays), depth, normals, tiles, plan.ao});
   if (detail)
     p.add("detail", DetailOp{detailParams(work, settings, detail_rays, frame.seed),
-                             detailTables(detail_rays), depth, normals, plan.ao});
+                             detailTables(detail_rays), depth, normals, tiles, plan.ao});
   return plan;
 }
 
@@ -166,15 +168,22 @@ std::vector<Pass> planBlur(const FramePlan& plan, const SSAOSettings& settings, 
   const ScreenParams& work = plan.half_scale ? plan.half : plan.full;
   for (int pass = 0; pass < pass_count; ++pass) {
     passes.push_back({"blur_h", BlurOp{blurParams(work, settings, true), plan.ao, plan.depth,
-                                       plan.normals, plan.scratch}});
+                                       plan.normals, plan.tiles, plan.scratch}});
     passes.push_back({"blur_v", BlurOp{blurParams(work, settings, false), plan.scratch, plan.depth,
-                                       plan.normals, plan.ao}});
+                                       plan.normals, plan.tiles, plan.ao}});
   }
   if (plan.half_scale)
     passes.push_back({"upsample", UpsampleOp{resampleParams(plan.full, false), plan.ao, plan.depth,
                                              plan.full_depth, Image::Ao}});
   passes.insert(passes.end(), plan.finish.begin(), plan.finish.end());
   return passes;
+}
+
+ImageSizes imageSizes(const FramePlan& plan) {
+  const SurfaceTilesParams tiles = surfaceTilesParams(plan.full);
+  return {static_cast<size_t>(plan.full.width) * plan.full.height,
+          static_cast<size_t>(plan.half.width) * plan.half.height,
+          static_cast<size_t>(tiles.tiles_x) * tiles.tiles_y};
 }
 
 ScreenParams screenParams(const Camera& camera, int width, int height, float sky_depth) {
@@ -192,6 +201,11 @@ ScreenParams halfScreen(const ScreenParams& full) {
   half.width = (full.width + 1) / 2;
   half.height = (full.height + 1) / 2;
   return half;
+}
+
+SurfaceTilesParams surfaceTilesParams(const ScreenParams& screen) {
+  return {screen, (screen.width + SSAO_TILE_WIDTH - 1) / SSAO_TILE_WIDTH,
+          (screen.height + SSAO_TILE_HEIGHT - 1) / SSAO_TILE_HEIGHT};
 }
 
 NormalsParams normalsParams(const ScreenParams& screen, bool has_input, const glm::mat3& to_view) {

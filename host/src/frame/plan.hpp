@@ -24,7 +24,8 @@ struct FramePlan {
   Image ao = Image::Ao, scratch = Image::AoScratch, depth = Image::Depth;
   Image full_depth = Image::Depth;
   Image normals = Image::Normals;  // the work resolution's view-space normals (the blur reads them)
-  Image output = Image::Ao;        // where the frame's AO ends up
+  Image tiles = Image::SurfaceTiles;  // and which of its tiles hold a surface
+  Image output = Image::Ao;           // where the frame's AO ends up
   bool half_scale = false;
 };
 
@@ -43,6 +44,9 @@ FramePlan planFrame(const FrameInput& frame, const FrameInputs& inputs,
 // then the plan's finish. The result is in plan.output.
 std::vector<Pass> planBlur(const FramePlan& plan, const SSAOSettings& settings, int pass_count);
 
+// The sizes of the frame's images (the backends allocate them).
+ImageSizes imageSizes(const FramePlan& plan);
+
 ScreenParams screenParams(const Camera& camera, int width, int height, float sky_depth);
 // The half-resolution screen of r_half_scale_ssao: ceil(w/2) x ceil(h/2), same camera. Each
 // half-resolution pixel stands for its 2x2 block (see cl/resample.cl).
@@ -52,6 +56,7 @@ ScreenParams halfScreen(const ScreenParams& full);
 // (shared with the kernel tests). They take the ray march or horizon search as planFrame
 // validated it.
 NormalsParams normalsParams(const ScreenParams& screen, bool has_input, const glm::mat3& to_view);
+SurfaceTilesParams surfaceTilesParams(const ScreenParams& screen);
 RaycastParams raycastParams(const ScreenParams& screen, const SSAOSettings& settings,
                             const RayMarch& march, unsigned int seed);
 RaycastTables raycastTables(const SSAOSettings& settings, const RayMarch& march);

@@ -30,8 +30,7 @@ class OpenCLBackend final : public Backend, public DeviceBuffersIO {
   explicit OpenCLBackend(Device& device) : device_(device.state()), kernels_(device) {}
 
   void begin(const FramePlan& plan) override {
-    full_pixels_ = static_cast<size_t>(plan.full.width) * plan.full.height;
-    half_pixels_ = static_cast<size_t>(plan.half.width) * plan.half.height;
+    sizes_ = imageSizes(plan);
     events_.clear();
     for (Slot& slot : slots_)
       if (slot.adopted) slot = Slot{};  // the caller's buffer was for its frame alone
@@ -125,7 +124,7 @@ class OpenCLBackend final : public Backend, public DeviceBuffersIO {
 
   cl_event exportTo(Image image, cl_mem out, const char* what) override {
     return checked([&] {
-      const size_t size = full_pixels_ * sizeof(float);
+      const size_t size = sizes_.full * sizeof(float);
       const cl::Buffer target = callerBuffer(out, size, what);
       cl::Event event;
       if (image == Image::None)
@@ -152,7 +151,7 @@ class OpenCLBackend final : public Backend, public DeviceBuffersIO {
     return b;
   }
 
-  size_t pixels(Image image) const { return imageShape(image).half ? half_pixels_ : full_pixels_; }
+  size_t pixels(Image image) const { return sizes_.of(image); }
   size_t bytes(Image image) const {
     return pixels(image) * imageShape(image).channels * sizeof(float);
   }
@@ -174,7 +173,7 @@ class OpenCLBackend final : public Backend, public DeviceBuffersIO {
   };
   DeviceState& device_;
   Kernels kernels_;
-  size_t full_pixels_ = 0, half_pixels_ = 0;
+  ImageSizes sizes_;
   Slot slots_[static_cast<size_t>(Image::Count)];
   std::vector<cl::Event> events_;
 };

@@ -18,6 +18,8 @@ constexpr auto kCompute = nullptr;
 template <>
 constexpr auto kCompute<NormalsOp> = &reference::normals;
 template <>
+constexpr auto kCompute<SurfaceTilesOp> = &reference::surfaceTiles;
+template <>
 constexpr auto kCompute<RaycastOp> = &reference::raycast;
 template <>
 constexpr auto kCompute<GtaoOp> = &reference::gtao;
@@ -47,8 +49,7 @@ constexpr auto kCompute<TerrainAoUpOp> = &reference::terrainAoUp;
 class ReferenceBackend final : public Backend {
  public:
   void begin(const FramePlan& plan) override {
-    full_pixels_ = static_cast<size_t>(plan.full.width) * plan.full.height;
-    half_pixels_ = static_cast<size_t>(plan.half.width) * plan.half.height;
+    sizes_ = imageSizes(plan);
     ms_.clear();
   }
 
@@ -98,7 +99,7 @@ class ReferenceBackend final : public Backend {
     return argument;
   }
 
-  size_t pixels(Image image) const { return imageShape(image).half ? half_pixels_ : full_pixels_; }
+  size_t pixels(Image image) const { return sizes_.of(image); }
   // The image's storage at its current size (new images start as 0, or as zero vectors).
   std::vector<float>& floats(Image image) {
     std::vector<float>& data = floats_[static_cast<size_t>(image)];
@@ -125,7 +126,7 @@ class ReferenceBackend final : public Backend {
                   " bound as " + std::to_string(channels) + " channels");
   }
 
-  size_t full_pixels_ = 0, half_pixels_ = 0;
+  ImageSizes sizes_;
   std::vector<float> floats_[static_cast<size_t>(Image::Count)];
   std::vector<glm::vec3> vectors_[static_cast<size_t>(Image::Count)];
   std::vector<double> ms_;

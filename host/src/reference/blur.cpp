@@ -8,7 +8,7 @@
 namespace ssao::reference {
 
 void blur(const BlurParams& a, const float* ao_in, const float* depth, const glm::vec3* normals,
-          float* ao_out) {
+          const float* tiles, float* ao_out) {
   const ScreenParams& s = a.screen;
   const int step_x = a.horizontal, step_y = 1 - a.horizontal;
   const float* spatial = a.spatial;
@@ -23,7 +23,7 @@ void blur(const BlurParams& a, const float* ao_in, const float* depth, const glm
       const int idx = y * s.width + x;
       const float a0 = ao_in[idx];
       const float d0 = depth[idx];
-      if (!isSurface(d0, s.sky_depth)) {
+      if (!tileHasSurface(tiles, s.width, x, y) || !isSurface(d0, s.sky_depth)) {
         ao_out[idx] = a0;
         continue;
       }

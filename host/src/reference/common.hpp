@@ -16,6 +16,12 @@ inline bool isSurface(float d, float sky_depth) {
   return ssao_is_surface(d, sky_depth);
 }
 
+// Whether pixel (x, y)'s tile of cl/tiles.cl holds a surface.
+inline bool tileHasSurface(const float* tiles, int width, int x, int y) {
+  const int tiles_x = (width + SSAO_TILE_WIDTH - 1) / SSAO_TILE_WIDTH;
+  return tiles[(y / SSAO_TILE_HEIGHT) * tiles_x + x / SSAO_TILE_WIDTH] != 0.0f;
+}
+
 inline glm::vec2 scaleOf(const ScreenParams& s) {
   return {s.scale_x, s.scale_y};
 }

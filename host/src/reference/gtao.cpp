@@ -16,7 +16,7 @@ using std::sqrt;
 }  // namespace
 
 void gtao(const GtaoParams& a, const GtaoTables& tables, const float* depth,
-          const glm::vec3* normals, float* ao) {
+          const glm::vec3* normals, const float* tiles, float* ao) {
   const ScreenParams& s = a.screen;
   const std::vector<float>& rotation = tables.rotations;
   const std::vector<float>& tone = tables.tone;
@@ -24,7 +24,7 @@ void gtao(const GtaoParams& a, const GtaoTables& tables, const float* depth,
     for (int x = 0; x < s.width; ++x) {
       const int idx = y * s.width + x;
       const float d = depth[idx];
-      if (!isSurface(d, s.sky_depth)) {
+      if (!tileHasSurface(tiles, s.width, x, y) || !isSurface(d, s.sky_depth)) {
         ao[idx] = 1.0f;
         continue;
       }

@@ -15,21 +15,25 @@ namespace ssao::reference {
 void normals(const NormalsParams& p, const float* depth, const glm::vec3* normals_in,
              glm::vec3* out);
 
-// cl/raycast.cl.
+// cl/tiles.cl: 1 for each tile that holds a surface pixel, else 0.
+void surfaceTiles(const SurfaceTilesParams& p, const float* depth, float* tiles);
+
+// cl/raycast.cl. tiles: surfaceTiles of depth; a tile of sky is left open without sampling.
 void raycast(const RaycastParams& p, const RaycastTables& tables, const float* depth,
-             const glm::vec3* normals, float* ao);
+             const glm::vec3* normals, const float* tiles, float* ao);
 
-// cl/gtao.cl.
+// cl/gtao.cl. tiles as for raycast.
 void gtao(const GtaoParams& p, const GtaoTables& tables, const float* depth,
-          const glm::vec3* normals, float* ao);
+          const glm::vec3* normals, const float* tiles, float* ao);
 
-// cl/raycast.cl built with DETAIL_PATH: multiplies ao in place by the detail shadowing.
+// cl/raycast.cl built with DETAIL_PATH: multiplies ao in place by the detail shadowing (not in
+// tiles of sky).
 void detail(const DetailParams& p, const DetailTables& tables, const float* depth,
-            const glm::vec3* normals, float* ao);
+            const glm::vec3* normals, const float* tiles, float* ao);
 
-// cl/blur.cl: one 1-D pass.
+// cl/blur.cl: one 1-D pass. tiles as for raycast: a tile of sky keeps its AO.
 void blur(const BlurParams& p, const float* ao_in, const float* depth, const glm::vec3* normals,
-          float* ao_out);
+          const float* tiles, float* ao_out);
 
 // cl/resample.cl. normals may be null (half_normals is then left as it is).
 void downsample(const ResampleParams& p, const float* depth, const glm::vec3* normals,

@@ -73,12 +73,12 @@ int blockedRays(const RaycastParams& a, const std::vector<glm::vec4>& directions
 }  // namespace
 
 void raycast(const RaycastParams& a, const RaycastTables& tables, const float* depth,
-             const glm::vec3* normals, float* ao) {
+             const glm::vec3* normals, const float* tiles, float* ao) {
   const ScreenParams& s = a.screen;
   for (int y = 0; y < s.height; ++y) {
     for (int x = 0; x < s.width; ++x) {
       const int idx = y * s.width + x;
-      ao[idx] = isSurface(depth[idx], s.sky_depth)
+      ao[idx] = tileHasSurface(tiles, s.width, x, y) && isSurface(depth[idx], s.sky_depth)
                     ? tables.tone[blockedRays(a, tables.directions, depth, normals, x, y)]
                     : 1.0f;
     }
@@ -86,13 +86,13 @@ void raycast(const RaycastParams& a, const RaycastTables& tables, const float* d
 }
 
 void detail(const DetailParams& a, const DetailTables& tables, const float* depth,
-            const glm::vec3* normals, float* ao) {
+            const glm::vec3* normals, const float* tiles, float* ao) {
   const ScreenParams& s = a.rays.screen;
   for (int y = 0; y < s.height; ++y) {
     for (int x = 0; x < s.width; ++x) {
       const int idx = y * s.width + x;
       const float d = depth[idx];
-      if (!isSurface(d, s.sky_depth)) continue;  // sky keeps its 1
+      if (!tileHasSurface(tiles, s.width, x, y) || !isSurface(d, s.sky_depth)) continue;  // sky
       const float occlusion =
           static_cast<float>(blockedRays(a.rays, tables.directions, depth, normals, x, y)) /
           a.rays.ray_count;
