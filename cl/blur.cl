@@ -65,10 +65,10 @@ __kernel void ssao_blur(__global const float* ao_in, __global const float* depth
       const float di = SSAO_PASS_TAP(depth, i);
       const float ai = SSAO_PASS_TAP(ao_in, i);
       const float off = di - (d0 + slope * (float)i);
-      const float off_plane = fmax(off, -off);
+      const float off_plane = ssao_abs(off);
       const float dn = SSAO_PASS_TAP(normal_along, i) - n0;
       const float w_surface = fmax(0.0f, 1.0f - sensitivity * off_plane) *
-                              fmin(1.0f, fmax(0.0f, 1.0f + p.normal_tolerance - fmax(dn, -dn)));
+                              fmin(1.0f, fmax(0.0f, 1.0f + p.normal_tolerance - ssao_abs(dn)));
       const float w = (SSAO_PASS_ON_IMAGE(i) & ssao_is_surface(di, sky_depth))
                           ? spatial[i < 0 ? -i : i] * w_surface
                           : 0.0f;

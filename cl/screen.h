@@ -30,6 +30,12 @@
 #define SSAO_COLUMN_INDEX(width) (size_t) min((int)get_global_id(0), (width)-1)
 #endif
 
+// |v| by clearing the sign bit: one instruction on a vector (PoCL 3.1's fabs() stops the
+// work-item loop vectoriser, fmax(v, -v) takes two). NaN stays NaN.
+static inline float ssao_abs(float v) {
+  return as_float(as_uint(v) & 0x7fffffffu);
+}
+
 // The screen's fields as locals, the names SSAO_VIEW_X/Y read.
 #define SSAO_SCREEN(s)                                                 \
   const int width = (s).width, height = (s).height, ortho = (s).ortho; \

@@ -46,7 +46,7 @@ __kernel void ssao_terrain_ao_down(__global const float* depth, __global const f
 // camera, and z in depth).
 #define TERRAIN_AO_TAP(offset)                                                    \
   const float g = SSAO_PASS_TAP(geometry, offset);                                \
-  const float d = fmax(g, -g);                                                    \
+  const float d = ssao_abs(g);                                                    \
   const int surface = SSAO_PASS_ON_IMAGE(offset) & ssao_is_surface(d, sky_depth); \
   const int tap_terrain = surface & (g > 0.0f);                                   \
   const float m = ortho ? 1.0f : d;                                               \
