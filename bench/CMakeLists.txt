@@ -45,7 +45,10 @@ if(SSAO_BUILD_TESTS)
   add_test(NAME bench.single_run_breakdown
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/single_run_breakdown.sh $<TARGET_FILE:ssao_cli>
                    ${CMAKE_SOURCE_DIR}/data/blender/sphere_on_floor.exr 2)
-  set_tests_properties(bench.sequence_cost bench.single_run_breakdown PROPERTIES LABELS bench
+  add_test(NAME bench.input
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_input.sh $<TARGET_FILE:ssao_bench>
+                   ${CMAKE_SOURCE_DIR}/data/blender/sphere_on_floor.exr)
+  set_tests_properties(bench.sequence_cost bench.single_run_breakdown bench.input PROPERTIES LABELS bench
                        TIMEOUT 300 ENVIRONMENT
                        "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache;SSAO_KERNEL_CACHE=${CMAKE_BINARY_DIR}/kernel-cache")
 endif()
