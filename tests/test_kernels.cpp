@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <random>
 #include <tuple>
@@ -147,11 +148,10 @@ GuardedBuffer<int> deviceTiles(Device& dev, Kernels& kernels, const ScreenParams
   return d_tiles;
 }
 
-void runRaycastCase(const ScreenParams& s, const SSAOSettings& settings, const RayMarch& march,
-                    const std::vector<float>& depth) {
+void runRaycastCase(Device& dev, const ScreenParams& s, const SSAOSettings& settings,
+                    const RayMarch& march, const std::vector<float>& depth) {
   const RaycastParams args = raycastParams(s, settings, march, 1234u);
   const RaycastTables tables = raycastTables(settings, march);
-  Device& dev = testDevice();
   Kernels kernels(dev);
   const size_t n = static_cast<size_t>(s.width) * s.height;
   std::vector<glm::vec3> normals(n);
@@ -192,15 +192,34 @@ void runRaycastCase(const ScreenParams& s, const SSAOSettings& settings, const R
 }
 
 TEST_P(KernelVsReference, RaycastNeutral) {
-  runRaycastCase(testScreen(w(), h()), neutralSSAOSettings(1.0f), rayMarchFor(ConfigVars{}),
-                 structuredRandomDepth(w(), h(), 3));
+  runRaycastCase(testDevice(), testScreen(w(), h()), neutralSSAOSettings(1.0f),
+                 rayMarchFor(ConfigVars{}), structuredRandomDepth(w(), h(), 3));
 }
 
 // Most work-groups lie within tiles of sky and skip their work; the islands of surface in the
 // others must come out as if every group had worked.
 TEST_P(KernelVsReference, RaycastSkyWithIslands) {
-  runRaycastCase(testScreen(w(), h()), neutralSSAOSettings(1.0f), rayMarchFor(ConfigVars{}),
-                 skyWithIslands(w(), h(), 23));
+  runRaycastCase(testDevice(), testScreen(w(), h()), neutralSSAOSettings(1.0f),
+                 rayMarchFor(ConfigVars{}), skyWithIslands(w(), h(), 23));
+}
+
+// A work-group skips its work only where it lies within one tile (cl/tiles.h); a shape that
+// does not divide the tile works everywhere. Either way the AO is the reference's.
+TEST(SurfaceTiles, AnyWorkGroupShapeGivesTheReferencesAo) {
+  const char* selector = std::getenv("SSAO_DEVICE");
+  const char* before = std::getenv("SSAO_LOCAL_SIZE");
+  const std::string saved = before ? before : "";
+  for (const char* shape : {"32x2", "128x8", "48x3"}) {
+    setenv("SSAO_LOCAL_SIZE", shape, 1);
+    Device dev(selector ? selector : "");
+    if (saved.empty())
+      unsetenv("SSAO_LOCAL_SIZE");
+    else
+      setenv("SSAO_LOCAL_SIZE", saved.c_str(), 1);
+    SCOPED_TRACE(shape);
+    runRaycastCase(dev, testScreen(333, 177), neutralSSAOSettings(1.0f), rayMarchFor(ConfigVars{}),
+                   skyWithIslands(333, 177, 37));
+  }
 }
 
 TEST_P(KernelVsReference, SurfaceTiles) {
@@ -221,8 +240,8 @@ TEST_P(KernelVsReference, SurfaceTiles) {
 TEST_P(KernelVsReference, RaycastTiled) {
   ConfigVars optimized;
   optimized.r_optimized_ssao = 1;
-  runRaycastCase(testScreen(w(), h()), neutralSSAOSettings(1.0f), rayMarchFor(optimized),
-                 structuredRandomDepth(w(), h(), 3));
+  runRaycastCase(testDevice(), testScreen(w(), h()), neutralSSAOSettings(1.0f),
+                 rayMarchFor(optimized), structuredRandomDepth(w(), h(), 3));
 }
 
 TEST_P(KernelVsReference, RaycastToneAndExpansion) {
@@ -232,7 +251,7 @@ TEST_P(KernelVsReference, RaycastToneAndExpansion) {
   st.DepthRange = 0.6f;
   st.RadiusExpandStart = 5.0f;
   st.RadiusExpandCoef = 0.2f;
-  runRaycastCase(testScreen(w(), h()), st, {12, 5, 0.5f, 0.02f, 1e-3f},
+  runRaycastCase(testDevice(), testScreen(w(), h()), st, {12, 5, 0.5f, 0.02f, 1e-3f},
                  structuredRandomDepth(w(), h(), 3));
 }
 
