@@ -36,11 +36,24 @@ constexpr float kNormalTolerance = 1e-4f;
 // Blur: a weighted mean of the same floats; exp() differs by a few ulp.
 constexpr float kBlurTolerance = 1e-4f;
 
+// The surface tiles of the depth in `d_depth`, by the kernel (KernelVsReference.SurfaceTiles
+// compares it with the reference).
+// The device's tiles are ints (cl/tiles.h), the reference's floats.
+GuardedBuffer<int> deviceTiles(Device& dev, Kernels& kernels, const ScreenParams& s,
+                               GuardedBuffer<float>& d_depth) {
+  const SurfaceTilesParams p = surfaceTilesParams(s);
+  GuardedBuffer<int> d_tiles(dev, static_cast<size_t>(p.tiles_x) * p.tiles_y);
+  kernels.run(SurfaceTilesOp{p, Image::Depth, Image::SurfaceTiles},
+              {&d_depth.buffer(), &d_tiles.buffer()});
+  return d_tiles;
+}
+
 void runNormalsCase(const ScreenParams& s, bool with_input, const glm::mat3& to_view) {
   Device& dev = testDevice();
   Kernels kernels(dev);
   const size_t n = static_cast<size_t>(s.width) * s.height;
-  const auto depth = structuredRandomDepth(s.width, s.height, 7);
+  const auto depth = s.height % 2 ? skyWithIslands(s.width, s.height, 7)
+                                  : structuredRandomDepth(s.width, s.height, 7);
   const auto normals_in = randomNormals(s.width, s.height, 11);
   const auto normals_in_planar = planarNormals(normals_in.data(), n);
   const NormalsParams args = normalsParams(s, with_input, to_view);
@@ -49,11 +62,14 @@ void runNormalsCase(const ScreenParams& s, bool with_input, const glm::mat3& to_
   GuardedBuffer<float> d_in(dev, 3 * n, normals_in_planar.data());
   GuardedBuffer<float> d_out(dev, 3 * n);
   const Image input = with_input ? Image::NormalsIn : Image::None;
-  kernels.run(NormalsOp{args, Image::Depth, input, Image::Normals},
-              {&d_depth.buffer(), with_input ? &d_in.buffer() : nullptr, &d_out.buffer()});
+  GuardedBuffer<int> d_tiles = deviceTiles(dev, kernels, s, d_depth);
+  kernels.run(NormalsOp{args, Image::Depth, input, Image::SurfaceTiles, Image::Normals},
+              {&d_depth.buffer(), with_input ? &d_in.buffer() : nullptr, &d_tiles.buffer(),
+               &d_out.buffer()});
   const auto got = interleavedNormals(d_out.read());
   std::vector<glm::vec3> want(n);
-  reference::normals(args, depth.data(), with_input ? normals_in.data() : nullptr, want.data());
+  reference::normals(args, depth.data(), with_input ? normals_in.data() : nullptr,
+                     surfaceTilesOf(s, depth).data(), want.data());
 
   EXPECT_TRUE(d_out.intact()) << "write outside the output";
   size_t bad = 0;
@@ -72,15 +88,19 @@ TEST(KernelLaunch, AnOptionalImageMustAgreeWithItsFlagAndBuffer) {
   Kernels kernels(dev);
   const ScreenParams s = testScreen(16, 8);
   GuardedBuffer<float> d_depth(dev, 16 * 8), d_in(dev, 3 * 16 * 8), d_out(dev, 3 * 16 * 8);
+  GuardedBuffer<float> d_tiles(dev, 1);
   const NormalsParams with_input = normalsParams(s, true, glm::mat3(1.0f));
-  EXPECT_THROW(kernels.run(NormalsOp{with_input, Image::Depth, Image::None, Image::Normals},
-                           {&d_depth.buffer(), nullptr, &d_out.buffer()}),
+  const Image tiles = Image::SurfaceTiles;
+  EXPECT_THROW(kernels.run(NormalsOp{with_input, Image::Depth, Image::None, tiles, Image::Normals},
+                           {&d_depth.buffer(), nullptr, &d_tiles.buffer(), &d_out.buffer()}),
                Error);
-  EXPECT_THROW(kernels.run(NormalsOp{with_input, Image::Depth, Image::NormalsIn, Image::Normals},
-                           {&d_depth.buffer(), nullptr, &d_out.buffer()}),
-               Error);
-  EXPECT_NO_THROW(kernels.run(NormalsOp{with_input, Image::Depth, Image::NormalsIn, Image::Normals},
-                              {&d_depth.buffer(), &d_in.buffer(), &d_out.buffer()}));
+  EXPECT_THROW(
+      kernels.run(NormalsOp{with_input, Image::Depth, Image::NormalsIn, tiles, Image::Normals},
+                  {&d_depth.buffer(), nullptr, &d_tiles.buffer(), &d_out.buffer()}),
+      Error);
+  EXPECT_NO_THROW(
+      kernels.run(NormalsOp{with_input, Image::Depth, Image::NormalsIn, tiles, Image::Normals},
+                  {&d_depth.buffer(), &d_in.buffer(), &d_tiles.buffer(), &d_out.buffer()}));
 }
 
 // Hardware depth: both compute the same expressions; OpenCL C's division may be 2.5 ulp off.
@@ -136,18 +156,6 @@ TEST_P(KernelVsReference, NormalsOrthographic) {
   runNormalsCase(s, false, glm::mat3(1.0f));
 }
 
-// The surface tiles of the depth in `d_depth`, by the kernel (KernelVsReference.SurfaceTiles
-// compares it with the reference).
-// The device's tiles are ints (cl/tiles.h), the reference's floats.
-GuardedBuffer<int> deviceTiles(Device& dev, Kernels& kernels, const ScreenParams& s,
-                               GuardedBuffer<float>& d_depth) {
-  const SurfaceTilesParams p = surfaceTilesParams(s);
-  GuardedBuffer<int> d_tiles(dev, static_cast<size_t>(p.tiles_x) * p.tiles_y);
-  kernels.run(SurfaceTilesOp{p, Image::Depth, Image::SurfaceTiles},
-              {&d_depth.buffer(), &d_tiles.buffer()});
-  return d_tiles;
-}
-
 void runRaycastCase(Device& dev, const ScreenParams& s, const SSAOSettings& settings,
                     const RayMarch& march, const std::vector<float>& depth) {
   const RaycastParams args = raycastParams(s, settings, march, 1234u);
@@ -156,7 +164,7 @@ void runRaycastCase(Device& dev, const ScreenParams& s, const SSAOSettings& sett
   const size_t n = static_cast<size_t>(s.width) * s.height;
   std::vector<glm::vec3> normals(n);
   reference::normals(normalsParams(s, false, glm::mat3(1.0f)), depth.data(), nullptr,
-                     normals.data());
+                     surfaceTilesOf(s, depth).data(), normals.data());
   const auto normals_planar = planarNormals(normals.data(), n);
 
   GuardedBuffer<float> d_depth(dev, n, depth.data());
@@ -263,7 +271,7 @@ TEST_P(KernelVsReference, DetailPath) {
   const auto depth = h() % 2 ? skyWithIslands(w(), h(), 13) : structuredRandomDepth(w(), h(), 13);
   std::vector<glm::vec3> normals(n());
   reference::normals(normalsParams(s, false, glm::mat3(1.0f)), depth.data(), nullptr,
-                     normals.data());
+                     surfaceTilesOf(s, depth).data(), normals.data());
   const auto normals_planar = planarNormals(normals.data(), n());
   std::vector<float> base(n());
   for (size_t i = 0; i < n(); ++i) base[i] = 0.5f + 0.5f * static_cast<float>(i % 7) / 6.0f;
@@ -307,7 +315,7 @@ TEST_P(KernelVsReference, GtaoEveryQualityAndTiled) {
   const auto depth = h() % 2 ? skyWithIslands(w(), h(), 17) : structuredRandomDepth(w(), h(), 17);
   std::vector<glm::vec3> normals(n());
   reference::normals(normalsParams(s, false, glm::mat3(1.0f)), depth.data(), nullptr,
-                     normals.data());
+                     surfaceTilesOf(s, depth).data(), normals.data());
   const auto normals_planar = planarNormals(normals.data(), n());
   ConfigVars vars;
   vars.r_ssao_method = SSM_GTAO;
@@ -357,7 +365,7 @@ TEST_P(KernelVsReference, BlurBothDirections) {
   const auto depth = h() % 2 ? skyWithIslands(w(), h(), 5) : structuredRandomDepth(w(), h(), 5);
   std::vector<glm::vec3> normals(n());
   reference::normals(normalsParams(s, false, glm::mat3(1.0f)), depth.data(), nullptr,
-                     normals.data());
+                     surfaceTilesOf(s, depth).data(), normals.data());
   const auto normals_planar = planarNormals(normals.data(), n());
   std::vector<float> ao(n());
   for (size_t i = 0; i < n(); ++i) ao[i] = static_cast<float>((i * 2654435761u) % 1000) / 999.0f;

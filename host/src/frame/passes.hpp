@@ -110,13 +110,13 @@ struct PassInfo<LinearizeDepthOp> {
 
 struct NormalsOp {
   NormalsParams params;
-  Image depth, normals_in, out;
+  Image depth, normals_in, tiles, out;
 };
 template <>
 struct PassInfo<NormalsOp> {
   static constexpr KernelName kernel{"normals", "ssao_normals"};
   static auto images(const NormalsOp& o) {
-    return std::tuple(in(o.depth), optional(o.normals_in), out(o.out));
+    return std::tuple(in(o.depth), optional(o.normals_in), in(o.tiles), out(o.out));
   }
   // Without HAS_INPUT the kernel does not read normals_in.
   static std::string defines(const NormalsOp& o) {
@@ -139,8 +139,8 @@ struct PassInfo<SurfaceTilesOp> {
   static PassCost cost(const SurfaceTilesOp& o) { return {pixels(o.params.screen)}; }
 };
 
-// The ray casting, the horizon search and the blur read the surface tiles (SurfaceTilesOp) of
-// their depth, to skip work-groups of sky.
+// The normals, the ray casting, the horizon search and the blur read the surface tiles
+// (SurfaceTilesOp) of their depth, to skip work-groups of sky.
 struct RaycastOp {
   RaycastParams params;
   RaycastTables tables;

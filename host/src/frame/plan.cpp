@@ -146,10 +146,10 @@ FramePlan planFrame(const FrameInput& frame, const FrameInputs& inputs,
   plan.depth = depth;
   plan.normals = normals;
 
-  p.add("normals", NormalsOp{normalsParams(work, has_normals, normalsToView(frame)), depth,
-                             work_normals_in, normals});
   const Image tiles = plan.tiles;
   p.add("tiles", SurfaceTilesOp{surfaceTilesParams(work), depth, tiles});
+  p.add("normals", NormalsOp{normalsParams(work, has_normals, normalsToView(frame)), depth,
+                             work_normals_in, tiles, normals});
   if (horizon)
     p.add("gtao", GtaoOp{gtaoParams(work, settings, search, vars.r_optimized_ssao != 0, frame.seed),
                          gtaoTables(settings, search), depth, normals, tiles, plan.ao});

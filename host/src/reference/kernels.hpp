@@ -11,9 +11,9 @@
 namespace ssao::reference {
 
 // cl/normals.cl. normals_in may be null (reconstruct everywhere). out: unit view-space normals
-// facing the camera.
+// facing the camera. tiles: surfaceTiles of depth (below); a tile of sky gets (0, 0, 1).
 void normals(const NormalsParams& p, const float* depth, const glm::vec3* normals_in,
-             glm::vec3* out);
+             const float* tiles, glm::vec3* out);
 
 // cl/tiles.cl: 1 for each tile that holds a surface pixel, else 0.
 void surfaceTiles(const SurfaceTilesParams& p, const float* depth, float* tiles);

@@ -31,7 +31,7 @@ bool pickTangent(const ScreenParams& s, const float* depth, int x, int y, int dx
 }  // namespace
 
 void normals(const NormalsParams& p, const float* depth, const glm::vec3* normals_in,
-             glm::vec3* out) {
+             const float* tiles, glm::vec3* out) {
   const ScreenParams& s = p.screen;
   glm::mat3 to_view;
   for (int r = 0; r < 3; ++r)
@@ -40,7 +40,7 @@ void normals(const NormalsParams& p, const float* depth, const glm::vec3* normal
     for (int x = 0; x < s.width; ++x) {
       const int idx = y * s.width + x;
       const float d0 = depth[idx];
-      if (!isSurface(d0, s.sky_depth)) {
+      if (!tileHasSurface(tiles, s.width, x, y) || !isSurface(d0, s.sky_depth)) {
         out[idx] = {0, 0, 1};
         continue;
       }
