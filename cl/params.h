@@ -40,8 +40,13 @@ typedef struct {
 #define SSAO_TILE_HEIGHT 4
 typedef struct {
   ScreenParams screen;
-  int tiles_x, tiles_y;  // ceil(width / SSAO_TILE_WIDTH), ceil(height / SSAO_TILE_HEIGHT)
+  int tiles_x, tiles_y;  // ssao_tile_count of the width and the height
 } SurfaceTilesParams;
+
+// The tiles of `tile` pixels that cover `pixels` (the last one may be partly off the screen).
+static inline int ssao_tile_count(int pixels, int tile) {
+  return (pixels + tile - 1) / tile;
+}
 
 // The hemisphere raycast.cl and gtao.cl sample around a pixel at depth d: its radius is
 // ssao_hemisphere_radius below, scaled by depth_range along the view axis. SSAOSettings' Radius,

@@ -204,8 +204,8 @@ ScreenParams halfScreen(const ScreenParams& full) {
 }
 
 SurfaceTilesParams surfaceTilesParams(const ScreenParams& screen) {
-  return {screen, (screen.width + SSAO_TILE_WIDTH - 1) / SSAO_TILE_WIDTH,
-          (screen.height + SSAO_TILE_HEIGHT - 1) / SSAO_TILE_HEIGHT};
+  return {screen, ssao_tile_count(screen.width, SSAO_TILE_WIDTH),
+          ssao_tile_count(screen.height, SSAO_TILE_HEIGHT)};
 }
 
 NormalsParams normalsParams(const ScreenParams& screen, bool has_input, const glm::mat3& to_view) {

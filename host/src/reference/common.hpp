@@ -18,7 +18,7 @@ inline bool isSurface(float d, float sky_depth) {
 
 // Whether pixel (x, y)'s tile of cl/tiles.cl holds a surface.
 inline bool tileHasSurface(const float* tiles, int width, int x, int y) {
-  const int tiles_x = (width + SSAO_TILE_WIDTH - 1) / SSAO_TILE_WIDTH;
+  const int tiles_x = ssao_tile_count(width, SSAO_TILE_WIDTH);
   return tiles[(y / SSAO_TILE_HEIGHT) * tiles_x + x / SSAO_TILE_WIDTH] != 0.0f;
 }
 
