@@ -74,7 +74,20 @@ typedef struct {
   int ray_count;          // build option RAY_COUNT
   int step_count;         // build option STEP_COUNT
   int tiled;              // build option TILED_RANDOMIZATION (r_optimized_ssao)
+  // > 0 (build option THIN_OCCLUDERS): a ray is blocked only if its step least far behind the
+  // visible surface lies less than this times the visible object's width behind it (widths.cl)
+  float thin_width_scale;
 } RaycastParams;
+
+// widths.cl: the width of the object each pixel shows, from the runs of continuous depth through
+// it along its row and its column: up to SSAO_WIDTH_RUN pixels each way, a neighbour continuing
+// the run while its depth is within SSAO_WIDTH_CONTINUITY (relative) of the one before. A run
+// that reaches SSAO_WIDTH_RUN on either side is open: the object counts as wide.
+#define SSAO_WIDTH_RUN 8
+#define SSAO_WIDTH_CONTINUITY 0.03f
+typedef struct {
+  ScreenParams screen;
+} OccluderWidthParams;
 
 // raycast.cl built with DETAIL_PATH, ssao_detail: the detail path of SSM_HQ, mixed into the AO.
 typedef struct {

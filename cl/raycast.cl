@@ -59,12 +59,13 @@ __constant float ray_directions[3 * RAY_COUNT] = {RAY_DIRECTIONS};
 
 #ifdef DETAIL_PATH
 __kernel void ssao_detail(__global const float* depth, __global const float* normals,
-                          __global const int* tiles, __global float* ao_out, DetailParams dp) {
+                          __global const int* tiles, __global const float* widths,
+                          __global float* ao_out, DetailParams dp) {
   const RaycastParams p = dp.rays;
 #else
 __kernel void ssao_raycast(__global const float* depth, __global const float* normals,
-                           __global const int* tiles, __global float* ao_out, RaycastParams p,
-                           __constant float* tone_table) {
+                           __global const int* tiles, __global const float* widths,
+                           __global float* ao_out, RaycastParams p, __constant float* tone_table) {
 #endif
   SSAO_SCREEN(p.screen);
   SSAO_PIXEL(width, height);
@@ -128,6 +129,11 @@ __kernel void ssao_raycast(__global const float* depth, __global const float* no
       const float dz = (tz * ru + bz * rv + nz * w) * r * p.hemisphere.depth_range;
       const float dkx = dx * kx, dky = dy * ky;
       float hit = -1.0f;  // > 0: some step blocks the ray
+#ifdef THIN_OCCLUDERS
+      // Of the blocking steps, the one least far behind the visible surface, and its pixel.
+      float nearest_gap = INFINITY;
+      int gap_ix = x, gap_iy = y;
+#endif
 #pragma unroll
       for (int k = 0; k < STEP_COUNT; ++k) {
         const float s = ((float)k + jitter) * (1.0f / STEP_COUNT);
@@ -152,7 +158,19 @@ __kernel void ssao_raycast(__global const float* depth, __global const float* no
                                                SSAO_MIN(qw * near_gap - db, thickness - (qw - db))),
                                       above - above_min);
         hit = SSAO_MAX(inside ? blocks : -1.0f, hit);  // keeps hit when blocks is NaN
+#ifdef THIN_OCCLUDERS
+        const float gap = qw - db;
+        const int nearer = inside & (blocks > 0.0f) & (gap < nearest_gap);
+        nearest_gap = nearer ? gap : nearest_gap;
+        gap_ix = nearer ? ix : gap_ix;
+        gap_iy = nearer ? iy : gap_iy;
+#endif
       }
+#ifdef THIN_OCCLUDERS
+      // Behind a thin object by more than its width times the scale, the ray passes behind it.
+      const float object_width = widths[gap_iy * width + gap_ix];
+      hit = nearest_gap < p.thin_width_scale * object_width ? hit : -1.0f;
+#endif
       blocked += hit > 0.0f;
     }
 #ifdef DETAIL_PATH

@@ -48,6 +48,22 @@ GuardedBuffer<int> deviceTiles(Device& dev, Kernels& kernels, const ScreenParams
   return d_tiles;
 }
 
+// The object widths of the depth in `d_depth`, by the kernel (KernelVsReference.OccluderWidths
+// compares it with the reference).
+GuardedBuffer<float> deviceWidths(Device& dev, Kernels& kernels, const ScreenParams& s,
+                                  GuardedBuffer<float>& d_depth) {
+  GuardedBuffer<float> d_widths(dev, static_cast<size_t>(s.width) * s.height);
+  kernels.run(OccluderWidthOp{{s}, Image::Depth, Image::OccluderWidths},
+              {&d_depth.buffer(), &d_widths.buffer()});
+  return d_widths;
+}
+
+std::vector<float> referenceWidths(const ScreenParams& s, const std::vector<float>& depth) {
+  std::vector<float> widths(depth.size());
+  reference::occluderWidths({s}, depth.data(), widths.data());
+  return widths;
+}
+
 void runNormalsCase(const ScreenParams& s, bool with_input, const glm::mat3& to_view) {
   Device& dev = testDevice();
   Kernels kernels(dev);
@@ -171,12 +187,16 @@ void runRaycastCase(Device& dev, const ScreenParams& s, const SSAOSettings& sett
   GuardedBuffer<float> d_normals(dev, 3 * n, normals_planar.data());
   GuardedBuffer<float> d_ao(dev, n);
   GuardedBuffer<int> d_tiles = deviceTiles(dev, kernels, s, d_depth);
-  kernels.run(RaycastOp{args, tables, Image::Depth, Image::Normals, Image::SurfaceTiles, Image::Ao},
-              {&d_depth.buffer(), &d_normals.buffer(), &d_tiles.buffer(), &d_ao.buffer()});
+  const bool thin = args.thin_width_scale > 0.0f;
+  GuardedBuffer<float> d_widths = deviceWidths(dev, kernels, s, d_depth);
+  kernels.run(RaycastOp{args, tables, Image::Depth, Image::Normals, Image::SurfaceTiles,
+                        thin ? Image::OccluderWidths : Image::None, Image::Ao},
+              {&d_depth.buffer(), &d_normals.buffer(), &d_tiles.buffer(),
+               thin ? &d_widths.buffer() : nullptr, &d_ao.buffer()});
   const auto got = d_ao.read();
   std::vector<float> want(n);
   reference::raycast(args, tables, depth.data(), normals.data(), surfaceTilesOf(s, depth).data(),
-                     want.data());
+                     thin ? referenceWidths(s, depth).data() : nullptr, want.data());
 
   EXPECT_TRUE(d_ao.intact()) << "write outside the output";
   // Ray decisions are thresholds on floats: a fused multiply-add or a division rounded
@@ -227,6 +247,33 @@ TEST(SurfaceTiles, AnyWorkGroupShapeGivesTheReferencesAo) {
     SCOPED_TRACE(shape);
     runRaycastCase(dev, testScreen(333, 177), neutralSSAOSettings(1.0f), rayMarchFor(ConfigVars{}),
                    skyWithIslands(333, 177, 37));
+  }
+}
+
+// SSM_HQ's rays, with the thin-occluder test.
+TEST_P(KernelVsReference, RaycastThinOccluders) {
+  ConfigVars hq;
+  hq.r_ssao_method = SSM_HQ;
+  const RayMarch march = rayMarchFor(hq);
+  ASSERT_GT(march.thin_width_scale, 0.0f);
+  runRaycastCase(testDevice(), testScreen(w(), h()), neutralSSAOSettings(1.0f), march,
+                 structuredRandomDepth(w(), h(), 41));
+}
+
+TEST_P(KernelVsReference, OccluderWidths) {
+  Device& dev = testDevice();
+  Kernels kernels(dev);
+  for (const bool ortho : {false, true}) {
+    ScreenParams s = testScreen(w(), h());
+    s.ortho = ortho;
+    const auto depth = structuredRandomDepth(w(), h(), 43);
+    GuardedBuffer<float> d_depth(dev, n(), depth.data());
+    GuardedBuffer<float> d_widths = deviceWidths(dev, kernels, s, d_depth);
+    EXPECT_TRUE(d_widths.intact()) << "write outside the widths";
+    const auto got = d_widths.read();
+    const auto want = referenceWidths(s, depth);
+    for (size_t i = 0; i < n(); ++i)
+      ASSERT_NEAR(got[i], want[i], 1e-6f * want[i]) << "pixel " << i << (ortho ? " ortho" : "");
   }
 }
 
@@ -289,12 +336,16 @@ TEST_P(KernelVsReference, DetailPath) {
   GuardedBuffer<float> d_normals(dev, 3 * n(), normals_planar.data());
   GuardedBuffer<float> d_ao(dev, n(), base.data());
   GuardedBuffer<int> d_tiles = deviceTiles(dev, kernels, s, d_depth);
-  kernels.run(DetailOp{args, tables, Image::Depth, Image::Normals, Image::SurfaceTiles, Image::Ao},
-              {&d_depth.buffer(), &d_normals.buffer(), &d_tiles.buffer(), &d_ao.buffer()});
+  ASSERT_GT(args.rays.thin_width_scale, 0.0f) << "SSM_HQ's detail rays take the thin-occluder test";
+  GuardedBuffer<float> d_widths = deviceWidths(dev, kernels, s, d_depth);
+  kernels.run(DetailOp{args, tables, Image::Depth, Image::Normals, Image::SurfaceTiles,
+                       Image::OccluderWidths, Image::Ao},
+              {&d_depth.buffer(), &d_normals.buffer(), &d_tiles.buffer(), &d_widths.buffer(),
+               &d_ao.buffer()});
   const auto got = d_ao.read();
   std::vector<float> want = base;
   reference::detail(args, tables, depth.data(), normals.data(), surfaceTilesOf(s, depth).data(),
-                    want.data());
+                    referenceWidths(s, depth).data(), want.data());
   EXPECT_TRUE(d_ao.intact());
   // As for the base pass: a flipped ray changes the factor by strength / ray_count at most.
   const float one_ray = args.strength / args.rays.ray_count;

@@ -21,6 +21,9 @@ struct RayMarch {
   float depth_epsilon;    // relative depth tolerance of the occlusion tests (behind the
                           // visible surface; visible point above the tangent plane)
   bool tiled = false;     // r_optimized_ssao: rotation and jitter from a 4x4 tile
+  // > 0: a ray is blocked only if its blocking step least far behind the visible surface lies
+  // less than this times the width of the object seen there behind it (0: off)
+  float thin_width_scale = 0.0f;
 };
 
 constexpr int kMaxRayCount = 64;

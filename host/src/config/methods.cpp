@@ -11,9 +11,14 @@ namespace {
 // fixtures among 0.25 .. 0.5 R (tests/test_blender_fixtures.cpp). Thicker registers solid
 // occluders better (sphere on floor), thinner casts less halo behind thin ones (pillars).
 // The origin bias and the depth epsilon keep flat and grazing surfaces free of self-occlusion.
-constexpr RayMarch march(int ray_count, int step_count) {
-  return {ray_count, step_count, 0.35f, 0.02f, 1e-3f};
+constexpr RayMarch march(int ray_count, int step_count, float thin_width_scale = 0.0f) {
+  return {ray_count, step_count, 0.35f, 0.02f, 1e-3f, false, thin_width_scale};
 }
+// SSM_HQ's thin-occluder test (cl/widths.cl, cl/raycast.cl): a step blocks a ray only within
+// twice the visible object's width behind it. Over data/ (ssao_accuracy, mean RMSE) HQ's legs
+// 0.0815 -> 0.0390, all 0.0553 -> 0.0540, the solid scenes unchanged; scale 1 gave less. It
+// costs a pass and a gather a ray, which SSM_DEFAULT keeps (docs/ACCURACY.md, fine detail).
+constexpr float kThinWidthScale = 2.0f;
 constexpr RayMarch kNone = {0, 0, 0.0f, 0.0f, 0.0f};
 constexpr HorizonSearch kNoHorizon = {0, 0, 0.0f, 0.0f, 0.0f};
 
@@ -22,8 +27,10 @@ std::vector<Method> methodTable() {
   return {
       {SSM_DEFAULT, "default", "SSM_DEFAULT", "8 rays x 6 steps", &kDefaultSSAOSettings,
        Algorithm::RayCast, march(8, 6), kNone, kNoHorizon},
-      {SSM_HQ, "hq", "SSM_HQ", "16 rays x 8 steps + the detail path (8 rays x 4 steps)",
-       &kHQSSAOSettings, Algorithm::RayCast, march(16, 8), march(8, 4), kNoHorizon},
+      {SSM_HQ, "hq", "SSM_HQ",
+       "16 rays x 8 steps + the detail path (8 rays x 4 steps), thin occluders by their width",
+       &kHQSSAOSettings, Algorithm::RayCast, march(16, 8, kThinWidthScale),
+       march(8, 4, kThinWidthScale), kNoHorizon},
       // Beyond the specification (cl/gtao.cl). Against ground truth (ssao_accuracy, Medium,
       // mean RMSE over data/): a near-hard cutoff at the radius (falloff over its outer 2 %)
       // beat 0.1, 0.2 and 0.5, like the binary visibility within R it estimates; the
@@ -143,6 +150,8 @@ void validate(const RayMarch& m) {
     fail("thickness_scale must be in (0, 1e6]");
   if (!(m.normal_bias >= 0.0f && m.normal_bias < 1.0f)) fail("normal_bias must be in [0, 1)");
   if (!(m.depth_epsilon >= 0.0f && m.depth_epsilon < 1.0f)) fail("depth_epsilon must be in [0, 1)");
+  if (!(m.thin_width_scale >= 0.0f && m.thin_width_scale <= 1e6f))
+    fail("thin_width_scale must be in [0, 1e6]");
 }
 
 EffectConfig configure(const std::string& preset,

@@ -28,6 +28,8 @@ enum class Image {
   HalfNormals,
   HalfAo,
   HalfAoScratch,
+  OccluderWidths,  // the width of the object each pixel shows (cl/widths.cl), at either scale
+  HalfOccluderWidths,
   SurfaceTiles,  // which tiles of the work resolution hold a surface (cl/tiles.cl): ints on
                  // OpenCL devices (cl/tiles.h says why), floats in the reference
   Count
@@ -62,6 +64,8 @@ constexpr ImageShape kImageShapes[] = {
     {true, 3},         // HalfNormals
     {true, 1},         // HalfAo
     {true, 1},         // HalfAoScratch
+    {false, 1},        // OccluderWidths
+    {true, 1},         // HalfOccluderWidths
     {false, 1, true},  // SurfaceTiles: the full screen's tiles (a half screen has fewer)
 };
 static_assert(std::size(kImageShapes) == static_cast<size_t>(Image::Count),

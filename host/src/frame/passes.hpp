@@ -139,20 +139,34 @@ struct PassInfo<SurfaceTilesOp> {
   static PassCost cost(const SurfaceTilesOp& o) { return {pixels(o.params.screen)}; }
 };
 
+struct OccluderWidthOp {
+  OccluderWidthParams params;
+  Image depth, widths;
+};
+template <>
+struct PassInfo<OccluderWidthOp> {
+  static constexpr KernelName kernel{"widths", "ssao_occluder_widths"};
+  static auto images(const OccluderWidthOp& o) { return std::tuple(in(o.depth), out(o.widths)); }
+  static std::string defines(const OccluderWidthOp&) { return {}; }
+  static LaunchGrid grid(const OccluderWidthOp& o) { return gridOf(o.params.screen); }
+  static PassCost cost(const OccluderWidthOp& o) { return {2 * pixels(o.params.screen)}; }
+};
+
 // The normals, the ray casting, the horizon search and the blur read the surface tiles
 // (SurfaceTilesOp) of their depth, to skip work-groups of sky.
 struct RaycastOp {
   RaycastParams params;
   RaycastTables tables;
-  Image depth, normals, tiles, ao;
+  Image depth, normals, tiles, widths, ao;  // widths: OccluderWidthOp's, with thin_width_scale
 };
 template <>
 struct PassInfo<RaycastOp> {
   static constexpr KernelName kernel{"raycast", "ssao_raycast"};
   static auto images(const RaycastOp& o) {
-    return std::tuple(in(o.depth), in(o.normals), in(o.tiles), out(o.ao));
+    return std::tuple(in(o.depth), in(o.normals), in(o.tiles), optional(o.widths), out(o.ao));
   }
   static std::string defines(const RaycastOp& o) {
+    boundFlag(o.params.thin_width_scale > 0.0f, o.widths, "raycast");
     return rayDefines(o.params, o.tables.directions);
   }
   static LaunchGrid grid(const RaycastOp& o) { return gridOf(o.params.screen); }
@@ -196,15 +210,16 @@ struct PassInfo<GtaoOp> {
 struct DetailOp {  // multiplies ao in place
   DetailParams params;
   DetailTables tables;
-  Image depth, normals, tiles, ao;
+  Image depth, normals, tiles, widths, ao;
 };
 template <>
 struct PassInfo<DetailOp> {
   static constexpr KernelName kernel{"raycast", "ssao_detail"};  // built with DETAIL_PATH
   static auto images(const DetailOp& o) {
-    return std::tuple(in(o.depth), in(o.normals), in(o.tiles), inOut(o.ao));
+    return std::tuple(in(o.depth), in(o.normals), in(o.tiles), optional(o.widths), inOut(o.ao));
   }
   static std::string defines(const DetailOp& o) {
+    boundFlag(o.params.rays.thin_width_scale > 0.0f, o.widths, "detail");
     return defineIf("DETAIL_PATH", true) + rayDefines(o.params.rays, o.tables.directions);
   }
   static LaunchGrid grid(const DetailOp& o) { return gridOf(o.params.rays.screen); }
@@ -368,9 +383,9 @@ struct PassInfo<TerrainAoUpOp> {
 
 // Every pass; a backend that cannot run one of them does not build.
 using Operation =
-    std::variant<LinearizeDepthOp, NormalsOp, SurfaceTilesOp, RaycastOp, GtaoOp, DetailOp, BlurOp,
-                 DownsampleOp, UpsampleOp, TerrainDownsampleOp, TerrainBlurOp, CombineTerrainOp,
-                 TerrainAoDownOp, TerrainAoBlurOp, TerrainAoUpOp>;
+    std::variant<LinearizeDepthOp, NormalsOp, SurfaceTilesOp, OccluderWidthOp, RaycastOp, GtaoOp,
+                 DetailOp, BlurOp, DownsampleOp, UpsampleOp, TerrainDownsampleOp, TerrainBlurOp,
+                 CombineTerrainOp, TerrainAoDownOp, TerrainAoBlurOp, TerrainAoUpOp>;
 
 struct Pass {
   const char* name;  // its name in timings and reports

@@ -150,15 +150,27 @@ FramePlan planFrame(const FrameInput& frame, const FrameInputs& inputs,
   p.add("tiles", SurfaceTilesOp{surfaceTilesParams(work), depth, tiles});
   p.add("normals", NormalsOp{normalsParams(work, has_normals, normalsToView(frame)), depth,
                              work_normals_in, tiles, normals});
+  // The thin-occluder test's widths, where the rays (base or detail) use it.
+  const bool thin =
+      !horizon && (rays.thin_width_scale > 0.0f || (detail && detail_rays.thin_width_scale > 0.0f));
+  const Image widths = !thin             ? Image::None
+                       : plan.half_scale ? Image::HalfOccluderWidths
+                                         : Image::OccluderWidths;
+  if (thin) p.add("widths", OccluderWidthOp{{work}, depth, widths});
+  auto widthsFor = [&](const RayMarch& m) {
+    return m.thin_width_scale > 0.0f ? widths : Image::None;
+  };
   if (horizon)
     p.add("gtao", GtaoOp{gtaoParams(work, settings, search, vars.r_optimized_ssao != 0, frame.seed),
                          gtaoTables(settings, search), depth, normals, tiles, plan.ao});
   else
-    p.add("raycast", RaycastOp{raycastParams(work, settings, rays, frame.seed),
-                               raycastTables(settings, rays), depth, normals, tiles, plan.ao});
+    p.add("raycast",
+          RaycastOp{raycastParams(work, settings, rays, frame.seed), raycastTables(settings, rays),
+                    depth, normals, tiles, widthsFor(rays), plan.ao});
   if (detail)
-    p.add("detail", DetailOp{detailParams(work, settings, detail_rays, frame.seed),
-                             detailTables(detail_rays), depth, normals, tiles, plan.ao});
+    p.add("detail",
+          DetailOp{detailParams(work, settings, detail_rays, frame.seed), detailTables(detail_rays),
+                   depth, normals, tiles, widthsFor(detail_rays), plan.ao});
   return plan;
 }
 
@@ -219,9 +231,16 @@ NormalsParams normalsParams(const ScreenParams& screen, bool has_input, const gl
 
 RaycastParams raycastParams(const ScreenParams& screen, const SSAOSettings& st,
                             const RayMarch& march, unsigned int seed) {
-  return {
-      screen, hemisphereParams(st), march.thickness_scale, march.normal_bias,  march.depth_epsilon,
-      seed,   march.ray_count,      march.step_count,      march.tiled ? 1 : 0};
+  return {screen,
+          hemisphereParams(st),
+          march.thickness_scale,
+          march.normal_bias,
+          march.depth_epsilon,
+          seed,
+          march.ray_count,
+          march.step_count,
+          march.tiled ? 1 : 0,
+          march.thin_width_scale};
 }
 
 RaycastTables raycastTables(const SSAOSettings& st, const RayMarch& march) {

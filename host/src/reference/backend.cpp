@@ -20,6 +20,8 @@ constexpr auto kCompute<NormalsOp> = &reference::normals;
 template <>
 constexpr auto kCompute<SurfaceTilesOp> = &reference::surfaceTiles;
 template <>
+constexpr auto kCompute<OccluderWidthOp> = &reference::occluderWidths;
+template <>
 constexpr auto kCompute<RaycastOp> = &reference::raycast;
 template <>
 constexpr auto kCompute<GtaoOp> = &reference::gtao;
@@ -91,6 +93,7 @@ class ReferenceBackend final : public Backend {
     ReferenceBackend* backend;
     Image image;
     operator glm::vec3*() const { return image == Image::None ? nullptr : backend->v(image); }
+    operator float*() const { return image == Image::None ? nullptr : backend->f(image); }
   };
   Required bind(const ImageUse& use) { return {this, use.image}; }
   Optional bind(const OptionalImageUse& use) { return {this, use.image}; }

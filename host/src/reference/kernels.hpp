@@ -18,9 +18,13 @@ void normals(const NormalsParams& p, const float* depth, const glm::vec3* normal
 // cl/tiles.cl: 1 for each tile that holds a surface pixel, else 0.
 void surfaceTiles(const SurfaceTilesParams& p, const float* depth, float* tiles);
 
+// cl/widths.cl: the world-space width of the object each pixel shows (1e30: wide, or sky).
+void occluderWidths(const OccluderWidthParams& p, const float* depth, float* widths);
+
 // cl/raycast.cl. tiles: surfaceTiles of depth; a tile of sky is left open without sampling.
+// widths: occluderWidths of depth, read when p.thin_width_scale > 0 (else may be null).
 void raycast(const RaycastParams& p, const RaycastTables& tables, const float* depth,
-             const glm::vec3* normals, const float* tiles, float* ao);
+             const glm::vec3* normals, const float* tiles, const float* widths, float* ao);
 
 // cl/gtao.cl. tiles as for raycast.
 void gtao(const GtaoParams& p, const GtaoTables& tables, const float* depth,
@@ -29,7 +33,7 @@ void gtao(const GtaoParams& p, const GtaoTables& tables, const float* depth,
 // cl/raycast.cl built with DETAIL_PATH: multiplies ao in place by the detail shadowing (not in
 // tiles of sky).
 void detail(const DetailParams& p, const DetailTables& tables, const float* depth,
-            const glm::vec3* normals, const float* tiles, float* ao);
+            const glm::vec3* normals, const float* tiles, const float* widths, float* ao);
 
 // cl/blur.cl: one 1-D pass. tiles as for raycast: a tile of sky keeps its AO.
 void blur(const BlurParams& p, const float* ao_in, const float* depth, const glm::vec3* normals,

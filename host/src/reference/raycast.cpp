@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <limits>
 #include <vector>
 
 #include "reference/common.hpp"
@@ -26,7 +27,7 @@ void basisAround(const glm::vec3& n, glm::vec3* t, glm::vec3* b) {
 
 // The rays of pixel (x, y) blocked within the radius (cl/raycast.cl's march).
 int blockedRays(const RaycastParams& a, const std::vector<glm::vec4>& directions,
-                const float* depth, const glm::vec3* normals, int x, int y) {
+                const float* depth, const glm::vec3* normals, const float* widths, int x, int y) {
   const ScreenParams& s = a.screen;
   const int steps = a.step_count;
   const float d = depth[y * s.width + x];
@@ -50,7 +51,9 @@ int blockedRays(const RaycastParams& a, const std::vector<glm::vec4>& directions
     glm::vec3 dir = (t * ru + b * rv + n * tap.z) * r;
     dir.z *= a.hemisphere.depth_range;
     bool hit = false;
-    for (int k = 0; k < steps && !hit; ++k) {
+    float nearest_gap = std::numeric_limits<float>::infinity();  // of the blocking steps
+    int gap_pixel = 0;
+    for (int k = 0; k < steps; ++k) {
       const glm::vec3 q = origin + dir * ((k + jitter) * (1.0f / steps));
       if (q.z >= 0.0f) continue;  // behind the camera: no evidence
       const glm::vec2 pix = projectToPixel(s, q);
@@ -62,9 +65,18 @@ int blockedRays(const RaycastParams& a, const std::vector<glm::vec4>& directions
       // Only a visible point above the tangent plane at p can block a hemisphere ray.
       const glm::vec3 visible = viewPosition(s, ix + 0.5f, iy + 0.5f, db);
       const float above = glm::dot(visible - p, n);
-      hit = isSurface(db, s.sky_depth) && gap > a.depth_epsilon * -q.z && gap < thickness &&
-            above > a.depth_epsilon * d;
+      const bool blocks = isSurface(db, s.sky_depth) && gap > a.depth_epsilon * -q.z &&
+                          gap < thickness && above > a.depth_epsilon * d;
+      hit = hit || blocks;
+      if (blocks && gap < nearest_gap) {
+        nearest_gap = gap;
+        gap_pixel = iy * s.width + ix;
+      }
     }
+    // The thin-occluder test: behind an object by more than its width times the scale, the
+    // ray passes behind it.
+    if (hit && a.thin_width_scale > 0.0f)
+      hit = nearest_gap < a.thin_width_scale * widths[gap_pixel];
     blocked += hit;
   }
   return blocked;
@@ -73,20 +85,20 @@ int blockedRays(const RaycastParams& a, const std::vector<glm::vec4>& directions
 }  // namespace
 
 void raycast(const RaycastParams& a, const RaycastTables& tables, const float* depth,
-             const glm::vec3* normals, const float* tiles, float* ao) {
+             const glm::vec3* normals, const float* tiles, const float* widths, float* ao) {
   const ScreenParams& s = a.screen;
   for (int y = 0; y < s.height; ++y) {
     for (int x = 0; x < s.width; ++x) {
       const int idx = y * s.width + x;
       ao[idx] = tileHasSurface(tiles, s.width, x, y) && isSurface(depth[idx], s.sky_depth)
-                    ? tables.tone[blockedRays(a, tables.directions, depth, normals, x, y)]
+                    ? tables.tone[blockedRays(a, tables.directions, depth, normals, widths, x, y)]
                     : 1.0f;
     }
   }
 }
 
 void detail(const DetailParams& a, const DetailTables& tables, const float* depth,
-            const glm::vec3* normals, const float* tiles, float* ao) {
+            const glm::vec3* normals, const float* tiles, const float* widths, float* ao) {
   const ScreenParams& s = a.rays.screen;
   for (int y = 0; y < s.height; ++y) {
     for (int x = 0; x < s.width; ++x) {
@@ -94,7 +106,7 @@ void detail(const DetailParams& a, const DetailTables& tables, const float* dept
       const float d = depth[idx];
       if (!tileHasSurface(tiles, s.width, x, y) || !isSurface(d, s.sky_depth)) continue;  // sky
       const float occlusion =
-          static_cast<float>(blockedRays(a.rays, tables.directions, depth, normals, x, y)) /
+          static_cast<float>(blockedRays(a.rays, tables.directions, depth, normals, widths, x, y)) /
           a.rays.ray_count;
       const float fade = std::max(0.0f, 1.0f - a.fade_out * d);
       ao[idx] *= 1.0f - a.strength * fade * occlusion;
