@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
 #include <random>
 #include <tuple>
 
@@ -187,12 +188,14 @@ void runRaycastCase(Device& dev, const ScreenParams& s, const SSAOSettings& sett
   GuardedBuffer<float> d_normals(dev, 3 * n, normals_planar.data());
   GuardedBuffer<float> d_ao(dev, n);
   GuardedBuffer<int> d_tiles = deviceTiles(dev, kernels, s, d_depth);
+  // The object widths only where the rays take the thin-occluder test.
   const bool thin = args.thin_width_scale > 0.0f;
-  GuardedBuffer<float> d_widths = deviceWidths(dev, kernels, s, d_depth);
+  std::optional<GuardedBuffer<float>> d_widths;
+  if (thin) d_widths.emplace(deviceWidths(dev, kernels, s, d_depth));
   kernels.run(RaycastOp{args, tables, Image::Depth, Image::Normals, Image::SurfaceTiles,
                         thin ? Image::OccluderWidths : Image::None, Image::Ao},
               {&d_depth.buffer(), &d_normals.buffer(), &d_tiles.buffer(),
-               thin ? &d_widths.buffer() : nullptr, &d_ao.buffer()});
+               thin ? &d_widths->buffer() : nullptr, &d_ao.buffer()});
   const auto got = d_ao.read();
   std::vector<float> want(n);
   reference::raycast(args, tables, depth.data(), normals.data(), surfaceTilesOf(s, depth).data(),
