@@ -141,13 +141,16 @@ __kernel void ssao_raycast(__global const float* depth, __global const float* no
         const float inv_w = ortho ? 1.0f : 1.0f / qw;
         const float fx = half_w + (okx + dkx * s) * inv_w;
         const float fy = half_h + (oky + dky * s) * inv_w;
-        // Off-screen steps carry no evidence either way: counted as open. The float test comes
-        // first so the int conversion never sees an out-of-range value.
-        const int inside = (fx >= 0.0f) & (fx < width) & (fy >= 0.0f) & (fy < height) & (qw > 0.0f);
-        const int ix = inside ? (int)fx : x, iy = inside ? (int)fy : y;
-        const float db = depth[iy * width + ix];
+        // The step's pixel. Off-screen steps carry no evidence either way: counted as open. A
+        // column or row off the image converts to a negative int or to INT_MIN (out of range,
+        // NaN), which is never below the width as an unsigned number.
+        const float cx = __builtin_floorf(fx), cy = __builtin_floorf(fy);
+        const int ix = (int)cx, iy = (int)cy;
+        const int inside = ((uint)ix < (uint)width) & ((uint)iy < (uint)height) & (qw > 0.0f);
+        const float db = depth[inside ? iy * width + ix : idx];
         const float pb = ortho ? 1.0f : db;
-        const float above = pb * ((float)ix * ax + ((float)iy * ay + a0)) - db * nz;
+        // Off-screen, cx and cy are not the pixel read, but the step is not counted then.
+        const float above = pb * (cx * ax + (cy * ay + a0)) - db * nz;
         // The step blocks the ray if the buffer there holds a surface (0 < db < sky), the step
         // lies behind it by more than the depth epsilon (qw - db > eps qw) but by less than the
         // occluder thickness, and that visible point lies above the tangent plane. Each test is
