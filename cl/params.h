@@ -79,6 +79,17 @@ typedef struct {
   float thin_width_scale;
 } RaycastParams;
 
+// ray_depth.cl: the depth the ray casting reads (raycast.cl), with a border of one pixel all
+// around: pixel (x, y) of the screen lies at SSAO_RAY_DEPTH_INDEX(x, y, width), x and y from -1
+// (the border) to width (height). It holds the depth of a surface as it is and +infinity for
+// sky and on the border. A step off the image reads the border, and no step blocks at a depth
+// of +infinity, so the march tests neither the screen's bounds nor the sky.
+#define SSAO_RAY_DEPTH_STRIDE(width) ((width) + 2)
+#define SSAO_RAY_DEPTH_INDEX(x, y, width) (((y) + 1) * SSAO_RAY_DEPTH_STRIDE(width) + (x) + 1)
+typedef struct {
+  ScreenParams screen;
+} RayDepthParams;
+
 // widths.cl: the width of the object each pixel shows, from the runs of continuous depth through
 // it along its row and its column: up to SSAO_WIDTH_RUN pixels each way, a neighbour continuing
 // the run while its depth is within SSAO_WIDTH_CONTINUITY (relative) of the one before. A run

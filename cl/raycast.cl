@@ -16,7 +16,8 @@
 //
 // Per pixel, RAY_COUNT directions from a cosine-distributed table (tangent space, z along the
 // normal) are rotated by a per-pixel random angle, and each is marched in STEP_COUNT steps
-// against the depth buffer. A step is evidence of an occluder when
+// against the depth buffer (ray_depth.cl's copy, +infinity on sky and around the image). A step is
+// evidence of an occluder when
 //  - it lands behind the visible surface (by more than the depth epsilon) ...
 //  - ... but by less than the occluder thickness (a depth buffer has no back faces: beyond
 //    that, the step is more likely behind a thin object than inside a solid one), and
@@ -58,12 +59,12 @@
 __constant float ray_directions[3 * RAY_COUNT] = {RAY_DIRECTIONS};
 
 #ifdef DETAIL_PATH
-__kernel void ssao_detail(__global const float* depth, __global const float* normals,
+__kernel void ssao_detail(__global const float* ray_depth, __global const float* normals,
                           __global const int* tiles, __global const float* widths,
                           __global float* ao_out, DetailParams dp) {
   const RaycastParams p = dp.rays;
 #else
-__kernel void ssao_raycast(__global const float* depth, __global const float* normals,
+__kernel void ssao_raycast(__global const float* ray_depth, __global const float* normals,
                            __global const int* tiles, __global const float* widths,
                            __global float* ao_out, RaycastParams p, __constant float* tone_table) {
 #endif
@@ -76,7 +77,9 @@ __kernel void ssao_raycast(__global const float* depth, __global const float* no
 #endif
   // A work-group within a tile of sky has nothing to sample (tiles.h).
   if (ssao_group_has_surface(tiles, width)) {
-    const float d_raw = depth[idx];
+    // ray_depth has a column more on either side and a row more above and below (params.h).
+    const size_t stride = SSAO_RAY_DEPTH_STRIDE(width);
+    const float d_raw = ray_depth[(size_t)(y + 1) * stride + SSAO_COLUMN_INDEX(width) + 1];
     const int surface = ssao_is_surface(d_raw, sky_depth);
     const float d = surface ? d_raw : 1.0f;
 
@@ -102,18 +105,21 @@ __kernel void ssao_raycast(__global const float* depth, __global const float* no
     const float jitter = ssao_noise_jitter((uint)x, (uint)y, p.seed, SSAO_TILED, h);
     const float ca = ssao_rotation_cos(h), sa = ssao_rotation_sin(h);
 
-    // Projection to pixels: pixel = offset + ndc * half_size, ndc = v.xy / (scale * w), with
-    // w = -v.z the distance along the view axis (1 for orthographic cameras).
+    // Projection to ray_depth's columns and rows (one more left and above than the image's):
+    // column = 1 + half_size + ndc * half_size, ndc = v.xy / (scale * w), with w = -v.z the
+    // distance along the view axis (1 for orthographic cameras).
     const float half_w = 0.5f * width, half_h = 0.5f * height;
+    const float centre_x = half_w + 1.0f, centre_y = half_h + 1.0f;
     const float kx = half_w / scale_x, ky = -half_h / scale_y;  // rows grow downwards
     const float okx = ox * kx, oky = oy * ky;
-    // The visible point at pixel (ix, iy) of depth db is (X(ix) pb, Y(iy) pb, -db), pb = db (1 for
-    // orthographic cameras), with X, Y affine (view.x of column ix at depth 1 is ix * cx1 + cx0).
-    // Its height above the tangent plane at p, dot(visible - p, n), is then
+    // The visible point at ray_depth's column ix and row iy, of depth db, is (X(ix) pb, Y(iy) pb,
+    // -db), pb = db (1 for orthographic cameras), with X, Y affine (view.x of that column at
+    // depth 1 is ix * cx1 + cx0). Its height above the tangent plane at p, dot(visible - p, n),
+    // is then
     //   pb (ix ax + iy ay + a0) - db nz - dot(p, n):
     // a few multiply-adds per step, and no division.
-    const float cx1 = 2.0f * scale_x / width, cx0 = (1.0f / width - 1.0f) * scale_x;
-    const float cy1 = -2.0f * scale_y / height, cy0 = (1.0f - 1.0f / height) * scale_y;
+    const float cx1 = 2.0f * scale_x / width, cx0 = (1.0f / width - 1.0f) * scale_x - cx1;
+    const float cy1 = -2.0f * scale_y / height, cy0 = (1.0f - 1.0f / height) * scale_y - cy1;
     const float ax = cx1 * nx, ay = cy1 * ny, a0 = cx0 * nx + cy0 * ny;
     const float above_min = px * nx + py * ny + pz * nz + p.depth_epsilon * d;
     const float near_gap = 1.0f - p.depth_epsilon;  // the step's w must exceed db / near_gap
@@ -132,38 +138,40 @@ __kernel void ssao_raycast(__global const float* depth, __global const float* no
 #ifdef THIN_OCCLUDERS
       // Of the blocking steps, the one least far behind the visible surface, and its pixel.
       float nearest_gap = INFINITY;
-      int gap_ix = x, gap_iy = y;
+      uint gap_ix = x + 1, gap_iy = y + 1;  // in ray_depth's columns and rows
 #endif
 #pragma unroll
       for (int k = 0; k < STEP_COUNT; ++k) {
         const float s = ((float)k + jitter) * (1.0f / STEP_COUNT);
         const float qw = -(oz + dz * s);  // the step's distance along the view axis
         const float inv_w = ortho ? 1.0f : 1.0f / qw;
-        const float fx = half_w + (okx + dkx * s) * inv_w;
-        const float fy = half_h + (oky + dky * s) * inv_w;
-        // The step's pixel. Off-screen steps carry no evidence either way: counted as open. A
-        // column or row off the image converts to a negative int or to INT_MIN (out of range,
-        // NaN), which is never below the width as an unsigned number.
-        const float cx = __builtin_floorf(fx), cy = __builtin_floorf(fy);
-        const int ix = (int)cx, iy = (int)cy;
-        const int inside = ((uint)ix < (uint)width) & ((uint)iy < (uint)height) & (qw > 0.0f);
-        const float db = depth[inside ? iy * width + ix : idx];
+        const float fx = centre_x + (okx + dkx * s) * inv_w;
+        const float fy = centre_y + (oky + dky * s) * inv_w;
+        // The step's column and row of ray_depth. Off the image, they lie on its border, where
+        // ray_depth holds +infinity: off-screen steps carry no evidence either way. Within a
+        // pixel of the image, truncation lands on the border; further left (above), the int is
+        // negative, and out of range or NaN it is INT_MIN: as unsigned numbers, beyond the
+        // border on the right (below), where min() brings them back.
+        const int jx = (int)fx, jy = (int)fy;
+        const uint ix = min((uint)jx, (uint)width + 1u), iy = min((uint)jy, (uint)height + 1u);
+        const float db = ray_depth[iy * stride + ix];
         const float pb = ortho ? 1.0f : db;
-        // Off-screen, cx and cy are not the pixel read, but the step is not counted then.
-        const float above = pb * (cx * ax + (cy * ay + a0)) - db * nz;
-        // The step blocks the ray if the buffer there holds a surface (0 < db < sky), the step
-        // lies behind it by more than the depth epsilon (qw - db > eps qw) but by less than the
-        // occluder thickness, and that visible point lies above the tangent plane. Each test is
-        // a number, positive iff it holds, and the step blocks iff the least is positive: min and
-        // max instead of a chain of masks (which, 48 steps unrolled, spill). A NaN depth makes
-        // every number NaN, and SSAO_MIN passes it on, so it never blocks.
-        const float blocks = SSAO_MIN(SSAO_MIN(SSAO_MIN(db, sky_depth - db),
-                                               SSAO_MIN(qw * near_gap - db, thickness - (qw - db))),
-                                      above - above_min);
-        hit = SSAO_MAX(inside ? blocks : -1.0f, hit);  // keeps hit when blocks is NaN
+        // Off the image (jx, jy) is not the pixel read, but nothing blocks there.
+        const float above = pb * ((float)jx * ax + ((float)jy * ay + a0)) - db * nz;
+        // The step blocks the ray if it lies behind the visible surface there by more than the
+        // depth epsilon (qw - db > eps qw) but by less than the occluder thickness, and that
+        // visible point lies above the tangent plane. Each test is a number, positive iff it
+        // holds, and the step blocks iff the least is positive: min and max instead of a chain
+        // of masks (which, 48 steps unrolled, spill). At a depth of +infinity (sky, the border)
+        // the first number is -infinity, and it is negative for a step behind the camera
+        // (qw <= 0). SSAO_MIN passes on a NaN of its second operand (the last test reads the
+        // normal), and SSAO_MAX keeps hit: a NaN never blocks.
+        const float blocks =
+            SSAO_MIN(SSAO_MIN(qw * near_gap - db, thickness - (qw - db)), above - above_min);
+        hit = SSAO_MAX(blocks, hit);
 #ifdef THIN_OCCLUDERS
         const float gap = qw - db;
-        const int nearer = inside & (blocks > 0.0f) & (gap < nearest_gap);
+        const int nearer = (blocks > 0.0f) & (gap < nearest_gap);
         nearest_gap = nearer ? gap : nearest_gap;
         gap_ix = nearer ? ix : gap_ix;
         gap_iy = nearer ? iy : gap_iy;
@@ -171,7 +179,7 @@ __kernel void ssao_raycast(__global const float* depth, __global const float* no
       }
 #ifdef THIN_OCCLUDERS
       // Behind a thin object by more than its width times the scale, the ray passes behind it.
-      const float object_width = widths[gap_iy * width + gap_ix];
+      const float object_width = widths[(gap_iy - 1) * width + gap_ix - 1];
       hit = nearest_gap < p.thin_width_scale * object_width ? hit : -1.0f;
 #endif
       blocked += hit > 0.0f;

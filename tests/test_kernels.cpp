@@ -65,6 +65,24 @@ std::vector<float> referenceWidths(const ScreenParams& s, const std::vector<floa
   return widths;
 }
 
+// The ray casting's depth of the depth in `d_depth`, by the kernel (KernelVsReference.RayDepth
+// compares it with the reference), and by the reference.
+size_t rayDepthSize(const ScreenParams& s) {
+  return static_cast<size_t>(SSAO_RAY_DEPTH_STRIDE(s.width)) * (s.height + 2);
+}
+GuardedBuffer<float> deviceRayDepth(Device& dev, Kernels& kernels, const ScreenParams& s,
+                                    GuardedBuffer<float>& d_depth) {
+  GuardedBuffer<float> d_ray_depth(dev, rayDepthSize(s));
+  kernels.run(RayDepthOp{{s}, Image::Depth, Image::RayDepth},
+              {&d_depth.buffer(), &d_ray_depth.buffer()});
+  return d_ray_depth;
+}
+std::vector<float> referenceRayDepth(const ScreenParams& s, const std::vector<float>& depth) {
+  std::vector<float> ray_depth(rayDepthSize(s));
+  reference::rayDepth({s}, depth.data(), ray_depth.data());
+  return ray_depth;
+}
+
 void runNormalsCase(const ScreenParams& s, bool with_input, const glm::mat3& to_view) {
   Device& dev = testDevice();
   Kernels kernels(dev);
@@ -192,13 +210,15 @@ void runRaycastCase(Device& dev, const ScreenParams& s, const SSAOSettings& sett
   const bool thin = args.thin_width_scale > 0.0f;
   std::optional<GuardedBuffer<float>> d_widths;
   if (thin) d_widths.emplace(deviceWidths(dev, kernels, s, d_depth));
-  kernels.run(RaycastOp{args, tables, Image::Depth, Image::Normals, Image::SurfaceTiles,
+  GuardedBuffer<float> d_ray_depth = deviceRayDepth(dev, kernels, s, d_depth);
+  kernels.run(RaycastOp{args, tables, Image::RayDepth, Image::Normals, Image::SurfaceTiles,
                         thin ? Image::OccluderWidths : Image::None, Image::Ao},
-              {&d_depth.buffer(), &d_normals.buffer(), &d_tiles.buffer(),
+              {&d_ray_depth.buffer(), &d_normals.buffer(), &d_tiles.buffer(),
                thin ? &d_widths->buffer() : nullptr, &d_ao.buffer()});
   const auto got = d_ao.read();
   std::vector<float> want(n);
-  reference::raycast(args, tables, depth.data(), normals.data(), surfaceTilesOf(s, depth).data(),
+  reference::raycast(args, tables, referenceRayDepth(s, depth).data(), normals.data(),
+                     surfaceTilesOf(s, depth).data(),
                      thin ? referenceWidths(s, depth).data() : nullptr, want.data());
 
   EXPECT_TRUE(d_ao.intact()) << "write outside the output";
@@ -280,6 +300,32 @@ TEST_P(KernelVsReference, OccluderWidths) {
   }
 }
 
+TEST_P(KernelVsReference, RayDepth) {
+  Device& dev = testDevice();
+  Kernels kernels(dev);
+  const ScreenParams s = testScreen(w(), h());
+  auto depth = skyWithIslands(w(), h(), 37);
+  // Depths that are no surface: NaN, infinity, zero, negative, at the sky threshold.
+  const float odd[] = {NAN, INFINITY, 0.0f, -2.0f, s.sky_depth};
+  for (size_t i = 0; i < std::size(odd); ++i) depth[(i * 7919) % n()] = odd[i];
+  GuardedBuffer<float> d_depth(dev, n(), depth.data());
+  GuardedBuffer<float> d_ray_depth = deviceRayDepth(dev, kernels, s, d_depth);
+  EXPECT_TRUE(d_ray_depth.intact()) << "write outside the ray depth";
+  const auto got = d_ray_depth.read();
+  const auto want = referenceRayDepth(s, depth);
+  ASSERT_EQ(got.size(), want.size());
+  for (size_t i = 0; i < got.size(); ++i) ASSERT_EQ(got[i], want[i]) << "value " << i;
+  // On the border and on the sky: +infinity; elsewhere the depth.
+  for (int y = -1; y <= h(); ++y)
+    for (int x = -1; x <= w(); ++x) {
+      const bool on_image = x >= 0 && x < w() && y >= 0 && y < h();
+      const float d = on_image ? depth[y * w() + x] : 0.0f;
+      ASSERT_EQ(got[SSAO_RAY_DEPTH_INDEX(x, y, w())],
+                on_image && d > 0.0f && d < s.sky_depth ? d : INFINITY)
+          << x << "," << y;
+    }
+}
+
 TEST_P(KernelVsReference, SurfaceTiles) {
   Device& dev = testDevice();
   Kernels kernels(dev);
@@ -341,14 +387,15 @@ TEST_P(KernelVsReference, DetailPath) {
   GuardedBuffer<int> d_tiles = deviceTiles(dev, kernels, s, d_depth);
   ASSERT_GT(args.rays.thin_width_scale, 0.0f) << "SSM_HQ's detail rays take the thin-occluder test";
   GuardedBuffer<float> d_widths = deviceWidths(dev, kernels, s, d_depth);
-  kernels.run(DetailOp{args, tables, Image::Depth, Image::Normals, Image::SurfaceTiles,
+  GuardedBuffer<float> d_ray_depth = deviceRayDepth(dev, kernels, s, d_depth);
+  kernels.run(DetailOp{args, tables, Image::RayDepth, Image::Normals, Image::SurfaceTiles,
                        Image::OccluderWidths, Image::Ao},
-              {&d_depth.buffer(), &d_normals.buffer(), &d_tiles.buffer(), &d_widths.buffer(),
+              {&d_ray_depth.buffer(), &d_normals.buffer(), &d_tiles.buffer(), &d_widths.buffer(),
                &d_ao.buffer()});
   const auto got = d_ao.read();
   std::vector<float> want = base;
-  reference::detail(args, tables, depth.data(), normals.data(), surfaceTilesOf(s, depth).data(),
-                    referenceWidths(s, depth).data(), want.data());
+  reference::detail(args, tables, referenceRayDepth(s, depth).data(), normals.data(),
+                    surfaceTilesOf(s, depth).data(), referenceWidths(s, depth).data(), want.data());
   EXPECT_TRUE(d_ao.intact());
   // As for the base pass: a flipped ray changes the factor by strength / ray_count at most.
   const float one_ray = args.strength / args.rays.ray_count;

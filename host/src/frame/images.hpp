@@ -30,43 +30,48 @@ enum class Image {
   HalfAoScratch,
   OccluderWidths,  // the width of the object each pixel shows (cl/widths.cl), at either scale
   HalfOccluderWidths,
+  RayDepth,  // the depth the ray casting reads (cl/ray_depth.cl), at either scale
+  HalfRayDepth,
   SurfaceTiles,  // which tiles of the work resolution hold a surface (cl/tiles.cl): ints on
                  // OpenCL devices (cl/tiles.h says why), floats in the reference
   Count
 };
 
 struct ImageShape {
-  bool half;           // at the half-resolution screen
-  int channels;        // 1, or 3 for normals
-  bool tiles = false;  // one value per tile of the full screen (SSAO_TILE_WIDTH x _HEIGHT)
+  bool half;            // at the half-resolution screen
+  int channels;         // 1, or 3 for normals
+  bool tiles = false;   // one value per tile of the full screen (SSAO_TILE_WIDTH x _HEIGHT)
+  bool border = false;  // with a border of one pixel around its screen (cl/params.h, RayDepth)
 };
 
 // One row per image, in the enum's order: a new image without its row does not build.
 constexpr ImageShape kImageShapes[] = {
-    {false, 1},        // None
-    {false, 1},        // DepthIn
-    {false, 1},        // Depth
-    {false, 3},        // NormalsIn
-    {false, 1},        // Terrain
-    {true, 1},         // HalfTerrain
-    {true, 1},         // TerrainSmooth
-    {true, 1},         // TerrainScratch
-    {false, 1},        // Combined
-    {true, 1},         // TerrainGeometry
-    {true, 1},         // TerrainAo
-    {true, 1},         // TerrainAoScratch
-    {true, 1},         // TerrainAoChange
-    {false, 3},        // Normals
-    {false, 1},        // Ao
-    {false, 1},        // AoScratch
-    {true, 1},         // HalfDepth
-    {true, 3},         // HalfNormalsIn
-    {true, 3},         // HalfNormals
-    {true, 1},         // HalfAo
-    {true, 1},         // HalfAoScratch
-    {false, 1},        // OccluderWidths
-    {true, 1},         // HalfOccluderWidths
-    {false, 1, true},  // SurfaceTiles: the full screen's tiles (a half screen has fewer)
+    {false, 1},               // None
+    {false, 1},               // DepthIn
+    {false, 1},               // Depth
+    {false, 3},               // NormalsIn
+    {false, 1},               // Terrain
+    {true, 1},                // HalfTerrain
+    {true, 1},                // TerrainSmooth
+    {true, 1},                // TerrainScratch
+    {false, 1},               // Combined
+    {true, 1},                // TerrainGeometry
+    {true, 1},                // TerrainAo
+    {true, 1},                // TerrainAoScratch
+    {true, 1},                // TerrainAoChange
+    {false, 3},               // Normals
+    {false, 1},               // Ao
+    {false, 1},               // AoScratch
+    {true, 1},                // HalfDepth
+    {true, 3},                // HalfNormalsIn
+    {true, 3},                // HalfNormals
+    {true, 1},                // HalfAo
+    {true, 1},                // HalfAoScratch
+    {false, 1},               // OccluderWidths
+    {true, 1},                // HalfOccluderWidths
+    {false, 1, false, true},  // RayDepth
+    {true, 1, false, true},   // HalfRayDepth
+    {false, 1, true},         // SurfaceTiles: the full screen's tiles (a half screen has fewer)
 };
 static_assert(std::size(kImageShapes) == static_cast<size_t>(Image::Count),
               "kImageShapes has one row per Image");
@@ -77,10 +82,12 @@ constexpr ImageShape imageShape(Image image) {
 
 // The values of one channel of each kind of image, for one frame's screens.
 struct ImageSizes {
-  size_t full = 0, half = 0, tiles = 0;
+  size_t full = 0, half = 0, tiles = 0, full_border = 0, half_border = 0;
   size_t of(Image image) const {
     const ImageShape shape = imageShape(image);
-    return shape.tiles ? tiles : shape.half ? half : full;
+    if (shape.tiles) return tiles;
+    if (shape.border) return shape.half ? half_border : full_border;
+    return shape.half ? half : full;
   }
 };
 

@@ -152,18 +152,33 @@ struct PassInfo<OccluderWidthOp> {
   static PassCost cost(const OccluderWidthOp& o) { return {2 * pixels(o.params.screen)}; }
 };
 
+struct RayDepthOp {
+  RayDepthParams params;
+  Image depth, ray_depth;
+};
+template <>
+struct PassInfo<RayDepthOp> {
+  static constexpr KernelName kernel{"ray_depth", "ssao_ray_depth"};
+  static auto images(const RayDepthOp& o) { return std::tuple(in(o.depth), out(o.ray_depth)); }
+  static std::string defines(const RayDepthOp&) { return {}; }
+  static LaunchGrid grid(const RayDepthOp& o) {  // the screen with its border
+    return {SSAO_RAY_DEPTH_STRIDE(o.params.screen.width), o.params.screen.height + 2};
+  }
+  static PassCost cost(const RayDepthOp& o) { return {2 * pixels(o.params.screen)}; }
+};
+
 // The normals, the ray casting, the horizon search and the blur read the surface tiles
 // (SurfaceTilesOp) of their depth, to skip work-groups of sky.
 struct RaycastOp {
   RaycastParams params;
   RaycastTables tables;
-  Image depth, normals, tiles, widths, ao;  // widths: OccluderWidthOp's, with thin_width_scale
+  Image ray_depth, normals, tiles, widths, ao;  // widths: OccluderWidthOp's, with thin_width_scale
 };
 template <>
 struct PassInfo<RaycastOp> {
   static constexpr KernelName kernel{"raycast", "ssao_raycast"};
   static auto images(const RaycastOp& o) {
-    return std::tuple(in(o.depth), in(o.normals), in(o.tiles), optional(o.widths), out(o.ao));
+    return std::tuple(in(o.ray_depth), in(o.normals), in(o.tiles), optional(o.widths), out(o.ao));
   }
   static std::string defines(const RaycastOp& o) {
     boundFlag(o.params.thin_width_scale > 0.0f, o.widths, "raycast");
@@ -210,13 +225,13 @@ struct PassInfo<GtaoOp> {
 struct DetailOp {  // multiplies ao in place
   DetailParams params;
   DetailTables tables;
-  Image depth, normals, tiles, widths, ao;
+  Image ray_depth, normals, tiles, widths, ao;
 };
 template <>
 struct PassInfo<DetailOp> {
   static constexpr KernelName kernel{"raycast", "ssao_detail"};  // built with DETAIL_PATH
   static auto images(const DetailOp& o) {
-    return std::tuple(in(o.depth), in(o.normals), in(o.tiles), optional(o.widths), inOut(o.ao));
+    return std::tuple(in(o.ray_depth), in(o.normals), in(o.tiles), optional(o.widths), inOut(o.ao));
   }
   static std::string defines(const DetailOp& o) {
     boundFlag(o.params.rays.thin_width_scale > 0.0f, o.widths, "detail");
@@ -383,9 +398,9 @@ struct PassInfo<TerrainAoUpOp> {
 
 // Every pass; a backend that cannot run one of them does not build.
 using Operation =
-    std::variant<LinearizeDepthOp, NormalsOp, SurfaceTilesOp, OccluderWidthOp, RaycastOp, GtaoOp,
-                 DetailOp, BlurOp, DownsampleOp, UpsampleOp, TerrainDownsampleOp, TerrainBlurOp,
-                 CombineTerrainOp, TerrainAoDownOp, TerrainAoBlurOp, TerrainAoUpOp>;
+    std::variant<LinearizeDepthOp, NormalsOp, SurfaceTilesOp, OccluderWidthOp, RayDepthOp,
+                 RaycastOp, GtaoOp, DetailOp, BlurOp, DownsampleOp, UpsampleOp, TerrainDownsampleOp,
+                 TerrainBlurOp, CombineTerrainOp, TerrainAoDownOp, TerrainAoBlurOp, TerrainAoUpOp>;
 
 struct Pass {
   const char* name;  // its name in timings and reports

@@ -160,17 +160,21 @@ FramePlan planFrame(const FrameInput& frame, const FrameInputs& inputs,
   auto widthsFor = [&](const RayMarch& m) {
     return m.thin_width_scale > 0.0f ? widths : Image::None;
   };
-  if (horizon)
+  // The ray casting's depth: +infinity for sky and on a border around it (cl/ray_depth.cl).
+  const Image ray_depth = plan.half_scale ? Image::HalfRayDepth : Image::RayDepth;
+  if (horizon) {
     p.add("gtao", GtaoOp{gtaoParams(work, settings, search, vars.r_optimized_ssao != 0, frame.seed),
                          gtaoTables(settings, search), depth, normals, tiles, plan.ao});
-  else
+  } else {
+    p.add("ray_depth", RayDepthOp{{work}, depth, ray_depth});
     p.add("raycast",
           RaycastOp{raycastParams(work, settings, rays, frame.seed), raycastTables(settings, rays),
-                    depth, normals, tiles, widthsFor(rays), plan.ao});
+                    ray_depth, normals, tiles, widthsFor(rays), plan.ao});
+  }
   if (detail)
     p.add("detail",
           DetailOp{detailParams(work, settings, detail_rays, frame.seed), detailTables(detail_rays),
-                   depth, normals, tiles, widthsFor(detail_rays), plan.ao});
+                   ray_depth, normals, tiles, widthsFor(detail_rays), plan.ao});
   return plan;
 }
 
@@ -193,9 +197,11 @@ std::vector<Pass> planBlur(const FramePlan& plan, const SSAOSettings& settings, 
 
 ImageSizes imageSizes(const FramePlan& plan) {
   const SurfaceTilesParams tiles = surfaceTilesParams(plan.full);
-  return {static_cast<size_t>(plan.full.width) * plan.full.height,
-          static_cast<size_t>(plan.half.width) * plan.half.height,
-          static_cast<size_t>(tiles.tiles_x) * tiles.tiles_y};
+  auto area = [](int width, int height) { return static_cast<size_t>(width) * height; };
+  return {area(plan.full.width, plan.full.height), area(plan.half.width, plan.half.height),
+          area(tiles.tiles_x, tiles.tiles_y),
+          area(SSAO_RAY_DEPTH_STRIDE(plan.full.width), plan.full.height + 2),
+          area(SSAO_RAY_DEPTH_STRIDE(plan.half.width), plan.half.height + 2)};
 }
 
 ScreenParams screenParams(const Camera& camera, int width, int height, float sky_depth) {

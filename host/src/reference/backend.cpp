@@ -22,6 +22,8 @@ constexpr auto kCompute<SurfaceTilesOp> = &reference::surfaceTiles;
 template <>
 constexpr auto kCompute<OccluderWidthOp> = &reference::occluderWidths;
 template <>
+constexpr auto kCompute<RayDepthOp> = &reference::rayDepth;
+template <>
 constexpr auto kCompute<RaycastOp> = &reference::raycast;
 template <>
 constexpr auto kCompute<GtaoOp> = &reference::gtao;

@@ -21,9 +21,14 @@ void surfaceTiles(const SurfaceTilesParams& p, const float* depth, float* tiles)
 // cl/widths.cl: the world-space width of the object each pixel shows (1e30: wide, or sky).
 void occluderWidths(const OccluderWidthParams& p, const float* depth, float* widths);
 
-// cl/raycast.cl. tiles: surfaceTiles of depth; a tile of sky is left open without sampling.
-// widths: occluderWidths of depth, read when p.thin_width_scale > 0 (else may be null).
-void raycast(const RaycastParams& p, const RaycastTables& tables, const float* depth,
+// cl/ray_depth.cl: the depth with +infinity for sky and on a border of one pixel around it
+// (cl/params.h, SSAO_RAY_DEPTH_INDEX).
+void rayDepth(const RayDepthParams& p, const float* depth, float* ray_depth);
+
+// cl/raycast.cl. ray_depth: rayDepth of the depth. tiles: surfaceTiles of the depth; a tile of
+// sky is left open without sampling. widths: occluderWidths of the depth, read when
+// p.thin_width_scale > 0 (else may be null).
+void raycast(const RaycastParams& p, const RaycastTables& tables, const float* ray_depth,
              const glm::vec3* normals, const float* tiles, const float* widths, float* ao);
 
 // cl/gtao.cl. tiles as for raycast.
@@ -32,7 +37,7 @@ void gtao(const GtaoParams& p, const GtaoTables& tables, const float* depth,
 
 // cl/raycast.cl built with DETAIL_PATH: multiplies ao in place by the detail shadowing (not in
 // tiles of sky).
-void detail(const DetailParams& p, const DetailTables& tables, const float* depth,
+void detail(const DetailParams& p, const DetailTables& tables, const float* ray_depth,
             const glm::vec3* normals, const float* tiles, const float* widths, float* ao);
 
 // cl/blur.cl: one 1-D pass. tiles as for raycast: a tile of sky keeps its AO.

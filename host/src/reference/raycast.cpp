@@ -25,12 +25,18 @@ void basisAround(const glm::vec3& n, glm::vec3* t, glm::vec3* b) {
   *b = {c, sign + n.y * n.y * a, -n.y};
 }
 
+// The depth of pixel (x, y), on the image, from rayDepth's image.
+float depthAt(const ScreenParams& s, const float* ray_depth, int x, int y) {
+  return ray_depth[SSAO_RAY_DEPTH_INDEX(x, y, s.width)];
+}
+
 // The rays of pixel (x, y) blocked within the radius (cl/raycast.cl's march).
 int blockedRays(const RaycastParams& a, const std::vector<glm::vec4>& directions,
-                const float* depth, const glm::vec3* normals, const float* widths, int x, int y) {
+                const float* ray_depth, const glm::vec3* normals, const float* widths, int x,
+                int y) {
   const ScreenParams& s = a.screen;
   const int steps = a.step_count;
-  const float d = depth[y * s.width + x];
+  const float d = depthAt(s, ray_depth, x, y);
   const glm::vec3 p = viewPosition(s, x + 0.5f, y + 0.5f, d);
   const glm::vec3 n = normals[y * s.width + x];
   glm::vec3 t, b;
@@ -60,7 +66,7 @@ int blockedRays(const RaycastParams& a, const std::vector<glm::vec4>& directions
       if (!(pix.x >= 0.0f && pix.x < s.width && pix.y >= 0.0f && pix.y < s.height))
         continue;  // off screen: no evidence either way, counted as open
       const int ix = static_cast<int>(pix.x), iy = static_cast<int>(pix.y);
-      const float db = depth[iy * s.width + ix];
+      const float db = depthAt(s, ray_depth, ix, iy);
       const float gap = -q.z - db;  // > 0: the step is behind the visible surface
       // Only a visible point above the tangent plane at p can block a hemisphere ray.
       const glm::vec3 visible = viewPosition(s, ix + 0.5f, iy + 0.5f, db);
@@ -84,32 +90,32 @@ int blockedRays(const RaycastParams& a, const std::vector<glm::vec4>& directions
 
 }  // namespace
 
-void raycast(const RaycastParams& a, const RaycastTables& tables, const float* depth,
+void raycast(const RaycastParams& a, const RaycastTables& tables, const float* ray_depth,
              const glm::vec3* normals, const float* tiles, const float* widths, float* ao) {
   const ScreenParams& s = a.screen;
   for (int y = 0; y < s.height; ++y) {
     for (int x = 0; x < s.width; ++x) {
-      const int idx = y * s.width + x;
-      ao[idx] = tileHasSurface(tiles, s.width, x, y) && isSurface(depth[idx], s.sky_depth)
-                    ? tables.tone[blockedRays(a, tables.directions, depth, normals, widths, x, y)]
-                    : 1.0f;
+      const int blocked = tileHasSurface(tiles, s.width, x, y) &&
+                                  isSurface(depthAt(s, ray_depth, x, y), s.sky_depth)
+                              ? blockedRays(a, tables.directions, ray_depth, normals, widths, x, y)
+                              : -1;
+      ao[y * s.width + x] = blocked >= 0 ? tables.tone[blocked] : 1.0f;
     }
   }
 }
 
-void detail(const DetailParams& a, const DetailTables& tables, const float* depth,
+void detail(const DetailParams& a, const DetailTables& tables, const float* ray_depth,
             const glm::vec3* normals, const float* tiles, const float* widths, float* ao) {
   const ScreenParams& s = a.rays.screen;
   for (int y = 0; y < s.height; ++y) {
     for (int x = 0; x < s.width; ++x) {
-      const int idx = y * s.width + x;
-      const float d = depth[idx];
+      const float d = depthAt(s, ray_depth, x, y);
       if (!tileHasSurface(tiles, s.width, x, y) || !isSurface(d, s.sky_depth)) continue;  // sky
-      const float occlusion =
-          static_cast<float>(blockedRays(a.rays, tables.directions, depth, normals, widths, x, y)) /
-          a.rays.ray_count;
+      const float occlusion = static_cast<float>(blockedRays(a.rays, tables.directions, ray_depth,
+                                                             normals, widths, x, y)) /
+                              a.rays.ray_count;
       const float fade = std::max(0.0f, 1.0f - a.fade_out * d);
-      ao[idx] *= 1.0f - a.strength * fade * occlusion;
+      ao[y * s.width + x] *= 1.0f - a.strength * fade * occlusion;
     }
   }
 }
