@@ -65,7 +65,7 @@ static inline float ssao_hemisphere_radius(HemisphereParams h, float d) {
 // raycast.cl, ssao_raycast: the base ray casting. Also the ray set of the detail path. Its
 // direction set and tone table (Brightness, Contrast) come from the host, built by the planner.
 typedef struct {
-  ScreenParams screen;
+  ScreenParams screen;  // its ortho field is also the build option ORTHOGRAPHIC
   HemisphereParams hemisphere;
   float thickness_scale;  // occluder thickness, in radii (a depth buffer has no back faces)
   float normal_bias;      // ray origin offset along the normal, in radii

@@ -112,15 +112,16 @@ __kernel void ssao_raycast(__global const float* ray_depth, __global const float
     const float centre_x = half_w + 1.0f, centre_y = half_h + 1.0f;
     const float kx = half_w / scale_x, ky = -half_h / scale_y;  // rows grow downwards
     const float okx = ox * kx, oky = oy * ky;
-    // The visible point at ray_depth's column ix and row iy, of depth db, is (X(ix) pb, Y(iy) pb,
-    // -db), pb = db (1 for orthographic cameras), with X, Y affine (view.x of that column at
-    // depth 1 is ix * cx1 + cx0). Its height above the tangent plane at p, dot(visible - p, n),
-    // is then
-    //   pb (ix ax + iy ay + a0) - db nz - dot(p, n):
-    // a few multiply-adds per step, and no division.
+    // The visible point at ray_depth's column ix and row iy, of depth db, is (X(ix) db, Y(iy) db,
+    // -db), with X, Y affine (view.x of that column at depth 1 is ix * cx1 + cx0); for an
+    // orthographic camera it is (X(ix), Y(iy), -db). Its height above the tangent plane at p,
+    // dot(visible - p, n), is then db (ix ax + iy ay + a0 - nz) - dot(p, n), orthographic
+    // ix ax + iy ay + a0 - db nz - dot(p, n): a few multiply-adds per step, and no division.
+    // The projection is a build option (ORTHOGRAPHIC, from ScreenParams.ortho), so that each
+    // variant has its own form without selects: every operation of a step shows in the time.
     const float cx1 = 2.0f * scale_x / width, cx0 = (1.0f / width - 1.0f) * scale_x - cx1;
     const float cy1 = -2.0f * scale_y / height, cy0 = (1.0f - 1.0f / height) * scale_y - cy1;
-    const float ax = cx1 * nx, ay = cy1 * ny, a0 = cx0 * nx + cy0 * ny;
+    const float ax = cx1 * nx, ay = cy1 * ny, a0 = cx0 * nx + cy0 * ny, a0_nz = a0 - nz;
     const float above_min = px * nx + py * ny + pz * nz + p.depth_epsilon * d;
     const float near_gap = 1.0f - p.depth_epsilon;  // the step's w must exceed db / near_gap
 
@@ -144,7 +145,11 @@ __kernel void ssao_raycast(__global const float* ray_depth, __global const float
       for (int k = 0; k < STEP_COUNT; ++k) {
         const float s = ((float)k + jitter) * (1.0f / STEP_COUNT);
         const float qw = -(oz + dz * s);  // the step's distance along the view axis
-        const float inv_w = ortho ? 1.0f : 1.0f / qw;
+#ifdef ORTHOGRAPHIC
+        const float inv_w = 1.0f;
+#else
+        const float inv_w = 1.0f / qw;
+#endif
         const float fx = centre_x + (okx + dkx * s) * inv_w;
         const float fy = centre_y + (oky + dky * s) * inv_w;
         // The step's column and row of ray_depth. Off the image, they lie on its border, where
@@ -155,9 +160,12 @@ __kernel void ssao_raycast(__global const float* ray_depth, __global const float
         const int jx = (int)fx, jy = (int)fy;
         const uint ix = min((uint)jx, (uint)width + 1u), iy = min((uint)jy, (uint)height + 1u);
         const float db = ray_depth[iy * stride + ix];
-        const float pb = ortho ? 1.0f : db;
         // Off the image (jx, jy) is not the pixel read, but nothing blocks there.
-        const float above = pb * ((float)jx * ax + ((float)jy * ay + a0)) - db * nz;
+#ifdef ORTHOGRAPHIC
+        const float above = (float)jx * ax + ((float)jy * ay + a0) - db * nz;
+#else
+        const float above = db * ((float)jx * ax + ((float)jy * ay + a0_nz));
+#endif
         // The step blocks the ray if it lies behind the visible surface there by more than the
         // depth epsilon (qw - db > eps qw) but by less than the occluder thickness, and that
         // visible point lies above the tangent plane. Each test is a number, positive iff it

@@ -247,6 +247,21 @@ TEST_P(KernelVsReference, RaycastNeutral) {
                  rayMarchFor(ConfigVars{}), structuredRandomDepth(w(), h(), 3));
 }
 
+// The orthographic variant (ORTHOGRAPHIC: its own projection and tangent-plane test), with the
+// detail path's thin-occluder test on (the widths are in world units there too).
+TEST_P(KernelVsReference, RaycastOrthographic) {
+  ScreenParams s = testScreen(w(), h());
+  s.ortho = 1;
+  s.scale_x = 4.0f;
+  s.scale_y = 4.0f * h() / w();
+  runRaycastCase(testDevice(), s, neutralSSAOSettings(1.0f), rayMarchFor(ConfigVars{}),
+                 structuredRandomDepth(w(), h(), 5));
+  ConfigVars hq;
+  hq.r_ssao_method = SSM_HQ;
+  runRaycastCase(testDevice(), s, neutralSSAOSettings(1.0f), rayMarchFor(hq),
+                 skyWithIslands(w(), h(), 19));
+}
+
 // Most work-groups lie within tiles of sky and skip their work; the islands of surface in the
 // others must come out as if every group had worked.
 TEST_P(KernelVsReference, RaycastSkyWithIslands) {

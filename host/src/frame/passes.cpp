@@ -41,7 +41,7 @@ std::string rayDefines(const RaycastParams& p, const std::vector<glm::vec4>& dir
   return define("RAY_COUNT", p.ray_count) + define("STEP_COUNT", p.step_count) +
          defineIf("TILED_RANDOMIZATION", p.tiled) +
          defineIf("THIN_OCCLUDERS", p.thin_width_scale > 0.0f) +
-         defineFloats("RAY_DIRECTIONS", xyz);
+         defineIf("ORTHOGRAPHIC", p.screen.ortho != 0) + defineFloats("RAY_DIRECTIONS", xyz);
 }
 
 }  // namespace ssao
