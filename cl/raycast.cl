@@ -78,7 +78,8 @@ __kernel void ssao_raycast(__global const float* ray_depth, __global const float
   // A work-group within a tile of sky has nothing to sample (tiles.h).
   if (ssao_group_has_surface(tiles, width)) {
     // ray_depth has a column more on either side and a row more above and below (params.h).
-    const size_t stride = SSAO_RAY_DEPTH_STRIDE(width);
+    // The steps index it in 32 bits: AVX-512 gathers half as many values with 64-bit indices.
+    const uint stride = SSAO_RAY_DEPTH_STRIDE(width);
     const float d_raw = ray_depth[(size_t)(y + 1) * stride + SSAO_COLUMN_INDEX(width) + 1];
     const int surface = ssao_is_surface(d_raw, sky_depth);
     const float d = surface ? d_raw : 1.0f;
@@ -159,7 +160,7 @@ __kernel void ssao_raycast(__global const float* ray_depth, __global const float
         // border on the right (below), where min() brings them back.
         const int jx = (int)fx, jy = (int)fy;
         const uint ix = min((uint)jx, (uint)width + 1u), iy = min((uint)jy, (uint)height + 1u);
-        const float db = ray_depth[iy * stride + ix];
+        const float db = ray_depth[iy * stride + ix];  // 32-bit indices (see above)
         // Off the image (jx, jy) is not the pixel read, but nothing blocks there.
 #ifdef ORTHOGRAPHIC
         const float above = (float)jx * ax + ((float)jy * ay + a0) - db * nz;
