@@ -120,7 +120,11 @@ __kernel void ssao_gtao(__global const float* depth, __global const float* norma
           const int inside = fx >= 0.0f && fx < width && fy >= 0.0f && fy < height;
           const int ix = inside ? (int)fx : x, iy = inside ? (int)fy : y;
           const float db = depth[iy * width + ix];
-          const float persp_b = ortho ? 1.0f : db;
+#ifdef ORTHOGRAPHIC  // a build option, as in raycast.cl: no select a sample
+          const float persp_b = 1.0f;
+#else
+          const float persp_b = db;
+#endif
           const float sx = ((float)ix * cx1 + cx0) * persp_b - px;
           const float sy = ((float)iy * cy1 + cy0) * persp_b - py;
           const float sz = -db - pz;

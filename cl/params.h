@@ -111,7 +111,7 @@ typedef struct {
 // Its slice rotations and tone table (Brightness, Contrast) come from the host, built by the
 // planner.
 typedef struct {
-  ScreenParams screen;
+  ScreenParams screen;  // its ortho field is also the build option ORTHOGRAPHIC
   HemisphereParams hemisphere;
   float falloff;        // the horizon falls off over the outer `falloff` fraction of the radius
   float thin_occluder;  // 0..1: how fast the horizon sinks back towards lower samples

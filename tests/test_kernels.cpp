@@ -183,12 +183,17 @@ TEST_P(KernelVsReference, NormalsFromWorldSpaceInput) {
   runNormalsCase(testScreen(w(), h()), true, rot);
 }
 
-TEST_P(KernelVsReference, NormalsOrthographic) {
-  ScreenParams s = testScreen(w(), h());
+// The test screen seen by an orthographic camera 8 units wide.
+ScreenParams orthographicScreen(int width, int height) {
+  ScreenParams s = testScreen(width, height);
   s.ortho = 1;
   s.scale_x = 4.0f;
-  s.scale_y = 4.0f * h() / w();
-  runNormalsCase(s, false, glm::mat3(1.0f));
+  s.scale_y = 4.0f * height / width;
+  return s;
+}
+
+TEST_P(KernelVsReference, NormalsOrthographic) {
+  runNormalsCase(orthographicScreen(w(), h()), false, glm::mat3(1.0f));
 }
 
 void runRaycastCase(Device& dev, const ScreenParams& s, const SSAOSettings& settings,
@@ -250,10 +255,7 @@ TEST_P(KernelVsReference, RaycastNeutral) {
 // The orthographic variant (ORTHOGRAPHIC: its own projection and tangent-plane test), with the
 // detail path's thin-occluder test on (the widths are in world units there too).
 TEST_P(KernelVsReference, RaycastOrthographic) {
-  ScreenParams s = testScreen(w(), h());
-  s.ortho = 1;
-  s.scale_x = 4.0f;
-  s.scale_y = 4.0f * h() / w();
+  const ScreenParams s = orthographicScreen(w(), h());
   runRaycastCase(testDevice(), s, neutralSSAOSettings(1.0f), rayMarchFor(ConfigVars{}),
                  structuredRandomDepth(w(), h(), 5));
   ConfigVars hq;
@@ -424,20 +426,23 @@ TEST_P(KernelVsReference, DetailPath) {
   EXPECT_LE(differing, n() / 500 + 1);
 }
 
+// Every quality, tiled or not, for a perspective camera; the orthographic variant (its own
+// build, ORTHOGRAPHIC) at one quality.
 TEST_P(KernelVsReference, GtaoEveryQualityAndTiled) {
   Device& dev = testDevice();
   Kernels kernels(dev);
-  const ScreenParams s = testScreen(w(), h());
   const auto depth = h() % 2 ? skyWithIslands(w(), h(), 17) : structuredRandomDepth(w(), h(), 17);
-  std::vector<glm::vec3> normals(n());
-  reference::normals(normalsParams(s, false, glm::mat3(1.0f)), depth.data(), nullptr,
-                     surfaceTilesOf(s, depth).data(), normals.data());
-  const auto normals_planar = planarNormals(normals.data(), n());
   ConfigVars vars;
   vars.r_ssao_method = SSM_GTAO;
-  for (int quality = 0; quality < kGtaoQualityCount; ++quality) {
+  for (int quality = 0; quality <= kGtaoQualityCount; ++quality) {
+    const bool ortho = quality == kGtaoQualityCount;
+    const ScreenParams s = ortho ? orthographicScreen(w(), h()) : testScreen(w(), h());
+    std::vector<glm::vec3> normals(n());
+    reference::normals(normalsParams(s, false, glm::mat3(1.0f)), depth.data(), nullptr,
+                       surfaceTilesOf(s, depth).data(), normals.data());
+    const auto normals_planar = planarNormals(normals.data(), n());
     for (const bool tiled : {false, true}) {
-      vars.r_gtao_quality = quality;
+      vars.r_gtao_quality = ortho ? 1 : quality;
       SSAOSettings st = neutralSSAOSettings(1.0f);
       st.Contrast = tiled ? 1.5f : 1.0f;  // the interpolated tone table, off its identity
       const HorizonSearch search = horizonSearchFor(vars);
@@ -468,8 +473,10 @@ TEST_P(KernelVsReference, GtaoEveryQualityAndTiled) {
         if (err > 1e-3f) ++differing;
         mean_abs += err / n();
       }
-      EXPECT_LE(differing, n() / 200 + 1) << kGtaoQualities[quality].name << " tiled " << tiled;
-      EXPECT_LT(mean_abs, 2e-3) << kGtaoQualities[quality].name << " tiled " << tiled;
+      EXPECT_LE(differing, n() / 200 + 1) << "quality " << vars.r_gtao_quality << " tiled " << tiled
+                                          << (ortho ? " orthographic" : "");
+      EXPECT_LT(mean_abs, 2e-3) << "quality " << vars.r_gtao_quality << " tiled " << tiled
+                                << (ortho ? " orthographic" : "");
     }
   }
 }

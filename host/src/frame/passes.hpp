@@ -210,6 +210,7 @@ struct PassInfo<GtaoOp> {
     assert(o.tables.rotations.size() == 2 * static_cast<size_t>(p.slice_count));
     return define("SLICE_COUNT", p.slice_count) + define("STEP_COUNT", p.step_count) +
            defineIf("TILED_RANDOMIZATION", p.tiled) +
+           defineIf("ORTHOGRAPHIC", p.screen.ortho != 0) +
            defineFloats("SLICE_ROTATIONS", o.tables.rotations);
   }
   static LaunchGrid grid(const GtaoOp& o) { return gridOf(o.params.screen); }
