@@ -46,7 +46,7 @@
 #endif
 __constant float slice_rotation[2 * SLICE_COUNT] = {SLICE_ROTATIONS};
 
-__kernel void ssao_gtao(__global const float* depth, __global const float* normals,
+__kernel void ssao_gtao(__global const float* ray_depth, __global const float* normals,
                         __global const int* tiles, __global float* ao_out, GtaoParams p,
                         __constant float* tone_table) {
   SSAO_SCREEN(p.screen);
@@ -54,7 +54,10 @@ __kernel void ssao_gtao(__global const float* depth, __global const float* norma
   float ao = 1.0f;  // sky: open, exactly
   // A work-group within a tile of sky has nothing to sample (tiles.h).
   if (ssao_group_has_surface(tiles, width)) {
-    const float d_raw = depth[idx];
+    // The depth with a border of +infinity around it, as raycast.cl reads it (ray_depth.cl):
+    // a sample off the image or on the sky is not valid, without a test of its own.
+    const uint stride = SSAO_RAY_DEPTH_STRIDE(width);
+    const float d_raw = ray_depth[(size_t)(y + 1) * stride + SSAO_COLUMN_INDEX(width) + 1];
     const int surface = ssao_is_surface(d_raw, sky_depth);
     const float d = surface ? d_raw : 1.0f;
 
@@ -77,10 +80,11 @@ __kernel void ssao_gtao(__global const float* depth, __global const float* norma
     const float jitter = ssao_noise_jitter((uint)x, (uint)y, p.seed, SSAO_TILED, h);
     const float c0 = ssao_rotation_cos(h), s0 = ssao_rotation_sin(h);
 
-    // view.x of pixel column ix at depth 1 is ix * cx1 + cx0 (rows likewise).
-    const float cx1 = 2.0f * scale_x / width, cx0 = (1.0f / width - 1.0f) * scale_x;
-    const float cy1 = -2.0f * scale_y / height, cy0 = (1.0f - 1.0f / height) * scale_y;
-    const float fx_c = x + 0.5f, fy_c = y + 0.5f;
+    // view.x of ray_depth's column ix (one more left of the image) at depth 1 is ix * cx1 + cx0
+    // (rows likewise).
+    const float cx1 = 2.0f * scale_x / width, cx0 = (1.0f / width - 1.0f) * scale_x - cx1;
+    const float cy1 = -2.0f * scale_y / height, cy0 = (1.0f - 1.0f / height) * scale_y - cy1;
+    const float fx_c = x + 1.5f, fy_c = y + 1.5f;
     const float plane_epsilon = p.depth_epsilon * d;
 
     float visible = 0.0f, open = 0.0f;
@@ -117,23 +121,25 @@ __kernel void ssao_gtao(__global const float* depth, __global const float* norma
         for (int side = 0; side < 2; ++side) {
           const float dir = side == 0 ? 1.0f : -1.0f;
           const float fx = fx_c + dir * off * dx, fy = fy_c - dir * off * dy;
-          const int inside = fx >= 0.0f && fx < width && fy >= 0.0f && fy < height;
-          const int ix = inside ? (int)fx : x, iy = inside ? (int)fy : y;
-          const float db = depth[iy * width + ix];
+          // ray_depth's column and row, off the image on its border (as in raycast.cl).
+          const int jx = (int)fx, jy = (int)fy;
+          const uint ix = min((uint)jx, (uint)width + 1u), iy = min((uint)jy, (uint)height + 1u);
+          const float db = ray_depth[iy * stride + ix];
 #ifdef ORTHOGRAPHIC  // a build option, as in raycast.cl: no select a sample
           const float persp_b = 1.0f;
 #else
           const float persp_b = db;
 #endif
-          const float sx = ((float)ix * cx1 + cx0) * persp_b - px;
-          const float sy = ((float)iy * cy1 + cy0) * persp_b - py;
+          const float sx = ((float)jx * cx1 + cx0) * persp_b - px;
+          const float sy = ((float)jy * cy1 + cy0) * persp_b - py;
           const float sz = -db - pz;
           const float len2 = sx * sx + sy * sy + sz * sz;
           // Only a point above the tangent plane raises the horizon. Steps snap to pixel centres,
           // off the slice by up to half a pixel: on a plane at a grazing angle that alone would
           // lift the horizon, as it would for the ray casting (raycast.cl).
           const float above = sx * nx + sy * ny + sz * nz;
-          const int valid = inside && ssao_is_surface(db, sky_depth) && len2 > 0.0f;
+          // At a depth of +infinity (sky, the border) len2 is infinite or NaN.
+          const int valid = len2 > 0.0f && len2 < INFINITY;
           const int raises = valid && above > plane_epsilon;
           const float shc_raw = (sx * vx + sy * vy + sz * vz) / sqrt(valid ? len2 : 1.0f);
           const float dist = sqrt(sx * sx + sy * sy + sz * sz * inv_depth_range2);

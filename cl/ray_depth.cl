@@ -1,6 +1,6 @@
-// ssao_ray_depth: the depth the ray casting reads (params.h, RayDepthParams): surfaces as they
-// are, +infinity for sky and on the border of one pixel around the image. One work-item per
-// value: the launch grid is the screen with its border.
+// ssao_ray_depth: the depth the ray casting and the horizon search read (params.h,
+// RayDepthParams): surfaces as they are, +infinity for sky and on the border of one pixel
+// around the image. One work-item per value: the launch grid is the screen with its border.
 #include "screen.h"
 
 __kernel void ssao_ray_depth(__global const float* depth, __global float* ray_depth,

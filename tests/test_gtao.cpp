@@ -116,8 +116,9 @@ TEST(Gtao, ThinOccluderDecayLightensTheWallBesideAPole) {
     search.thin_occluder = thin;
     std::vector<float> ao(w * h);
     const SSAOSettings st = neutralSSAOSettings(kR);
-    reference::gtao(gtaoParams(s, st, search, false, 3u), gtaoTables(st, search), depth.data(),
-                    normals.data(), surfaceTilesOf(s, depth).data(), ao.data());
+    reference::gtao(gtaoParams(s, st, search, false, 3u), gtaoTables(st, search),
+                    rayDepthOf(s, depth).data(), normals.data(), surfaceTilesOf(s, depth).data(),
+                    ao.data());
     return ao;
   };
   const auto solid = run(0.0f), thin = run(1.0f);

@@ -65,22 +65,15 @@ std::vector<float> referenceWidths(const ScreenParams& s, const std::vector<floa
   return widths;
 }
 
-// The ray casting's depth of the depth in `d_depth`, by the kernel (KernelVsReference.RayDepth
-// compares it with the reference), and by the reference.
-size_t rayDepthSize(const ScreenParams& s) {
-  return static_cast<size_t>(SSAO_RAY_DEPTH_STRIDE(s.width)) * (s.height + 2);
-}
+// The sampling's depth of the depth in `d_depth`, by the kernel (KernelVsReference.RayDepth
+// compares it with the reference, rayDepthOf).
 GuardedBuffer<float> deviceRayDepth(Device& dev, Kernels& kernels, const ScreenParams& s,
                                     GuardedBuffer<float>& d_depth) {
-  GuardedBuffer<float> d_ray_depth(dev, rayDepthSize(s));
+  GuardedBuffer<float> d_ray_depth(
+      dev, static_cast<size_t>(SSAO_RAY_DEPTH_STRIDE(s.width)) * (s.height + 2));
   kernels.run(RayDepthOp{{s}, Image::Depth, Image::RayDepth},
               {&d_depth.buffer(), &d_ray_depth.buffer()});
   return d_ray_depth;
-}
-std::vector<float> referenceRayDepth(const ScreenParams& s, const std::vector<float>& depth) {
-  std::vector<float> ray_depth(rayDepthSize(s));
-  reference::rayDepth({s}, depth.data(), ray_depth.data());
-  return ray_depth;
 }
 
 void runNormalsCase(const ScreenParams& s, bool with_input, const glm::mat3& to_view) {
@@ -222,7 +215,7 @@ void runRaycastCase(Device& dev, const ScreenParams& s, const SSAOSettings& sett
                thin ? &d_widths->buffer() : nullptr, &d_ao.buffer()});
   const auto got = d_ao.read();
   std::vector<float> want(n);
-  reference::raycast(args, tables, referenceRayDepth(s, depth).data(), normals.data(),
+  reference::raycast(args, tables, rayDepthOf(s, depth).data(), normals.data(),
                      surfaceTilesOf(s, depth).data(),
                      thin ? referenceWidths(s, depth).data() : nullptr, want.data());
 
@@ -329,7 +322,7 @@ TEST_P(KernelVsReference, RayDepth) {
   GuardedBuffer<float> d_ray_depth = deviceRayDepth(dev, kernels, s, d_depth);
   EXPECT_TRUE(d_ray_depth.intact()) << "write outside the ray depth";
   const auto got = d_ray_depth.read();
-  const auto want = referenceRayDepth(s, depth);
+  const auto want = rayDepthOf(s, depth);
   ASSERT_EQ(got.size(), want.size());
   for (size_t i = 0; i < got.size(); ++i) ASSERT_EQ(got[i], want[i]) << "value " << i;
   // On the border and on the sky: +infinity; elsewhere the depth.
@@ -411,7 +404,7 @@ TEST_P(KernelVsReference, DetailPath) {
                &d_ao.buffer()});
   const auto got = d_ao.read();
   std::vector<float> want = base;
-  reference::detail(args, tables, referenceRayDepth(s, depth).data(), normals.data(),
+  reference::detail(args, tables, rayDepthOf(s, depth).data(), normals.data(),
                     surfaceTilesOf(s, depth).data(), referenceWidths(s, depth).data(), want.data());
   EXPECT_TRUE(d_ao.intact());
   // As for the base pass: a flipped ray changes the factor by strength / ray_count at most.
@@ -452,13 +445,14 @@ TEST_P(KernelVsReference, GtaoEveryQualityAndTiled) {
       GuardedBuffer<float> d_normals(dev, 3 * n(), normals_planar.data());
       GuardedBuffer<float> d_ao(dev, n());
       GuardedBuffer<int> d_tiles = deviceTiles(dev, kernels, s, d_depth);
+      GuardedBuffer<float> d_ray_depth = deviceRayDepth(dev, kernels, s, d_depth);
       kernels.run(
-          GtaoOp{args, tables, Image::Depth, Image::Normals, Image::SurfaceTiles, Image::Ao},
-          {&d_depth.buffer(), &d_normals.buffer(), &d_tiles.buffer(), &d_ao.buffer()});
+          GtaoOp{args, tables, Image::RayDepth, Image::Normals, Image::SurfaceTiles, Image::Ao},
+          {&d_ray_depth.buffer(), &d_normals.buffer(), &d_tiles.buffer(), &d_ao.buffer()});
       const auto got = d_ao.read();
       std::vector<float> want(n());
-      reference::gtao(args, tables, depth.data(), normals.data(), surfaceTilesOf(s, depth).data(),
-                      want.data());
+      reference::gtao(args, tables, rayDepthOf(s, depth).data(), normals.data(),
+                      surfaceTilesOf(s, depth).data(), want.data());
       EXPECT_TRUE(d_ao.intact());
       // Continuous in everything but the pixel a step lands on: a step on a pixel boundary may
       // snap to the other side on a few pixels. Elsewhere, float rounding.

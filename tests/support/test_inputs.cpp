@@ -57,6 +57,13 @@ std::vector<float> surfaceTilesOf(const ScreenParams& s, const std::vector<float
   return tiles;
 }
 
+std::vector<float> rayDepthOf(const ScreenParams& s, const std::vector<float>& depth) {
+  std::vector<float> ray_depth(static_cast<size_t>(SSAO_RAY_DEPTH_STRIDE(s.width)) *
+                               (s.height + 2));
+  reference::rayDepth({s}, depth.data(), ray_depth.data());
+  return ray_depth;
+}
+
 std::vector<glm::vec3> randomNormals(int width, int height, unsigned seed) {
   std::mt19937 rng(seed);
   std::normal_distribution<float> g(0.0f, 1.0f);

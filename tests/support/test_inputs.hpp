@@ -18,6 +18,10 @@ std::vector<float> skyWithIslands(int width, int height, unsigned seed);
 // search read beside it.
 std::vector<float> surfaceTilesOf(const ScreenParams& s, const std::vector<float>& depth);
 
+// The sampling's depth of `depth` (reference::rayDepth): what the ray casting and the horizon
+// search read instead of it, with its border.
+std::vector<float> rayDepthOf(const ScreenParams& s, const std::vector<float>& depth);
+
 // Reproducible random unit-or-invalid normals (some zero or NaN, to hit the fallback).
 std::vector<glm::vec3> randomNormals(int width, int height, unsigned seed);
 

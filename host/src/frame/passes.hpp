@@ -197,13 +197,13 @@ struct PassInfo<RaycastOp> {
 struct GtaoOp {
   GtaoParams params;
   GtaoTables tables;
-  Image depth, normals, tiles, ao;
+  Image ray_depth, normals, tiles, ao;
 };
 template <>
 struct PassInfo<GtaoOp> {
   static constexpr KernelName kernel{"gtao", "ssao_gtao"};
   static auto images(const GtaoOp& o) {
-    return std::tuple(in(o.depth), in(o.normals), in(o.tiles), out(o.ao));
+    return std::tuple(in(o.ray_depth), in(o.normals), in(o.tiles), out(o.ao));
   }
   static std::string defines(const GtaoOp& o) {
     const GtaoParams& p = o.params;

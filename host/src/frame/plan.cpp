@@ -160,17 +160,16 @@ FramePlan planFrame(const FrameInput& frame, const FrameInputs& inputs,
   auto widthsFor = [&](const RayMarch& m) {
     return m.thin_width_scale > 0.0f ? widths : Image::None;
   };
-  // The ray casting's depth: +infinity for sky and on a border around it (cl/ray_depth.cl).
+  // The sampling's depth: +infinity for sky and on a border around it (cl/ray_depth.cl).
   const Image ray_depth = plan.half_scale ? Image::HalfRayDepth : Image::RayDepth;
-  if (horizon) {
+  p.add("ray_depth", RayDepthOp{{work}, depth, ray_depth});
+  if (horizon)
     p.add("gtao", GtaoOp{gtaoParams(work, settings, search, vars.r_optimized_ssao != 0, frame.seed),
-                         gtaoTables(settings, search), depth, normals, tiles, plan.ao});
-  } else {
-    p.add("ray_depth", RayDepthOp{{work}, depth, ray_depth});
+                         gtaoTables(settings, search), ray_depth, normals, tiles, plan.ao});
+  else
     p.add("raycast",
           RaycastOp{raycastParams(work, settings, rays, frame.seed), raycastTables(settings, rays),
                     ray_depth, normals, tiles, widthsFor(rays), plan.ao});
-  }
   if (detail)
     p.add("detail",
           DetailOp{detailParams(work, settings, detail_rays, frame.seed), detailTables(detail_rays),

@@ -15,7 +15,7 @@ using std::sqrt;
 
 }  // namespace
 
-void gtao(const GtaoParams& a, const GtaoTables& tables, const float* depth,
+void gtao(const GtaoParams& a, const GtaoTables& tables, const float* ray_depth,
           const glm::vec3* normals, const float* tiles, float* ao) {
   const ScreenParams& s = a.screen;
   const std::vector<float>& rotation = tables.rotations;
@@ -23,7 +23,7 @@ void gtao(const GtaoParams& a, const GtaoTables& tables, const float* depth,
   for (int y = 0; y < s.height; ++y) {
     for (int x = 0; x < s.width; ++x) {
       const int idx = y * s.width + x;
-      const float d = depth[idx];
+      const float d = ray_depth[SSAO_RAY_DEPTH_INDEX(x, y, s.width)];
       if (!tileHasSurface(tiles, s.width, x, y) || !isSurface(d, s.sky_depth)) {
         ao[idx] = 1.0f;
         continue;
@@ -60,7 +60,7 @@ void gtao(const GtaoParams& a, const GtaoTables& tables, const float* depth,
             const float fx = x + 0.5f + sign * off * dir.x, fy = y + 0.5f - sign * off * dir.y;
             if (!(fx >= 0.0f && fx < s.width && fy >= 0.0f && fy < s.height)) continue;
             const int ix = static_cast<int>(fx), iy = static_cast<int>(fy);
-            const float db = depth[iy * s.width + ix];
+            const float db = ray_depth[SSAO_RAY_DEPTH_INDEX(ix, iy, s.width)];
             const glm::vec3 delta = viewPosition(s, ix + 0.5f, iy + 0.5f, db) - p;
             if (!isSurface(db, s.sky_depth) || !(glm::dot(delta, delta) > 0.0f)) continue;
             const float elevation = glm::dot(delta, v) / glm::length(delta);  // cos to v

@@ -31,8 +31,8 @@ void rayDepth(const RayDepthParams& p, const float* depth, float* ray_depth);
 void raycast(const RaycastParams& p, const RaycastTables& tables, const float* ray_depth,
              const glm::vec3* normals, const float* tiles, const float* widths, float* ao);
 
-// cl/gtao.cl. tiles as for raycast.
-void gtao(const GtaoParams& p, const GtaoTables& tables, const float* depth,
+// cl/gtao.cl. ray_depth and tiles as for raycast.
+void gtao(const GtaoParams& p, const GtaoTables& tables, const float* ray_depth,
           const glm::vec3* normals, const float* tiles, float* ao);
 
 // cl/raycast.cl built with DETAIL_PATH: multiplies ao in place by the detail shadowing (not in
