@@ -12,7 +12,9 @@
 // fins, vents, grooves and folds are one continuous surface in depth, but their walls turn the
 // normal, and the weight keeps the dark gap from being averaged with the ridges beside it
 // (docs/ACCURACY.md, fine detail).
-// Taps outside the image or on sky get weight 0. Result: mix(ao_0, weighted mean, strength).
+// Taps outside the image or on sky get weight 0: the depth comes from ray_depth.cl's image,
+// +infinity there, and so the depth weight is 0 without a test of its own. Result: mix(ao_0,
+// weighted mean, strength).
 //
 // The direction is a build option (HORIZONTAL; SSAO_PASS_TAP in screen.h). The spatial weights
 // are a field of BlurParams (see there).
@@ -23,7 +25,16 @@
 #define TAPS 4
 #endif
 
-__kernel void ssao_blur(__global const float* ao_in, __global const float* depth,
+// A tap of the depth, at offset i along the pass in ray_depth's layout (params.h): along a row
+// loaded under a mask (its border is one pixel wide; a tap further off the image would read the
+// next row), along a column from the border row where it is off the image.
+#ifdef HORIZONTAL
+#define SSAO_DEPTH_TAP(i) (x + (i) >= 0 && x + (i) < width ? ray_depth[ridx + (i)] : INFINITY)
+#else
+#define SSAO_DEPTH_TAP(i) ray_depth[ridx + (long)(clamp(y + (i), -1, height) - y) * stride]
+#endif
+
+__kernel void ssao_blur(__global const float* ao_in, __global const float* ray_depth,
                         __global const float* normals, __global const int* tiles,
                         __global float* ao_out, BlurParams p) {
   const int width = p.screen.width, height = p.screen.height;
@@ -33,13 +44,15 @@ __kernel void ssao_blur(__global const float* ao_in, __global const float* depth
   float out = a0;  // sky keeps its AO
   // A work-group within a tile of sky has nothing to blur (tiles.h).
   if (ssao_group_has_surface(tiles, width)) {
-    const float d_raw = depth[idx];
+    const uint stride = SSAO_RAY_DEPTH_STRIDE(width);
+    const size_t ridx = (size_t)(y + 1) * stride + SSAO_COLUMN_INDEX(width) + 1;
+    const float d_raw = ray_depth[ridx];
     const int surface = ssao_is_surface(d_raw, sky_depth);
     const float d0 = surface ? d_raw : 1.0f;
 
-    const float d_lo = SSAO_PASS_TAP(depth, -1), d_hi = SSAO_PASS_TAP(depth, 1);
-    const int use_lo = SSAO_PASS_ON_IMAGE(-1) & ssao_is_surface(d_lo, sky_depth);
-    const int use_hi = SSAO_PASS_ON_IMAGE(1) & ssao_is_surface(d_hi, sky_depth);
+    const float d_lo = SSAO_DEPTH_TAP(-1), d_hi = SSAO_DEPTH_TAP(1);
+    const int use_lo = ssao_is_surface(d_lo, sky_depth);
+    const int use_hi = ssao_is_surface(d_hi, sky_depth);
     const float g_lo = d0 - d_lo, g_hi = d_hi - d0;
     const int hi = use_hi & (!use_lo | (g_hi * g_hi < g_lo * g_lo));
     const float slope = hi ? g_hi : (use_lo ? g_lo : 0.0f);
@@ -62,16 +75,14 @@ __kernel void ssao_blur(__global const float* ao_in, __global const float* depth
 #pragma unroll
     for (int i = -TAPS; i <= TAPS; ++i) {
       if (i == 0) continue;  // resolved at compile time: the loop is unrolled
-      const float di = SSAO_PASS_TAP(depth, i);
+      const float di = SSAO_DEPTH_TAP(i);
       const float ai = SSAO_PASS_TAP(ao_in, i);
       const float off = di - (d0 + slope * (float)i);
       const float off_plane = ssao_abs(off);
       const float dn = SSAO_PASS_TAP(normal_along, i) - n0;
       const float w_surface = fmax(0.0f, 1.0f - sensitivity * off_plane) *
                               fmin(1.0f, fmax(0.0f, 1.0f + p.normal_tolerance - ssao_abs(dn)));
-      const float w = (SSAO_PASS_ON_IMAGE(i) & ssao_is_surface(di, sky_depth))
-                          ? spatial[i < 0 ? -i : i] * w_surface
-                          : 0.0f;
+      const float w = spatial[i < 0 ? -i : i] * w_surface;  // 0 off the image and on sky
       sum += w * ai;
       weight_sum += w;
     }

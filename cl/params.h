@@ -79,11 +79,12 @@ typedef struct {
   float thin_width_scale;
 } RaycastParams;
 
-// ray_depth.cl: the depth the ray casting and the horizon search read (raycast.cl, gtao.cl), with a
-// border of one pixel all around: pixel (x, y) of the screen lies at SSAO_RAY_DEPTH_INDEX(x, y,
-// width), x and y from -1 (the border) to width (height). It holds the depth of a surface as it is
-// and +infinity for sky and on the border. A step off the image reads the border, and no step
-// blocks at a depth of +infinity, so the march tests neither the screen's bounds nor the sky.
+// ray_depth.cl: the depth the ray casting, the horizon search and the blur read (raycast.cl,
+// gtao.cl, blur.cl), with a border of one pixel all around: pixel (x, y) of the screen lies at
+// SSAO_RAY_DEPTH_INDEX(x, y, width), x and y from -1 (the border) to width (height). It holds
+// the depth of a surface as it is and +infinity for sky and on the border. A step off the
+// image reads the border, and no step blocks (no tap weighs) at a depth of +infinity, so the
+// kernels test neither the screen's bounds nor the sky there.
 #define SSAO_RAY_DEPTH_STRIDE(width) ((width) + 2)
 #define SSAO_RAY_DEPTH_INDEX(x, y, width) (((y) + 1) * SSAO_RAY_DEPTH_STRIDE(width) + (x) + 1)
 typedef struct {

@@ -1,4 +1,4 @@
-// ssao_ray_depth: the depth the ray casting and the horizon search read (params.h,
+// ssao_ray_depth: the depth the ray casting, the horizon search and the blur read (params.h,
 // RayDepthParams): surfaces as they are, +infinity for sky and on the border of one pixel
 // around the image. One work-item per value: the launch grid is the screen with its border.
 #include "screen.h"

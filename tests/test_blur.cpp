@@ -43,8 +43,9 @@ TEST(Blur, DoesNotLeakAcrossADepthDiscontinuity) {
   Device& dev = testDevice();
   Kernels kernels(dev);
   const size_t bytes = depth.size() * sizeof(float);
-  cl::Buffer d_depth(dev.state().context(), CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, bytes,
-                     depth.data());
+  std::vector<float> ray_depth = rayDepthOf(s, depth);  // what the blur reads (cl/ray_depth.cl)
+  cl::Buffer d_depth(dev.state().context(), CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
+                     ray_depth.size() * sizeof(float), ray_depth.data());
   cl::Buffer a(dev.state().context(), CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR, bytes, ao.data());
   cl::Buffer b(dev.state().context(), CL_MEM_READ_WRITE, bytes);
   std::vector<float> normals = facingNormals(w, h);
@@ -53,13 +54,13 @@ TEST(Blur, DoesNotLeakAcrossADepthDiscontinuity) {
   const cl::Buffer tiles = surfaceEverywhere(dev, s);
   const BlurOp blur_h{blurParams(s, kDefaultSSAOSettings, true),
                       Image::Ao,
-                      Image::Depth,
+                      Image::RayDepth,
                       Image::Normals,
                       Image::SurfaceTiles,
                       Image::AoScratch};
   const BlurOp blur_v{blurParams(s, kDefaultSSAOSettings, false),
                       Image::AoScratch,
-                      Image::Depth,
+                      Image::RayDepth,
                       Image::Normals,
                       Image::SurfaceTiles,
                       Image::Ao};
@@ -98,15 +99,16 @@ TEST(Blur, KeepsTheOcclusionOfFacetsThatTurnTheNormal) {
     return cl::Buffer(dev.state().context(), CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR,
                       v.size() * sizeof(float), v.data());
   };
-  cl::Buffer d_depth = upload(depth), d_ao = upload(ao), d_normals = upload(normals);
+  std::vector<float> ray_depth = rayDepthOf(s, depth);  // what the blur reads (cl/ray_depth.cl)
+  cl::Buffer d_depth = upload(ray_depth), d_ao = upload(ao), d_normals = upload(normals);
   cl::Buffer d_out(dev.state().context(), CL_MEM_READ_WRITE, n * sizeof(float));
   const cl::Buffer tiles = surfaceEverywhere(dev, s);
   auto darkFacetMean = [&](float normal_tolerance) {
     BlurParams p = blurParams(s, kDefaultSSAOSettings, true);
     p.normal_tolerance = normal_tolerance;
-    kernels.run(
-        BlurOp{p, Image::Ao, Image::Depth, Image::Normals, Image::SurfaceTiles, Image::AoScratch},
-        {&d_ao, &d_depth, &d_normals, &tiles, &d_out});
+    kernels.run(BlurOp{p, Image::Ao, Image::RayDepth, Image::Normals, Image::SurfaceTiles,
+                       Image::AoScratch},
+                {&d_ao, &d_depth, &d_normals, &tiles, &d_out});
     std::vector<float> out(n);
     dev.state().queue().enqueueReadBuffer(d_out, CL_TRUE, 0, n * sizeof(float), out.data());
     double sum = 0;

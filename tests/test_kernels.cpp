@@ -502,13 +502,15 @@ TEST_P(KernelVsReference, BlurBothDirections) {
       GuardedBuffer<float> d_normals(dev, 3 * n(), normals_planar.data());
       GuardedBuffer<float> d_out(dev, n());
       GuardedBuffer<int> d_tiles = deviceTiles(dev, kernels, s, d_depth);
-      kernels.run(BlurOp{args, Image::Ao, Image::Depth, Image::Normals, Image::SurfaceTiles,
+      GuardedBuffer<float> d_ray_depth = deviceRayDepth(dev, kernels, s, d_depth);
+      kernels.run(BlurOp{args, Image::Ao, Image::RayDepth, Image::Normals, Image::SurfaceTiles,
                          Image::AoScratch},
-                  {&d_ao.buffer(), &d_depth.buffer(), &d_normals.buffer(), &d_tiles.buffer(),
+                  {&d_ao.buffer(), &d_ray_depth.buffer(), &d_normals.buffer(), &d_tiles.buffer(),
                    &d_out.buffer()});
       const auto got = d_out.read();
       std::vector<float> want(n());
-      reference::blur(args, ao.data(), depth.data(), normals.data(), tiles.data(), want.data());
+      reference::blur(args, ao.data(), rayDepthOf(s, depth).data(), normals.data(), tiles.data(),
+                      want.data());
       EXPECT_TRUE(d_out.intact());
       size_t bad = 0;
       for (size_t i = 0; i < n(); ++i)

@@ -248,13 +248,13 @@ struct PassInfo<DetailOp> {
 
 struct BlurOp {
   BlurParams params;
-  Image ao_in, depth, normals, tiles, ao_out;
+  Image ao_in, ray_depth, normals, tiles, ao_out;
 };
 template <>
 struct PassInfo<BlurOp> {
   static constexpr KernelName kernel{"blur", "ssao_blur"};
   static auto images(const BlurOp& o) {
-    return std::tuple(in(o.ao_in), in(o.depth), in(o.normals), in(o.tiles), out(o.ao_out));
+    return std::tuple(in(o.ao_in), in(o.ray_depth), in(o.normals), in(o.tiles), out(o.ao_out));
   }
   static std::string defines(const BlurOp& o) {
     assert(o.params.taps >= 1 && o.params.taps <= SSAO_MAX_BLUR_TAPS);

@@ -161,7 +161,7 @@ FramePlan planFrame(const FrameInput& frame, const FrameInputs& inputs,
     return m.thin_width_scale > 0.0f ? widths : Image::None;
   };
   // The sampling's depth: +infinity for sky and on a border around it (cl/ray_depth.cl).
-  const Image ray_depth = plan.half_scale ? Image::HalfRayDepth : Image::RayDepth;
+  const Image ray_depth = plan.ray_depth = plan.half_scale ? Image::HalfRayDepth : Image::RayDepth;
   p.add("ray_depth", RayDepthOp{{work}, depth, ray_depth});
   if (horizon)
     p.add("gtao", GtaoOp{gtaoParams(work, settings, search, vars.r_optimized_ssao != 0, frame.seed),
@@ -182,10 +182,10 @@ std::vector<Pass> planBlur(const FramePlan& plan, const SSAOSettings& settings, 
   if (plan.off) return passes;
   const ScreenParams& work = plan.half_scale ? plan.half : plan.full;
   for (int pass = 0; pass < pass_count; ++pass) {
-    passes.push_back({"blur_h", BlurOp{blurParams(work, settings, true), plan.ao, plan.depth,
+    passes.push_back({"blur_h", BlurOp{blurParams(work, settings, true), plan.ao, plan.ray_depth,
                                        plan.normals, plan.tiles, plan.scratch}});
-    passes.push_back({"blur_v", BlurOp{blurParams(work, settings, false), plan.scratch, plan.depth,
-                                       plan.normals, plan.tiles, plan.ao}});
+    passes.push_back({"blur_v", BlurOp{blurParams(work, settings, false), plan.scratch,
+                                       plan.ray_depth, plan.normals, plan.tiles, plan.ao}});
   }
   if (plan.half_scale)
     passes.push_back({"upsample", UpsampleOp{resampleParams(plan.full, false), plan.ao, plan.depth,

@@ -7,7 +7,7 @@
 
 namespace ssao::reference {
 
-void blur(const BlurParams& a, const float* ao_in, const float* depth, const glm::vec3* normals,
+void blur(const BlurParams& a, const float* ao_in, const float* ray_depth, const glm::vec3* normals,
           const float* tiles, float* ao_out) {
   const ScreenParams& s = a.screen;
   const int step_x = a.horizontal, step_y = 1 - a.horizontal;
@@ -15,14 +15,14 @@ void blur(const BlurParams& a, const float* ao_in, const float* depth, const glm
   const int axis = a.horizontal ? 0 : 1;  // the normal's component along the pass
   auto surfaceAt = [&](int x, int y, float* d) {
     if (x < 0 || x >= s.width || y < 0 || y >= s.height) return false;
-    *d = depth[y * s.width + x];
+    *d = ray_depth[SSAO_RAY_DEPTH_INDEX(x, y, s.width)];
     return isSurface(*d, s.sky_depth);
   };
   for (int y = 0; y < s.height; ++y) {
     for (int x = 0; x < s.width; ++x) {
       const int idx = y * s.width + x;
       const float a0 = ao_in[idx];
-      const float d0 = depth[idx];
+      const float d0 = ray_depth[SSAO_RAY_DEPTH_INDEX(x, y, s.width)];
       if (!tileHasSurface(tiles, s.width, x, y) || !isSurface(d0, s.sky_depth)) {
         ao_out[idx] = a0;
         continue;

@@ -40,8 +40,8 @@ void gtao(const GtaoParams& p, const GtaoTables& tables, const float* ray_depth,
 void detail(const DetailParams& p, const DetailTables& tables, const float* ray_depth,
             const glm::vec3* normals, const float* tiles, const float* widths, float* ao);
 
-// cl/blur.cl: one 1-D pass. tiles as for raycast: a tile of sky keeps its AO.
-void blur(const BlurParams& p, const float* ao_in, const float* depth, const glm::vec3* normals,
+// cl/blur.cl: one 1-D pass. ray_depth and tiles as for raycast: a tile of sky keeps its AO.
+void blur(const BlurParams& p, const float* ao_in, const float* ray_depth, const glm::vec3* normals,
           const float* tiles, float* ao_out);
 
 // cl/resample.cl. normals may be null (half_normals is then left as it is).
