@@ -45,7 +45,7 @@ __kernel void ssao_blur(__global const float* ao_in, __global const float* ray_d
   // A work-group within a tile of sky has nothing to blur (tiles.h).
   if (ssao_group_has_surface(tiles, width)) {
     const uint stride = SSAO_RAY_DEPTH_STRIDE(width);
-    const size_t ridx = (size_t)(y + 1) * stride + SSAO_COLUMN_INDEX(width) + 1;
+    const size_t ridx = SSAO_RAY_DEPTH_PIXEL(width);
     const float d_raw = ray_depth[ridx];
     const int surface = ssao_is_surface(d_raw, sky_depth);
     const float d0 = surface ? d_raw : 1.0f;

@@ -57,7 +57,7 @@ __kernel void ssao_gtao(__global const float* ray_depth, __global const float* n
     // The depth with a border of +infinity around it, as raycast.cl reads it (ray_depth.cl):
     // a sample off the image or on the sky is not valid, without a test of its own.
     const uint stride = SSAO_RAY_DEPTH_STRIDE(width);
-    const float d_raw = ray_depth[(size_t)(y + 1) * stride + SSAO_COLUMN_INDEX(width) + 1];
+    const float d_raw = ray_depth[SSAO_RAY_DEPTH_PIXEL(width)];
     const int surface = ssao_is_surface(d_raw, sky_depth);
     const float d = surface ? d_raw : 1.0f;
 

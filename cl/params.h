@@ -87,6 +87,8 @@ typedef struct {
 // kernels test neither the screen's bounds nor the sky there.
 #define SSAO_RAY_DEPTH_STRIDE(width) ((width) + 2)
 #define SSAO_RAY_DEPTH_INDEX(x, y, width) (((y) + 1) * SSAO_RAY_DEPTH_STRIDE(width) + (x) + 1)
+#define SSAO_RAY_DEPTH_COUNT(width, height) \
+  ((size_t)SSAO_RAY_DEPTH_STRIDE(width) * (size_t)((height) + 2))
 typedef struct {
   ScreenParams screen;
 } RayDepthParams;

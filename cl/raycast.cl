@@ -80,7 +80,7 @@ __kernel void ssao_raycast(__global const float* ray_depth, __global const float
     // ray_depth has a column more on either side and a row more above and below (params.h).
     // The steps index it in 32 bits: AVX-512 gathers half as many values with 64-bit indices.
     const uint stride = SSAO_RAY_DEPTH_STRIDE(width);
-    const float d_raw = ray_depth[(size_t)(y + 1) * stride + SSAO_COLUMN_INDEX(width) + 1];
+    const float d_raw = ray_depth[SSAO_RAY_DEPTH_PIXEL(width)];
     const int surface = ssao_is_surface(d_raw, sky_depth);
     const float d = surface ? d_raw : 1.0f;
 

@@ -53,6 +53,11 @@ static inline float ssao_abs(float v) {
   const int x = SSAO_COLUMN(gx, width), y = min(gy, height - 1); \
   const size_t idx = (size_t)y * (size_t)(width) + SSAO_COLUMN_INDEX(width)
 
+// The work-item's pixel in ray_depth's layout (params.h, SSAO_RAY_DEPTH_INDEX), affine in the
+// work-item id as idx is.
+#define SSAO_RAY_DEPTH_PIXEL(width) \
+  ((size_t)(y + 1) * SSAO_RAY_DEPTH_STRIDE(width) + SSAO_COLUMN_INDEX(width) + 1)
+
 // The taps of a 1-D pass at constant offsets, its direction a build option (HORIZONTAL: along
 // the row, else along the column), so that every tap's address is the centre's plus a constant
 // and PoCL loads whole vectors of taps instead of gathering them. SSAO_PASS_TAP(buffer, i): tap

@@ -69,8 +69,7 @@ std::vector<float> referenceWidths(const ScreenParams& s, const std::vector<floa
 // compares it with the reference, rayDepthOf).
 GuardedBuffer<float> deviceRayDepth(Device& dev, Kernels& kernels, const ScreenParams& s,
                                     GuardedBuffer<float>& d_depth) {
-  GuardedBuffer<float> d_ray_depth(
-      dev, static_cast<size_t>(SSAO_RAY_DEPTH_STRIDE(s.width)) * (s.height + 2));
+  GuardedBuffer<float> d_ray_depth(dev, SSAO_RAY_DEPTH_COUNT(s.width, s.height));
   kernels.run(RayDepthOp{{s}, Image::Depth, Image::RayDepth},
               {&d_depth.buffer(), &d_ray_depth.buffer()});
   return d_ray_depth;

@@ -58,8 +58,7 @@ std::vector<float> surfaceTilesOf(const ScreenParams& s, const std::vector<float
 }
 
 std::vector<float> rayDepthOf(const ScreenParams& s, const std::vector<float>& depth) {
-  std::vector<float> ray_depth(static_cast<size_t>(SSAO_RAY_DEPTH_STRIDE(s.width)) *
-                               (s.height + 2));
+  std::vector<float> ray_depth(SSAO_RAY_DEPTH_COUNT(s.width, s.height));
   reference::rayDepth({s}, depth.data(), ray_depth.data());
   return ray_depth;
 }

@@ -199,8 +199,8 @@ ImageSizes imageSizes(const FramePlan& plan) {
   auto area = [](int width, int height) { return static_cast<size_t>(width) * height; };
   return {area(plan.full.width, plan.full.height), area(plan.half.width, plan.half.height),
           area(tiles.tiles_x, tiles.tiles_y),
-          area(SSAO_RAY_DEPTH_STRIDE(plan.full.width), plan.full.height + 2),
-          area(SSAO_RAY_DEPTH_STRIDE(plan.half.width), plan.half.height + 2)};
+          SSAO_RAY_DEPTH_COUNT(plan.full.width, plan.full.height),
+          SSAO_RAY_DEPTH_COUNT(plan.half.width, plan.half.height)};
 }
 
 ScreenParams screenParams(const Camera& camera, int width, int height, float sky_depth) {

@@ -25,9 +25,8 @@ struct FramePlan {
   Image full_depth = Image::Depth;
   Image normals = Image::Normals;  // the work resolution's view-space normals (the blur reads them)
   Image tiles = Image::SurfaceTiles;  // and which of its tiles hold a surface
-  Image ray_depth =
-      Image::RayDepth;       // its depth with a border (cl/ray_depth.cl; the blur reads it)
-  Image output = Image::Ao;  // where the frame's AO ends up
+  Image ray_depth = Image::RayDepth;  // its depth with a border (cl/ray_depth.cl)
+  Image output = Image::Ao;           // where the frame's AO ends up
   bool half_scale = false;
 };
 

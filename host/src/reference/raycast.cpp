@@ -95,11 +95,11 @@ void raycast(const RaycastParams& a, const RaycastTables& tables, const float* r
   const ScreenParams& s = a.screen;
   for (int y = 0; y < s.height; ++y) {
     for (int x = 0; x < s.width; ++x) {
-      const int blocked = tileHasSurface(tiles, s.width, x, y) &&
-                                  isSurface(depthAt(s, ray_depth, x, y), s.sky_depth)
-                              ? blockedRays(a, tables.directions, ray_depth, normals, widths, x, y)
-                              : -1;
-      ao[y * s.width + x] = blocked >= 0 ? tables.tone[blocked] : 1.0f;
+      const bool sky = !tileHasSurface(tiles, s.width, x, y) ||
+                       !isSurface(depthAt(s, ray_depth, x, y), s.sky_depth);
+      ao[y * s.width + x] =
+          sky ? 1.0f
+              : tables.tone[blockedRays(a, tables.directions, ray_depth, normals, widths, x, y)];
     }
   }
 }
