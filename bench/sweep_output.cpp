@@ -128,6 +128,7 @@ void writeJson(const SweepResult& r, const std::filesystem::path& path) {
                        {"vars", varied(c.config)},
                        {"ray_count", rays.ray_count},
                        {"step_count", rays.step_count},
+                       {"near_step_count", rays.near_step_count},
                        {"total_ms", c.total_ms},
                        {"total_min_ms", c.total_min_ms},
                        {"total_max_ms", c.total_max_ms},

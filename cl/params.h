@@ -77,6 +77,10 @@ typedef struct {
   // > 0 (build option THIN_OCCLUDERS): a ray is blocked only if its step least far behind the
   // visible surface lies less than this times the visible object's width behind it (widths.cl)
   float thin_width_scale;
+  // Near steps (build option NEAR_STEP_COUNT): per ray, near_step_count more steps within
+  // near_reach radii, the occluder thickness scaled alike (raycast.cl)
+  int near_step_count;
+  float near_reach;
 } RaycastParams;
 
 // ray_depth.cl: the depth the ray casting, the horizon search and the blur read (raycast.cl,

@@ -212,5 +212,39 @@ TEST(RayStepOverrides, ReachTheRayCasting) {
   EXPECT_LT(mean_abs, 5e-3);  // the reference follows the override too
 }
 
+// The near steps (r_ssao_near_step_count, beyond the specification) find the gaps between a
+// grille's slats, which Default's even steps over the radius jump over. They only add steps to a
+// ray, so with the same rotation and jitter no pixel comes out more open; the reference follows.
+TEST(NearSteps, DarkenNarrowGapsAndNeverOpenAPixel) {
+  const SceneFrame& s = sceneFrame("fine_grille", 160, 90, 4);
+  const SSAOSettings neutral = neutralSSAOSettings(s.render.ao_distance);
+  ConfigVars off, on;
+  off.r_ssao_near_step_count = -1;
+  ASSERT_EQ(rayMarchFor(off).near_step_count, 0);
+  ASSERT_GT(rayMarchFor(on).near_step_count, 0);
+  const auto ao_off = runEffect(s.input(), neutral, off);
+  const auto ao_on = runEffect(s.input(), neutral, on);
+  double mean_off = 0, mean_on = 0;
+  size_t opened = 0;
+  for (size_t i = 0; i < ao_on.size(); ++i) {
+    opened += ao_on[i] > ao_off[i] + 1e-6f;
+    mean_off += ao_off[i] / ao_on.size();
+    mean_on += ao_on[i] / ao_on.size();
+  }
+  EXPECT_EQ(opened, 0u);
+  EXPECT_LT(mean_on, mean_off - 0.01) << "the near steps found nothing";
+  const double truth_mean = [&] {
+    double m = 0;
+    for (const float t : s.render.ao) m += t / s.render.ao.size();
+    return m;
+  }();
+  EXPECT_LT(std::fabs(mean_on - truth_mean), std::fabs(mean_off - truth_mean));
+  const auto want = runEffect(s.input(), neutral, on, /*reference=*/true);
+  double mean_abs = 0;
+  for (size_t i = 0; i < ao_on.size(); ++i)
+    mean_abs += std::fabs(ao_on[i] - want[i]) / ao_on.size();
+  EXPECT_LT(mean_abs, 5e-3);
+}
+
 }  // namespace
 }  // namespace ssao::testing

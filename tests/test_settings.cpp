@@ -122,12 +122,14 @@ TEST(ConfigVars, DefaultsAndNames) {
   const ConfigVars v;
   EXPECT_EQ(v.r_ssao_method, SSM_DEFAULT);
   const auto values = configVarValues(v);
-  // The specification's five, r_gtao_quality and the ray and step count overrides.
-  ASSERT_EQ(values.size(), 8u);
+  // The specification's five, r_gtao_quality and the ray, step and near step count overrides.
+  ASSERT_EQ(values.size(), 9u);
   EXPECT_EQ(values[0].name, "r_ssao_method");
   EXPECT_EQ(values[5].name, "r_gtao_quality");
   EXPECT_EQ(values[6].name, "r_ssao_ray_count");
   EXPECT_EQ(values[7].name, "r_ssao_step_count");
+  EXPECT_EQ(values[8].name, "r_ssao_near_step_count");
+  EXPECT_EQ(v.r_ssao_near_step_count, 0);
   EXPECT_EQ(v.r_ssao_ray_count, 0);
   EXPECT_EQ(v.r_ssao_step_count, 0);
   EXPECT_EQ(SSM_DEFAULT, 1);
@@ -241,6 +243,39 @@ TEST(Method, RayAndStepCountOverridesReplaceTheMethodsCounts) {
   ConfigVars direct;  // set without setConfigVar: rayMarchFor checks the range itself
   direct.r_ssao_step_count = kMaxStepCount + 1;
   EXPECT_THROW(rayMarchFor(direct), Error);
+}
+
+// r_ssao_near_step_count: 0 keeps the method's near steps (none at half scale), -1 takes them
+// away, 1..kMaxNearStepCount replaces the count.
+TEST(Method, NearStepCountOverride) {
+  ConfigVars v;
+  const int own = methodFor(SSM_DEFAULT).rays.near_step_count;
+  ASSERT_GT(own, 1);
+  EXPECT_EQ(rayMarchFor(v).near_step_count, own);
+  v.r_half_scale_ssao = 1;
+  EXPECT_EQ(rayMarchFor(v).near_step_count, 0);
+  ASSERT_TRUE(setConfigVar(v, "r_ssao_near_step_count", "3"));
+  EXPECT_EQ(rayMarchFor(v).near_step_count, 3);  // an override holds at half scale too
+  ASSERT_TRUE(setConfigVar(v, "r_ssao_near_step_count", "-1"));
+  EXPECT_EQ(rayMarchFor(v).near_step_count, 0);
+  v.r_optimized_ssao = 1;  // halves the rays, keeps the steps
+  v.r_ssao_near_step_count = 0;
+  v.r_half_scale_ssao = 0;
+  EXPECT_EQ(rayMarchFor(v).near_step_count, own);
+  ConfigVars hq;
+  hq.r_ssao_method = SSM_HQ;
+  EXPECT_GT(rayMarchFor(hq).near_step_count, 0);
+  EXPECT_EQ(detailRayMarchFor(hq).near_step_count, 0);  // the detail path never has them
+
+  EXPECT_THROW(setConfigVar(v, "r_ssao_near_step_count", "-2"), Error);
+  EXPECT_THROW(setConfigVar(v, "r_ssao_near_step_count", std::to_string(kMaxNearStepCount + 1)),
+               Error);
+  ConfigVars direct;
+  direct.r_ssao_near_step_count = kMaxNearStepCount + 1;
+  EXPECT_THROW(rayMarchFor(direct), Error);
+  RayMarch bad = rayMarchFor(ConfigVars{});
+  bad.near_reach = 0.0f;
+  EXPECT_THROW(validate(bad), Error);
 }
 
 TEST(Method, CosineDirectionsAreUnitAndCosineDistributed) {

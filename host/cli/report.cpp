@@ -47,7 +47,10 @@ std::string reportJson(const RenderRecord& r) {
                                   {"thickness_scale", m.thickness_scale},
                                   {"normal_bias", m.normal_bias},
                                   {"depth_epsilon", m.depth_epsilon},
-                                  {"tiled", m.tiled}};
+                                  {"tiled", m.tiled},
+                                  {"thin_width_scale", m.thin_width_scale},
+                                  {"near_step_count", m.near_step_count},
+                                  {"near_reach", m.near_reach}};
   };
   if (method.algorithm == Algorithm::Horizon) {
     const HorizonSearch h = horizonSearchFor(vars);

@@ -94,6 +94,13 @@ TEST_F(CliSettings, RayAndStepCountOverridesShowInTheReport) {
   const json steps = rayMarch({"--set", "r_ssao_step_count=12", "--set", "r_ssao_ray_count=0"});
   EXPECT_EQ(steps["ray_march"]["ray_count"], method.ray_count);
   EXPECT_EQ(steps["ray_march"]["step_count"], 12);
+  EXPECT_EQ(own["ray_march"]["near_step_count"], method.near_step_count);
+  const json no_near = rayMarch({"--set", "r_ssao_near_step_count=-1"});
+  EXPECT_EQ(no_near["ray_march"]["near_step_count"], 0);
+  EXPECT_EQ(no_near["config_vars"]["r_ssao_near_step_count"], -1);
+  expectError(ssao({"render", kBlenderExr.string(), "-o", p("bad_near.exr"), "--set",
+                    "r_ssao_near_step_count=" + std::to_string(kMaxNearStepCount + 1)}),
+              2, "r_ssao_near_step_count", {"bad_near.exr"});
   expectError(ssao({"render", kBlenderExr.string(), "-o", p("bad.exr"), "--set",
                     "r_ssao_ray_count=" + std::to_string(kMaxRayCount + 1)}),
               2, "r_ssao_ray_count", {"bad.exr"});

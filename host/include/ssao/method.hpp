@@ -24,7 +24,13 @@ struct RayMarch {
   // > 0: a ray is blocked only if its blocking step least far behind the visible surface lies
   // less than this times the width of the object seen there behind it (0: off)
   float thin_width_scale = 0.0f;
+  // Per ray, this many more steps evenly within near_reach radii, with the occluder thickness
+  // scaled by near_reach too (cl/raycast.cl): they find gaps much narrower than the radius.
+  int near_step_count = 0;
+  float near_reach = 0.1f;
 };
+
+constexpr int kMaxNearStepCount = 4;
 
 constexpr int kMaxRayCount = 64;
 constexpr int kMaxStepCount = 32;

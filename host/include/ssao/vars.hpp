@@ -59,6 +59,9 @@ struct ConfigVars {
   // detail path and SSM_GTAO keep theirs). For sweeps of speed against accuracy.
   int r_ssao_ray_count = 0;
   int r_ssao_step_count = 0;
+  // Beyond the specification: the base pass's near steps per ray (RayMarch::near_step_count),
+  // 0 = the method's own (SSM_DEFAULT 1, SSM_HQ none), -1 = none.
+  int r_ssao_near_step_count = 0;
 
   // Not a config variable: the level whose row the three fields were last given (by
   // setConfigVar or resolved). resolved() applies r_ssao_quality's row when it differs.

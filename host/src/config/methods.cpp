@@ -11,26 +11,38 @@ namespace {
 // fixtures among 0.25 .. 0.5 R (tests/test_blender_fixtures.cpp). Thicker registers solid
 // occluders better (sphere on floor), thinner casts less halo behind thin ones (pillars).
 // The origin bias and the depth epsilon keep flat and grazing surfaces free of self-occlusion.
-constexpr RayMarch march(int ray_count, int step_count, float thin_width_scale = 0.0f) {
-  return {ray_count, step_count, 0.35f, 0.02f, 1e-3f, false, thin_width_scale};
+constexpr RayMarch march(int ray_count, int step_count, float thin_width_scale = 0.0f,
+                         int near_step_count = 0, float near_reach = 0.1f) {
+  return {ray_count, step_count,       0.35f,           0.02f,     1e-3f,
+          false,     thin_width_scale, near_step_count, near_reach};
 }
 // SSM_HQ's thin-occluder test (cl/widths.cl, cl/raycast.cl): a step blocks a ray only within
 // twice the visible object's width behind it. Over data/ (ssao_accuracy, mean RMSE) HQ's legs
 // 0.0815 -> 0.0390, all 0.0553 -> 0.0540, the solid scenes unchanged; scale 1 gave less. It
 // costs a pass and a gather a ray, which SSM_DEFAULT keeps (docs/ACCURACY.md, fine detail).
 constexpr float kThinWidthScale = 2.0f;
+// The near steps (cl/raycast.cl), two a ray: within 0.1 R for SSM_DEFAULT, 0.07 R for SSM_HQ,
+// none at half scale. Over data/ (ssao_accuracy, mean RMSE, fine scenes / all) Default 0.1272 ->
+// 0.1065 / 0.0608 -> 0.0566 for a third more reads, HQ 0.0988 -> 0.0918 / 0.0540 -> 0.0527, no
+// scene more than 3 % worse (HQ's near_plane 2.9 %). HQ within 0.1 R and half scale with one a ray
+// broke the stability suite's thresholds (near_plane, stairs) or lost a terrain 9 %:
+// docs/ACCURACY.md, near steps, with the other counts, reaches and ways measured.
+constexpr int kNearSteps = 2;
+constexpr float kHQNearReach = 0.07f;
 constexpr RayMarch kNone = {0, 0, 0.0f, 0.0f, 0.0f};
 constexpr HorizonSearch kNoHorizon = {0, 0, 0.0f, 0.0f, 0.0f};
 
 // The method table: one row per r_ssao_method value.
 std::vector<Method> methodTable() {
   return {
-      {SSM_DEFAULT, "default", "SSM_DEFAULT", "8 rays x 6 steps", &kDefaultSSAOSettings,
-       Algorithm::RayCast, march(8, 6), kNone, kNoHorizon},
+      {SSM_DEFAULT, "default", "SSM_DEFAULT", "8 rays x 6 steps + 2 near steps",
+       &kDefaultSSAOSettings, Algorithm::RayCast, march(8, 6, 0.0f, kNearSteps), kNone, kNoHorizon},
       {SSM_HQ, "hq", "SSM_HQ",
-       "16 rays x 8 steps + the detail path (8 rays x 4 steps), thin occluders by their width",
-       &kHQSSAOSettings, Algorithm::RayCast, march(16, 8, kThinWidthScale),
-       march(8, 4, kThinWidthScale), kNoHorizon},
+       "16 rays x 8 steps + 2 near steps + the detail path (8 rays x 4 steps), thin occluders by "
+       "their width",
+       &kHQSSAOSettings, Algorithm::RayCast,
+       march(16, 8, kThinWidthScale, kNearSteps, kHQNearReach), march(8, 4, kThinWidthScale),
+       kNoHorizon},
       // Beyond the specification (cl/gtao.cl). Against ground truth (ssao_accuracy, Medium,
       // mean RMSE over data/): a near-hard cutoff at the radius (falloff over its outer 2 %)
       // beat 0.1, 0.2 and 0.5, like the binary visibility within R it estimates; the
@@ -101,6 +113,13 @@ RayMarch rayMarchFor(const ConfigVars& user_vars) {
         countOverride(vars.r_ssao_ray_count, m.ray_count, kMaxRayCount, "r_ssao_ray_count");
     m.step_count =
         countOverride(vars.r_ssao_step_count, m.step_count, kMaxStepCount, "r_ssao_step_count");
+    const int near = vars.r_ssao_near_step_count;
+    if (near < -1 || near > kMaxNearStepCount)
+      throw Error("r_ssao_near_step_count = " + std::to_string(near) + " is outside [-1, " +
+                  std::to_string(kMaxNearStepCount) + "]");
+    // At half scale the method's own near steps are none (kNearSteps).
+    const int own = vars.r_half_scale_ssao ? 0 : m.near_step_count;
+    m.near_step_count = near < 0 ? 0 : near > 0 ? near : own;
   }
   return vars.r_optimized_ssao && method.algorithm == Algorithm::RayCast ? optimized(m) : m;
 }
@@ -152,6 +171,9 @@ void validate(const RayMarch& m) {
   if (!(m.depth_epsilon >= 0.0f && m.depth_epsilon < 1.0f)) fail("depth_epsilon must be in [0, 1)");
   if (!(m.thin_width_scale >= 0.0f && m.thin_width_scale <= 1e6f))
     fail("thin_width_scale must be in [0, 1e6]");
+  if (m.near_step_count < 0 || m.near_step_count > kMaxNearStepCount)
+    fail("near_step_count must be in [0, " + std::to_string(kMaxNearStepCount) + "]");
+  if (!(m.near_reach > 0.0f && m.near_reach <= 1.0f)) fail("near_reach must be in (0, 1]");
 }
 
 EffectConfig configure(const std::string& preset,

@@ -29,6 +29,7 @@ const std::vector<ConfigVarSpec>& configVarSpecs() {
       {"r_gtao_quality", &ConfigVars::r_gtao_quality, 0, kGtaoQualityCount - 1},
       {"r_ssao_ray_count", &ConfigVars::r_ssao_ray_count, 0, kMaxRayCount},
       {"r_ssao_step_count", &ConfigVars::r_ssao_step_count, 0, kMaxStepCount},
+      {"r_ssao_near_step_count", &ConfigVars::r_ssao_near_step_count, -1, kMaxNearStepCount},
   };
   return specs;
 }

@@ -39,7 +39,7 @@ std::string rayDefines(const RaycastParams& p, const std::vector<glm::vec4>& dir
   std::vector<float> xyz;
   for (const glm::vec4& d : directions) xyz.insert(xyz.end(), {d.x, d.y, d.z});
   return define("RAY_COUNT", p.ray_count) + define("STEP_COUNT", p.step_count) +
-         defineIf("TILED_RANDOMIZATION", p.tiled) +
+         define("NEAR_STEP_COUNT", p.near_step_count) + defineIf("TILED_RANDOMIZATION", p.tiled) +
          defineIf("THIN_OCCLUDERS", p.thin_width_scale > 0.0f) +
          defineIf("ORTHOGRAPHIC", p.screen.ortho != 0) + defineFloats("RAY_DIRECTIONS", xyz);
 }

@@ -190,7 +190,8 @@ struct PassInfo<RaycastOp> {
     return std::tie(o.tables.tone);
   }
   static PassCost cost(const RaycastOp& o) {
-    return {0.0, pixels(o.params.screen) * o.params.ray_count * o.params.step_count};
+    const RaycastParams& p = o.params;
+    return {0.0, pixels(p.screen) * p.ray_count * (p.step_count + p.near_step_count)};
   }
 };
 

@@ -245,7 +245,9 @@ RaycastParams raycastParams(const ScreenParams& screen, const SSAOSettings& st,
           march.ray_count,
           march.step_count,
           march.tiled ? 1 : 0,
-          march.thin_width_scale};
+          march.thin_width_scale,
+          march.near_step_count,
+          march.near_reach};
 }
 
 RaycastTables raycastTables(const SSAOSettings& st, const RayMarch& march) {

@@ -59,8 +59,12 @@ int blockedRays(const RaycastParams& a, const std::vector<glm::vec4>& directions
     bool hit = false;
     float nearest_gap = std::numeric_limits<float>::infinity();  // of the blocking steps
     int gap_pixel = 0;
-    for (int k = 0; k < steps; ++k) {
-      const glm::vec3 q = origin + dir * ((k + jitter) * (1.0f / steps));
+    // The ray's steps over the radius, then its near steps within near_reach radii.
+    for (int k = 0; k < steps + a.near_step_count; ++k) {
+      const bool near = k >= steps;
+      const float along = near ? (k - steps + jitter) * (a.near_reach / a.near_step_count)
+                               : (k + jitter) * (1.0f / steps);
+      const glm::vec3 q = origin + dir * along;
       if (q.z >= 0.0f) continue;  // behind the camera: no evidence
       const glm::vec2 pix = projectToPixel(s, q);
       if (!(pix.x >= 0.0f && pix.x < s.width && pix.y >= 0.0f && pix.y < s.height))
@@ -72,7 +76,8 @@ int blockedRays(const RaycastParams& a, const std::vector<glm::vec4>& directions
       const glm::vec3 visible = viewPosition(s, ix + 0.5f, iy + 0.5f, db);
       const float above = glm::dot(visible - p, n);
       const bool blocks = isSurface(db, s.sky_depth) && gap > a.depth_epsilon * -q.z &&
-                          gap < thickness && above > a.depth_epsilon * d;
+                          gap < (near ? a.near_reach * thickness : thickness) &&
+                          above > a.depth_epsilon * d;
       hit = hit || blocks;
       if (blocks && gap < nearest_gap) {
         nearest_gap = gap;
