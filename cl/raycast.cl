@@ -9,10 +9,10 @@
 //    so detail shadowing darkens small creases the base radius smooths over, and is gone beyond
 //    depth 1 / DetailFadeOut, where its small radius covers less than a pixel and would only
 //    add noise.
-// Built with -D NEAR_STEP_COUNT=n (the base pass at full resolution), a ray also takes n near steps
-// within near_reach radii, with the occluder thickness scaled alike: even steps over the radius
-// jump over gaps much narrower than it (fins, slats, the foot of a thin leg), and a near step
-// as thick as a far one would take the surface beside a crease for an occluder.
+// Built with -D NEAR_STEP_COUNT=n (the base pass at full resolution), a ray also takes n near
+// steps within near_reach radii, with the occluder thickness scaled alike: even steps over the
+// radius jump over gaps much narrower than it (fins, slats, the foot of a thin leg), and a near
+// step as thick as a far one would take the surface beside a crease for an occluder.
 // Sky stays exactly 1 in both. Built with -D TILED_RANDOMIZATION (r_optimized_ssao), the
 // rotation and jitter come from a 4x4 tile (rotation.h) and the host halves RAY_COUNT: each
 // pixel casts half the rays, the 16 rotations of a tile together cover the circle, and the blur
@@ -152,10 +152,11 @@ __kernel void ssao_raycast(__global const float* ray_depth, __global const float
 #endif
 #pragma unroll
       for (int k = 0; k < STEP_COUNT + NEAR_STEP_COUNT; ++k) {
-        // The loop is unrolled: each select on `near` is resolved at compile time.
-        const int near = k >= STEP_COUNT;
-        const float s = near ? ((float)(k - STEP_COUNT) + jitter) * (p.near_reach / NEAR_STEP_COUNT)
-                             : ((float)k + jitter) * (1.0f / STEP_COUNT);
+        // The loop is unrolled: each select on `near_step` is resolved at compile time.
+        const int near_step = k >= STEP_COUNT;
+        const float s = near_step
+                            ? ((float)(k - STEP_COUNT) + jitter) * (p.near_reach / NEAR_STEP_COUNT)
+                            : ((float)k + jitter) * (1.0f / STEP_COUNT);
         const float qw = -(oz + dz * s);  // the step's distance along the view axis
 #ifdef ORTHOGRAPHIC
         const float inv_w = 1.0f;
@@ -186,9 +187,9 @@ __kernel void ssao_raycast(__global const float* ray_depth, __global const float
         // the first number is -infinity, and it is negative for a step behind the camera
         // (qw <= 0). SSAO_MIN passes on a NaN of its second operand (the last test reads the
         // normal), and SSAO_MAX keeps hit: a NaN never blocks.
-        const float blocks =
-            SSAO_MIN(SSAO_MIN(qw * near_gap - db, (near ? near_thickness : thickness) - (qw - db)),
-                     above - above_min);
+        const float blocks = SSAO_MIN(
+            SSAO_MIN(qw * near_gap - db, (near_step ? near_thickness : thickness) - (qw - db)),
+            above - above_min);
         hit = SSAO_MAX(blocks, hit);
 #ifdef THIN_OCCLUDERS
         const float gap = qw - db;

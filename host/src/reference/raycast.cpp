@@ -61,9 +61,9 @@ int blockedRays(const RaycastParams& a, const std::vector<glm::vec4>& directions
     int gap_pixel = 0;
     // The ray's steps over the radius, then its near steps within near_reach radii.
     for (int k = 0; k < steps + a.near_step_count; ++k) {
-      const bool near = k >= steps;
-      const float along = near ? (k - steps + jitter) * (a.near_reach / a.near_step_count)
-                               : (k + jitter) * (1.0f / steps);
+      const bool near_step = k >= steps;
+      const float along = near_step ? (k - steps + jitter) * (a.near_reach / a.near_step_count)
+                                    : (k + jitter) * (1.0f / steps);
       const glm::vec3 q = origin + dir * along;
       if (q.z >= 0.0f) continue;  // behind the camera: no evidence
       const glm::vec2 pix = projectToPixel(s, q);
@@ -76,7 +76,7 @@ int blockedRays(const RaycastParams& a, const std::vector<glm::vec4>& directions
       const glm::vec3 visible = viewPosition(s, ix + 0.5f, iy + 0.5f, db);
       const float above = glm::dot(visible - p, n);
       const bool blocks = isSurface(db, s.sky_depth) && gap > a.depth_epsilon * -q.z &&
-                          gap < (near ? a.near_reach * thickness : thickness) &&
+                          gap < (near_step ? a.near_reach * thickness : thickness) &&
                           above > a.depth_epsilon * d;
       hit = hit || blocks;
       if (blocks && gap < nearest_gap) {
