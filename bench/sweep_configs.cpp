@@ -31,6 +31,17 @@ SweepConfig rayGridConfig(int rays, int steps) {
   return c;
 }
 
+// The default method with `near` near steps a ray instead of its own (r_ssao_near_step_count:
+// -1 none).
+SweepConfig nearStepConfig(int near) {
+  const Method& m = defaultMethod();
+  SweepConfig c = makeConfig(m, ConfigVars{}.r_gtao_quality, 0, 0, m.settings->BlurPassCount);
+  c.vars.r_ssao_near_step_count = near;
+  c.name = c.method + "-n" + std::to_string(near < 0 ? 0 : near) + "/b" +
+           std::to_string(c.settings.BlurPassCount);
+  return c;
+}
+
 // The qualities a method runs at: SSM_GTAO's r_gtao_quality levels, one for the others.
 std::vector<int> qualities(const Method& method) {
   if (method.algorithm != Algorithm::Horizon) return {ConfigVars{}.r_gtao_quality};
@@ -52,7 +63,8 @@ void markPresets(std::vector<SweepConfig>& configs) {
   for (SweepConfig& c : configs) {
     const Method& m = methodFor(c.vars.r_ssao_method);
     const bool own_blur = c.settings.BlurPassCount == m.settings->BlurPassCount;
-    const bool own_counts = c.vars.r_ssao_ray_count == 0 && c.vars.r_ssao_step_count == 0;
+    const bool own_counts = c.vars.r_ssao_ray_count == 0 && c.vars.r_ssao_step_count == 0 &&
+                            c.vars.r_ssao_near_step_count == 0;
     if (!own_blur || !own_counts) continue;
     const bool is_default = &m == &defaultMethod();
     if (!c.vars.r_half_scale_ssao && !c.vars.r_optimized_ssao)
@@ -80,7 +92,7 @@ int SweepConfig::gathers_per_pixel() const {
     return 2 * h.slice_count * h.step_count;  // both sides of each slice
   }
   const RayMarch r = rayMarchFor(vars);
-  return r.ray_count * r.step_count;
+  return r.ray_count * (r.step_count + r.near_step_count);
 }
 
 std::vector<SweepConfig> sweepConfigs(bool quick) {
@@ -111,6 +123,8 @@ std::vector<SweepConfig> sweepConfigs(bool quick) {
       for (int steps : {4, 6, 8})
         if (rays != def.rays.ray_count || steps != def.rays.step_count)
           configs.push_back(rayGridConfig(rays, steps));
+    for (int near : {-1, 1, 3})
+      if (near != def.rays.near_step_count) configs.push_back(nearStepConfig(near));
   }
   markPresets(configs);
   return configs;

@@ -30,6 +30,7 @@ ordered_json varied(const SweepConfig& c) {
           {"r_optimized_ssao", c.vars.r_optimized_ssao},
           {"r_ssao_ray_count", c.vars.r_ssao_ray_count},
           {"r_ssao_step_count", c.vars.r_ssao_step_count},
+          {"r_ssao_near_step_count", c.vars.r_ssao_near_step_count},
           {"BlurPassCount", c.settings.BlurPassCount}};
 }
 
@@ -52,7 +53,8 @@ void writeCsv(const SweepResult& r, const std::filesystem::path& path) {
   out << "name,method";
   const ordered_json columns = varied(SweepConfig{});
   for (const auto& item : columns.items()) out << "," << item.key();
-  out << ",ray_count,step_count,total_ms,total_min_ms,total_max_ms,roofline_fraction,mean_rmse,"
+  out << ",ray_count,step_count,near_step_count,total_ms,total_min_ms,total_max_ms,roofline_"
+         "fraction,mean_rmse,"
          "mean_mae_open,pareto";
   for (const std::string& p : passes)
     out << "," << p << "_ms," << p << "_min_ms," << p << "_max_ms";
@@ -68,10 +70,10 @@ void writeCsv(const SweepResult& r, const std::filesystem::path& path) {
     out << c.config.name << "," << c.config.method;
     const ordered_json values = varied(c.config);
     for (const auto& item : values.items()) out << "," << item.value();
-    out << "," << rays.ray_count << "," << rays.step_count << "," << num(c.total_ms) << ","
-        << num(c.total_min_ms) << "," << num(c.total_max_ms) << "," << num(c.bound_ms / c.total_ms)
-        << "," << num(c.accuracy.mean_rmse) << "," << num(c.accuracy.mean_mae_open) << ","
-        << (c.pareto ? 1 : 0);
+    out << "," << rays.ray_count << "," << rays.step_count << "," << rays.near_step_count << ","
+        << num(c.total_ms) << "," << num(c.total_min_ms) << "," << num(c.total_max_ms) << ","
+        << num(c.bound_ms / c.total_ms) << "," << num(c.accuracy.mean_rmse) << ","
+        << num(c.accuracy.mean_mae_open) << "," << (c.pareto ? 1 : 0);
     for (const std::string& name : passes) {
       PassTime t;
       for (const PassTime& p : c.passes)
