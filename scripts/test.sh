@@ -5,10 +5,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 export POCL_CACHE_DIR="$PWD/build/pocl-cache"
-# A failed test gets one more run, as in tests/sanitize.sh: a fresh clone's run once crashed
-# inside ProgramCache.DeviceRebuildsFromACorruptEntry (a segfault in the OpenCL driver while it
-# rebuilt a program, with the neighbouring test compiling the same one into the same empty
-# POCL_CACHE_DIR), which 55 runs here did not reproduce; a real failure fails both runs.
+# A failed test gets one more run, as in tests/sanitize.sh: a fresh clone's run once segfaulted
+# inside ProgramCache.DeviceRebuildsFromACorruptEntry, while it rebuilt a program from source
+# and the test beside it compiled the same one into the same empty POCL_CACHE_DIR; 55 runs here,
+# alone and side by side on an empty cache, did not reproduce it. A real failure fails both.
 ctest --test-dir build --output-on-failure -j "$(nproc)" --repeat until-pass:2
 
 # A shared libssao, no tests, the bench: the other side of each option setup.sh leaves at its
