@@ -60,7 +60,7 @@ struct ConfigVars {
   int r_ssao_ray_count = 0;
   int r_ssao_step_count = 0;
   // Beyond the specification: the base pass's near steps per ray (RayMarch::near_step_count),
-  // 0 = the method's own (SSM_DEFAULT 1, SSM_HQ none), -1 = none.
+  // 0 = the method's own (two for SSM_DEFAULT and SSM_HQ, none at half scale), -1 = none.
   int r_ssao_near_step_count = 0;
 
   // Not a config variable: the level whose row the three fields were last given (by

@@ -67,12 +67,13 @@ RayMarch optimized(RayMarch m) {
   return m;
 }
 
-// r_ssao_ray_count, r_ssao_step_count: a value of 0 keeps the method's count.
-int countOverride(int value, int method_count, int max, const char* name) {
-  if (value < 0 || value > max)
-    throw Error(std::string(name) + " = " + std::to_string(value) + " is outside [0, " +
-                std::to_string(max) + "]");
-  return value > 0 ? value : method_count;
+// r_ssao_ray_count, r_ssao_step_count, r_ssao_near_step_count: a value of 0 keeps the method's
+// count; any other in [min, max] replaces it.
+int countOverride(int value, int method_count, int min, int max, const char* name) {
+  if (value < min || value > max)
+    throw Error(std::string(name) + " = " + std::to_string(value) + " is outside [" +
+                std::to_string(min) + ", " + std::to_string(max) + "]");
+  return value != 0 ? value : method_count;
 }
 
 }  // namespace
@@ -110,16 +111,13 @@ RayMarch rayMarchFor(const ConfigVars& user_vars) {
   RayMarch m = method.rays;
   if (method.algorithm == Algorithm::RayCast) {
     m.ray_count =
-        countOverride(vars.r_ssao_ray_count, m.ray_count, kMaxRayCount, "r_ssao_ray_count");
+        countOverride(vars.r_ssao_ray_count, m.ray_count, 0, kMaxRayCount, "r_ssao_ray_count");
     m.step_count =
-        countOverride(vars.r_ssao_step_count, m.step_count, kMaxStepCount, "r_ssao_step_count");
-    const int near = vars.r_ssao_near_step_count;
-    if (near < -1 || near > kMaxNearStepCount)
-      throw Error("r_ssao_near_step_count = " + std::to_string(near) + " is outside [-1, " +
-                  std::to_string(kMaxNearStepCount) + "]");
-    // At half scale the method's own near steps are none (kNearSteps).
-    const int own = vars.r_half_scale_ssao ? 0 : m.near_step_count;
-    m.near_step_count = near < 0 ? 0 : near > 0 ? near : own;
+        countOverride(vars.r_ssao_step_count, m.step_count, 0, kMaxStepCount, "r_ssao_step_count");
+    // At half scale the method's own near steps are none (kNearSteps); -1 is none.
+    const int own_near = vars.r_half_scale_ssao ? 0 : m.near_step_count;
+    m.near_step_count = std::max(0, countOverride(vars.r_ssao_near_step_count, own_near, -1,
+                                                  kMaxNearStepCount, "r_ssao_near_step_count"));
   }
   return vars.r_optimized_ssao && method.algorithm == Algorithm::RayCast ? optimized(m) : m;
 }
