@@ -83,6 +83,49 @@ typedef struct {
   float near_reach;
 } RaycastParams;
 
+// block_planes.cl and open_blocks.cl: the blocks of SSAO_PLANE_BLOCK x SSAO_PLANE_BLOCK pixels
+// whose every ray is open (nothing within any pixel's reach lies above its tangent plane), which
+// the ray casting gives its open AO without sampling. Block (bx, by) covers columns
+// bx * SSAO_PLANE_BLOCK onwards, rows by * SSAO_PLANE_BLOCK onwards.
+#define SSAO_PLANE_BLOCK 32
+// A block's summary (BlockPlanesParams), as planes of `blocks` floats each, and the same per
+// column of a block (the first pass; planes of width * blocks_y floats). With ray_depth's column
+// and row (jx, jy) of pixel j and g(j) = 1 / depth(j), the plane function of a pixel i is
+// P_i(j) = (jx ax + jy ay + a0 - nz) / dot(p_i, n_i) (raycast.cl's ax, ay, a0): g(j) = P_i(j) on
+// its tangent plane. The block's reference plane P is that of its centre pixel (0 if the centre
+// is sky or faces away).
+enum {
+  SSAO_PLANE_E,      // max over the surface pixels j of g(j) - P(j) (-inf: no surface)
+  SSAO_PLANE_D_MIN,  // the surface depths' range (+inf, -inf: no surface)
+  SSAO_PLANE_D_MAX,
+  SSAO_PLANE_LO_X,  // the range of P_i - P's coefficients (x, y, constant) over the pixels i
+  SSAO_PLANE_LO_Y,
+  SSAO_PLANE_LO_0,
+  SSAO_PLANE_HI_X,
+  SSAO_PLANE_HI_Y,
+  SSAO_PLANE_HI_0,
+  SSAO_PLANE_T_MIN,  // the range of depth(i) / -dot(p_i, n_i) (+inf where dot >= 0 or NaN)
+  SSAO_PLANE_T_MAX,
+  SSAO_PLANE_X_MIN,  // the view-space x and y ranges of the surface points
+  SSAO_PLANE_X_MAX,
+  SSAO_PLANE_Y_MIN,
+  SSAO_PLANE_Y_MAX,
+  SSAO_PLANE_COLUMN_CHANNELS,  // the first pass's channels; the block's add P's coefficients
+  SSAO_PLANE_P_X = SSAO_PLANE_COLUMN_CHANNELS,
+  SSAO_PLANE_P_Y,
+  SSAO_PLANE_P_0,
+  SSAO_PLANE_CHANNELS
+};
+typedef struct {
+  ScreenParams screen;
+  int blocks_x, blocks_y;  // ssao_tile_count of the width and the height, SSAO_PLANE_BLOCK
+} BlockPlanesParams;
+// open_blocks.cl: the ray casting's parameters, and the blocks.
+typedef struct {
+  RaycastParams rays;
+  int blocks_x, blocks_y;
+} OpenBlocksParams;
+
 // ray_depth.cl: the depth the ray casting, the horizon search and the blur read (raycast.cl,
 // gtao.cl, blur.cl), with a border of one pixel all around: pixel (x, y) of the screen lies at
 // SSAO_RAY_DEPTH_INDEX(x, y, width), x and y from -1 (the border) to width (height). It holds

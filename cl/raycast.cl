@@ -13,6 +13,8 @@
 // steps within near_reach radii, with the occluder thickness scaled alike: even steps over the
 // radius jump over gaps much narrower than it (fins, slats, the foot of a thin leg), and a near
 // step as thick as a far one would take the surface beside a crease for an occluder.
+// The tiles it reads are the ray tiles (open_blocks.cl): a tile of sky, or one within blocks
+// where no ray can be blocked, is not sampled, and its pixels get what unblocked rays give.
 // Sky stays exactly 1 in both. Built with -D TILED_RANDOMIZATION (r_optimized_ssao), the
 // rotation and jitter come from a 4x4 tile (rotation.h) and the host halves RAY_COUNT: each
 // pixel casts half the rays, the 16 rotations of a tile together cover the circle, and the blur
@@ -82,13 +84,17 @@ __kernel void ssao_raycast(__global const float* ray_depth, __global const float
 #else
   float ao = 1.0f;  // sky: open, exactly
 #endif
-  // A work-group within a tile of sky has nothing to sample (tiles.h).
+  // A work-group within a tile of sky, or of surface no ray can be blocked in (the ray tiles of
+  // open_blocks.cl), has nothing to sample (tiles.h): its pixels keep what they have here.
+  const float d_raw = ray_depth[SSAO_RAY_DEPTH_PIXEL(width)];
+  const int surface = ssao_is_surface(d_raw, sky_depth);
+#ifndef DETAIL_PATH
+  ao = surface ? tone_table[0] : 1.0f;
+#endif
   if (ssao_group_has_surface(tiles, width)) {
     // ray_depth has a column more on either side and a row more above and below (params.h).
     // The steps index it in 32 bits: AVX-512 gathers half as many values with 64-bit indices.
     const uint stride = SSAO_RAY_DEPTH_STRIDE(width);
-    const float d_raw = ray_depth[SSAO_RAY_DEPTH_PIXEL(width)];
-    const int surface = ssao_is_surface(d_raw, sky_depth);
     const float d = surface ? d_raw : 1.0f;
 
     const float px = SSAO_VIEW_X(x, d), py = SSAO_VIEW_Y(y, d), pz = -d;

@@ -188,8 +188,86 @@ TEST_P(KernelVsReference, NormalsOrthographic) {
   runNormalsCase(orthographicScreen(w(), h()), false, glm::mat3(1.0f));
 }
 
-void runRaycastCase(Device& dev, const ScreenParams& s, const SSAOSettings& settings,
-                    const RayMarch& march, const std::vector<float>& depth) {
+// The blocks the kernels find open for `rays` (block_planes.cl, open_blocks.cl), each pass
+// checked against its reference on the way: the summaries to float rounding, the blocks
+// exactly, from the same summaries.
+GuardedBuffer<int> deviceOpenBlocks(Device& dev, Kernels& kernels, const RaycastParams& rays,
+                                    GuardedBuffer<float>& d_ray_depth,
+                                    GuardedBuffer<float>& d_normals,
+                                    const std::vector<float>& ray_depth,
+                                    const std::vector<glm::vec3>& normals) {
+  const ScreenParams& s = rays.screen;
+  const BlockPlanesParams p = blockPlanesParams(s);
+  const size_t blocks = static_cast<size_t>(p.blocks_x) * p.blocks_y;
+  const size_t columns = static_cast<size_t>(s.width) * p.blocks_y;
+  GuardedBuffer<float> d_columns(dev, SSAO_PLANE_COLUMN_CHANNELS * columns);
+  GuardedBuffer<float> d_planes(dev, SSAO_PLANE_CHANNELS * blocks);
+  GuardedBuffer<int> d_open(dev, blocks);
+  kernels.run(PlaneColumnsOp{p, Image::RayDepth, Image::Normals, Image::PlaneColumns},
+              {&d_ray_depth.buffer(), &d_normals.buffer(), &d_columns.buffer()});
+  kernels.run(
+      BlockPlanesOp{p, Image::RayDepth, Image::Normals, Image::PlaneColumns, Image::BlockPlanes},
+      {&d_ray_depth.buffer(), &d_normals.buffer(), &d_columns.buffer(), &d_planes.buffer()});
+  const std::vector<float> planes = d_planes.read();
+  std::vector<float> want_columns(SSAO_PLANE_COLUMN_CHANNELS * columns);
+  std::vector<float> want(SSAO_PLANE_CHANNELS * blocks);
+  reference::planeColumns(p, ray_depth.data(), normals.data(), want_columns.data());
+  reference::blockPlanes(p, ray_depth.data(), normals.data(), want_columns.data(), want.data());
+  EXPECT_TRUE(d_columns.intact() && d_planes.intact()) << "write outside the summaries";
+  // Each channel to rounding, relative to the value and to the channel's largest finite value
+  // (its terms cancel). The plane functions divide by dot(p, n), which vanishes where a pixel
+  // sees its plane edge-on: a random normal makes a few such pixels, whose blocks may differ more
+  // (a block's decision is only ever safe from its summary: see below and the AO check).
+  for (int c = 0; c < SSAO_PLANE_CHANNELS; ++c) {
+    float scale = 0.0f;
+    for (size_t b = 0; b < blocks; ++b)
+      if (std::isfinite(want[c * blocks + b]))
+        scale = std::max(scale, std::fabs(want[c * blocks + b]));
+    size_t bad = 0;
+    for (size_t b = 0; b < blocks; ++b) {
+      const float got = planes[c * blocks + b], ref = want[c * blocks + b];
+      bad += !(got == ref || std::fabs(got - ref) <= 1e-3f * std::fabs(ref) + 1e-5f * scale);
+    }
+    EXPECT_LE(bad, blocks / 100 + 1) << "of " << blocks << " blocks differ in channel " << c;
+  }
+
+  const OpenBlocksParams op{rays, p.blocks_x, p.blocks_y};
+  GuardedBuffer<float> d_want_planes(dev, want.size(), want.data());
+  kernels.run(OpenBlocksOp{op, Image::BlockPlanes, Image::OpenBlocks},
+              {&d_want_planes.buffer(), &d_open.buffer()});
+  const std::vector<int> from_reference = d_open.read();
+  std::vector<float> open(blocks);
+  reference::openBlocks(op, want.data(), open.data());
+  for (size_t b = 0; b < blocks; ++b)
+    EXPECT_EQ(from_reference[b], static_cast<int>(open[b])) << "block " << b;
+  kernels.run(OpenBlocksOp{op, Image::BlockPlanes, Image::OpenBlocks},
+              {&d_planes.buffer(), &d_open.buffer()});
+  EXPECT_TRUE(d_open.intact()) << "write outside the blocks";
+  return d_open;
+}
+
+// The tiles the ray casting samples, by the kernel, checked against the reference.
+GuardedBuffer<int> deviceRayTiles(Device& dev, Kernels& kernels, const RaycastParams& rays,
+                                  GuardedBuffer<int>& d_tiles, GuardedBuffer<int>& d_open) {
+  const OpenBlocksParams op{rays, ssao_tile_count(rays.screen.width, SSAO_PLANE_BLOCK),
+                            ssao_tile_count(rays.screen.height, SSAO_PLANE_BLOCK)};
+  const std::vector<int> tiles = d_tiles.read(), open = d_open.read();
+  GuardedBuffer<int> d_ray_tiles(dev, tiles.size());
+  kernels.run(RayTilesOp{op, Image::SurfaceTiles, Image::OpenBlocks, Image::RayTiles},
+              {&d_tiles.buffer(), &d_open.buffer(), &d_ray_tiles.buffer()});
+  std::vector<float> want(tiles.size());
+  reference::rayTiles(op, std::vector<float>(tiles.begin(), tiles.end()).data(),
+                      std::vector<float>(open.begin(), open.end()).data(), want.data());
+  const std::vector<int> got = d_ray_tiles.read();
+  EXPECT_TRUE(d_ray_tiles.intact()) << "write outside the ray tiles";
+  for (size_t t = 0; t < got.size(); ++t)
+    EXPECT_EQ(got[t], static_cast<int>(want[t])) << "tile " << t;
+  return d_ray_tiles;
+}
+
+// Returns the fraction of the blocks the kernels found open.
+double runRaycastCase(Device& dev, const ScreenParams& s, const SSAOSettings& settings,
+                      const RayMarch& march, const std::vector<float>& depth) {
   const RaycastParams args = raycastParams(s, settings, march, 1234u);
   const RaycastTables tables = raycastTables(settings, march);
   Kernels kernels(dev);
@@ -208,9 +286,12 @@ void runRaycastCase(Device& dev, const ScreenParams& s, const SSAOSettings& sett
   std::optional<GuardedBuffer<float>> d_widths;
   if (thin) d_widths.emplace(deviceWidths(dev, kernels, s, d_depth));
   GuardedBuffer<float> d_ray_depth = deviceRayDepth(dev, kernels, s, d_depth);
-  kernels.run(RaycastOp{args, tables, Image::RayDepth, Image::Normals, Image::SurfaceTiles,
+  GuardedBuffer<int> d_open =
+      deviceOpenBlocks(dev, kernels, args, d_ray_depth, d_normals, rayDepthOf(s, depth), normals);
+  GuardedBuffer<int> d_ray_tiles = deviceRayTiles(dev, kernels, args, d_tiles, d_open);
+  kernels.run(RaycastOp{args, tables, Image::RayDepth, Image::Normals, Image::RayTiles,
                         thin ? Image::OccluderWidths : Image::None, Image::Ao},
-              {&d_ray_depth.buffer(), &d_normals.buffer(), &d_tiles.buffer(),
+              {&d_ray_depth.buffer(), &d_normals.buffer(), &d_ray_tiles.buffer(),
                thin ? &d_widths->buffer() : nullptr, &d_ao.buffer()});
   const auto got = d_ao.read();
   std::vector<float> want(n);
@@ -225,18 +306,33 @@ void runRaycastCase(Device& dev, const ScreenParams& s, const SSAOSettings& sett
   const float one_ray = 1.0f / args.ray_count;
   size_t differing = 0;
   float worst = 0.0f;
+  size_t out_of_range = 0, sky_not_open = 0;
   for (size_t i = 0; i < n; ++i) {
-    ASSERT_TRUE(got[i] >= 0.0f && got[i] <= 1.0f) << "pixel " << i << " = " << got[i];
+    out_of_range += !(got[i] >= 0.0f && got[i] <= 1.0f);
     const float err = std::fabs(got[i] - want[i]);
     if (err > 1e-5f) ++differing;
     worst = std::max(worst, err);
-    if (!(depth[i] > 0.0f && depth[i] < s.sky_depth)) {
-      ASSERT_EQ(got[i], 1.0f) << "sky pixel " << i;
-    }
+    sky_not_open += !(depth[i] > 0.0f && depth[i] < s.sky_depth) && got[i] != 1.0f;
   }
+  EXPECT_EQ(out_of_range, 0u) << "pixels outside [0, 1]";
+  EXPECT_EQ(sky_not_open, 0u) << "sky pixels not 1";
   EXPECT_LE(differing, n / 500 + 1) << "of " << n << " pixels differ";
   // One flipped ray moves B * v^C by at most B * max(1, C) / ray_count.
   EXPECT_LE(worst, one_ray * settings.Brightness * std::max(1.0f, settings.Contrast) + 1e-5f);
+  // A block found open holds no pixel the reference finds any ray of blocked.
+  const std::vector<int> open = d_open.read();
+  const int blocks_x = ssao_tile_count(s.width, SSAO_PLANE_BLOCK);
+  size_t wrong = 0;
+  for (int y = 0; y < s.height; ++y)
+    for (int x = 0; x < s.width; ++x) {
+      const size_t i = static_cast<size_t>(y) * s.width + x;
+      const bool surface = depth[i] > 0.0f && depth[i] < s.sky_depth;
+      if (open[(y / SSAO_PLANE_BLOCK) * blocks_x + x / SSAO_PLANE_BLOCK] && surface &&
+          want[i] != tables.tone[0])
+        ++wrong;
+    }
+  EXPECT_EQ(wrong, 0u) << "pixels of open blocks have a blocked ray";
+  return static_cast<double>(std::count(open.begin(), open.end(), 1)) / open.size();
 }
 
 TEST_P(KernelVsReference, RaycastNeutral) {
@@ -254,6 +350,40 @@ TEST_P(KernelVsReference, RaycastOrthographic) {
   hq.r_ssao_method = SSM_HQ;
   runRaycastCase(testDevice(), s, neutralSSAOSettings(1.0f), rayMarchFor(hq),
                  skyWithIslands(w(), h(), 19));
+}
+
+// A floor seen from above, a wall standing on it and sky above the horizon (testScreen's
+// camera): open areas, a crease and a silhouette.
+std::vector<float> floorAndWall(const ScreenParams& s) {
+  std::vector<float> depth(static_cast<size_t>(s.width) * s.height, 0.0f);
+  const glm::vec3 floor_n = glm::normalize(glm::vec3(0.0f, 1.0f, 0.25f));
+  for (int y = 0; y < s.height; ++y)
+    for (int x = 0; x < s.width; ++x) {
+      const glm::vec3 ray((2.0f * (x + 0.5f) / s.width - 1.0f) * s.scale_x,
+                          (1.0f - 2.0f * (y + 0.5f) / s.height) * s.scale_y, -1.0f);
+      const float floor_d = -1.5f / glm::dot(floor_n, ray);  // the plane dot(n, v) = -1.5
+      const float wall_d = 6.0f;                             // a wall facing the camera
+      float d = floor_d > 0.0f ? floor_d : 0.0f;
+      if (x > s.width / 2 && (d == 0.0f || d > wall_d)) d = wall_d;
+      depth[static_cast<size_t>(y) * s.width + x] = d;
+    }
+  return depth;
+}
+
+// Where no ray can be blocked, whole blocks skip the sampling (open_blocks.cl), and the AO is
+// still the reference's everywhere: open blocks are found on the floor and on the wall, away
+// from the crease between them.
+TEST(OpenBlocks, SkipOnlyWhereNoRayIsBlocked) {
+  const ScreenParams s = testScreen(320, 192);
+  for (const auto* preset : {"default", "hq"}) {
+    SCOPED_TRACE(preset);
+    ConfigVars vars;
+    if (std::string(preset) == "hq") vars.r_ssao_method = SSM_HQ;
+    const double open = runRaycastCase(testDevice(), s, neutralSSAOSettings(0.5f),
+                                       rayMarchFor(vars), floorAndWall(s));
+    EXPECT_GT(open, 0.2) << "of the blocks open";
+    EXPECT_LT(open, 0.95) << "of the blocks open: the crease is not";
+  }
 }
 
 // Most work-groups lie within tiles of sky and skip their work; the islands of surface in the
@@ -402,10 +532,13 @@ TEST_P(KernelVsReference, DetailPath) {
   ASSERT_GT(args.rays.thin_width_scale, 0.0f) << "SSM_HQ's detail rays take the thin-occluder test";
   GuardedBuffer<float> d_widths = deviceWidths(dev, kernels, s, d_depth);
   GuardedBuffer<float> d_ray_depth = deviceRayDepth(dev, kernels, s, d_depth);
-  kernels.run(DetailOp{args, tables, Image::RayDepth, Image::Normals, Image::SurfaceTiles,
+  GuardedBuffer<int> d_open = deviceOpenBlocks(dev, kernels, args.rays, d_ray_depth, d_normals,
+                                               rayDepthOf(s, depth), normals);
+  GuardedBuffer<int> d_ray_tiles = deviceRayTiles(dev, kernels, args.rays, d_tiles, d_open);
+  kernels.run(DetailOp{args, tables, Image::RayDepth, Image::Normals, Image::DetailRayTiles,
                        Image::OccluderWidths, Image::Ao},
-              {&d_ray_depth.buffer(), &d_normals.buffer(), &d_tiles.buffer(), &d_widths.buffer(),
-               &d_ao.buffer()});
+              {&d_ray_depth.buffer(), &d_normals.buffer(), &d_ray_tiles.buffer(),
+               &d_widths.buffer(), &d_ao.buffer()});
   const auto got = d_ao.read();
   std::vector<float> want = base;
   reference::detail(args, tables, rayDepthOf(s, depth).data(), normals.data(),

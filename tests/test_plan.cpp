@@ -94,12 +94,16 @@ TEST_P(EveryPlan, PassesReadOnlyWhatIsThereAndNeverTheirOwnOutput) {
 INSTANTIATE_TEST_SUITE_P(Plan, EveryPlan, ::testing::ValuesIn(allCases()), caseName);
 
 // Every image has its row, and the half-resolution ones are the Half* and terrain images.
-TEST(ImageShapes, NormalsHaveThreeChannelsAndTheRestOne) {
+TEST(ImageShapes, NormalsHaveThreeChannelsTheBlockSummariesTheirsAndTheRestOne) {
   for (int i = 0; i < static_cast<int>(Image::Count); ++i) {
     const Image image = static_cast<Image>(i);
     const bool normals = image == Image::NormalsIn || image == Image::Normals ||
                          image == Image::HalfNormalsIn || image == Image::HalfNormals;
-    EXPECT_EQ(imageShape(image).channels, normals ? 3 : 1) << i;
+    const int channels = normals                        ? 3
+                         : image == Image::PlaneColumns ? SSAO_PLANE_COLUMN_CHANNELS
+                         : image == Image::BlockPlanes  ? SSAO_PLANE_CHANNELS
+                                                        : 1;
+    EXPECT_EQ(imageShape(image).channels, channels) << i;
   }
 }
 

@@ -4,6 +4,8 @@
 #include <cstddef>
 #include <iterator>
 
+#include "frame/params.hpp"  // cl/params.h: the blocks' channels
+
 namespace ssao {
 
 enum class Image {
@@ -34,6 +36,12 @@ enum class Image {
   HalfRayDepth,
   SurfaceTiles,  // which tiles of the work resolution hold a surface (cl/tiles.cl): ints on
                  // OpenCL devices (cl/tiles.h says why), floats in the reference
+  PlaneColumns,  // the blocks' summaries (cl/block_planes.cl), per column, then per block
+  BlockPlanes,
+  OpenBlocks,        // the blocks where no ray can be blocked (cl/open_blocks.cl), ints as tiles
+  DetailOpenBlocks,  // the same for the detail path's rays
+  RayTiles,          // the surface tiles less the open blocks': what the ray casting samples
+  DetailRayTiles,
   Count
 };
 
@@ -42,6 +50,8 @@ struct ImageShape {
   int channels;         // 1, or 3 for normals
   bool tiles = false;   // one value per tile of the full screen (SSAO_TILE_WIDTH x _HEIGHT)
   bool border = false;  // with a border of one pixel around its screen (cl/params.h, RayDepth)
+  bool blocks = false;  // one value per block of the full screen (SSAO_PLANE_BLOCK square)
+  bool block_columns = false;  // one value per column of each row of blocks
 };
 
 // One row per image, in the enum's order: a new image without its row does not build.
@@ -72,6 +82,12 @@ constexpr ImageShape kImageShapes[] = {
     {false, 1, false, true},  // RayDepth
     {true, 1, false, true},   // HalfRayDepth
     {false, 1, true},         // SurfaceTiles: the full screen's tiles (a half screen has fewer)
+    {false, SSAO_PLANE_COLUMN_CHANNELS, false, false, false, true},  // PlaneColumns
+    {false, SSAO_PLANE_CHANNELS, false, false, true},                // BlockPlanes
+    {false, 1, false, false, true},                                  // OpenBlocks
+    {false, 1, false, false, true},                                  // DetailOpenBlocks
+    {false, 1, true},                                                // RayTiles
+    {false, 1, true},                                                // DetailRayTiles
 };
 static_assert(std::size(kImageShapes) == static_cast<size_t>(Image::Count),
               "kImageShapes has one row per Image");
@@ -82,10 +98,13 @@ constexpr ImageShape imageShape(Image image) {
 
 // The values of one channel of each kind of image, for one frame's screens.
 struct ImageSizes {
-  size_t full = 0, half = 0, tiles = 0, full_border = 0, half_border = 0;
+  size_t full = 0, half = 0, tiles = 0, full_border = 0, half_border = 0, blocks = 0,
+         block_columns = 0;
   size_t of(Image image) const {
     const ImageShape shape = imageShape(image);
     if (shape.tiles) return tiles;
+    if (shape.blocks) return blocks;
+    if (shape.block_columns) return block_columns;
     if (shape.border) return shape.half ? half_border : full_border;
     return shape.half ? half : full;
   }

@@ -167,6 +167,79 @@ struct PassInfo<RayDepthOp> {
   static PassCost cost(const RayDepthOp& o) { return {2 * pixels(o.params.screen)}; }
 };
 
+// The blocks' summaries, in two passes (cl/block_planes.cl): per column of each row of blocks,
+// then per block.
+struct PlaneColumnsOp {
+  BlockPlanesParams params;
+  Image ray_depth, normals, columns;
+};
+template <>
+struct PassInfo<PlaneColumnsOp> {
+  static constexpr KernelName kernel{"block_planes", "ssao_plane_columns"};
+  static auto images(const PlaneColumnsOp& o) {
+    return std::tuple(in(o.ray_depth), in(o.normals), out(o.columns));
+  }
+  static std::string defines(const PlaneColumnsOp&) { return {}; }
+  static LaunchGrid grid(const PlaneColumnsOp& o) {
+    return {o.params.screen.width, o.params.blocks_y};
+  }
+  static PassCost cost(const PlaneColumnsOp& o) {
+    return {4 * pixels(o.params.screen) +
+            SSAO_PLANE_COLUMN_CHANNELS * pixels(o.params.screen.width, o.params.blocks_y)};
+  }
+};
+
+struct BlockPlanesOp {
+  BlockPlanesParams params;
+  Image ray_depth, normals, columns, planes;
+};
+template <>
+struct PassInfo<BlockPlanesOp> {
+  static constexpr KernelName kernel{"block_planes", "ssao_block_planes"};
+  static auto images(const BlockPlanesOp& o) {
+    return std::tuple(in(o.ray_depth), in(o.normals), in(o.columns), out(o.planes));
+  }
+  static std::string defines(const BlockPlanesOp&) { return {}; }
+  static LaunchGrid grid(const BlockPlanesOp& o) { return {o.params.blocks_x, o.params.blocks_y}; }
+  static PassCost cost(const BlockPlanesOp& o) {
+    return {SSAO_PLANE_COLUMN_CHANNELS * pixels(o.params.screen.width, o.params.blocks_y)};
+  }
+};
+
+// Which blocks the rays of one ray casting (base or detail) cannot find blocked
+// (cl/open_blocks.cl).
+struct OpenBlocksOp {
+  OpenBlocksParams params;
+  Image planes, open_blocks;
+};
+template <>
+struct PassInfo<OpenBlocksOp> {
+  static constexpr KernelName kernel{"open_blocks", "ssao_open_blocks"};
+  static auto images(const OpenBlocksOp& o) { return std::tuple(in(o.planes), out(o.open_blocks)); }
+  static std::string defines(const OpenBlocksOp&) { return {}; }
+  static LaunchGrid grid(const OpenBlocksOp& o) { return {o.params.blocks_x, o.params.blocks_y}; }
+  static PassCost cost(const OpenBlocksOp&) { return {}; }
+};
+
+// The tiles those rays sample: the surface tiles less the open blocks' (cl/open_blocks.cl).
+struct RayTilesOp {
+  OpenBlocksParams params;
+  Image surface_tiles, open_blocks, ray_tiles;
+};
+template <>
+struct PassInfo<RayTilesOp> {
+  static constexpr KernelName kernel{"open_blocks", "ssao_ray_tiles"};
+  static auto images(const RayTilesOp& o) {
+    return std::tuple(in(o.surface_tiles), in(o.open_blocks), out(o.ray_tiles));
+  }
+  static std::string defines(const RayTilesOp&) { return {}; }
+  static LaunchGrid grid(const RayTilesOp& o) {
+    const ScreenParams& s = o.params.rays.screen;
+    return {ssao_tile_count(s.width, SSAO_TILE_WIDTH), ssao_tile_count(s.height, SSAO_TILE_HEIGHT)};
+  }
+  static PassCost cost(const RayTilesOp&) { return {}; }
+};
+
 // The normals, the ray casting, the horizon search and the blur read the surface tiles
 // (SurfaceTilesOp) of their depth, to skip work-groups of sky.
 struct RaycastOp {
@@ -401,8 +474,9 @@ struct PassInfo<TerrainAoUpOp> {
 // Every pass; a backend that cannot run one of them does not build.
 using Operation =
     std::variant<LinearizeDepthOp, NormalsOp, SurfaceTilesOp, OccluderWidthOp, RayDepthOp,
-                 RaycastOp, GtaoOp, DetailOp, BlurOp, DownsampleOp, UpsampleOp, TerrainDownsampleOp,
-                 TerrainBlurOp, CombineTerrainOp, TerrainAoDownOp, TerrainAoBlurOp, TerrainAoUpOp>;
+                 PlaneColumnsOp, BlockPlanesOp, OpenBlocksOp, RayTilesOp, RaycastOp, GtaoOp,
+                 DetailOp, BlurOp, DownsampleOp, UpsampleOp, TerrainDownsampleOp, TerrainBlurOp,
+                 CombineTerrainOp, TerrainAoDownOp, TerrainAoBlurOp, TerrainAoUpOp>;
 
 struct Pass {
   const char* name;  // its name in timings and reports

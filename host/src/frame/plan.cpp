@@ -163,17 +163,41 @@ FramePlan planFrame(const FrameInput& frame, const FrameInputs& inputs,
   // The sampling's depth: +infinity for sky and on a border around it (cl/ray_depth.cl).
   const Image ray_depth = plan.ray_depth = plan.half_scale ? Image::HalfRayDepth : Image::RayDepth;
   p.add("ray_depth", RayDepthOp{{work}, depth, ray_depth});
+  // Where no ray can be blocked, the ray casting gives the open AO without sampling
+  // (cl/open_blocks.cl); the bound is for perspective cameras.
+  const bool open_blocks = !horizon && !work.ortho;
+  const BlockPlanesParams blocks = blockPlanesParams(work);
+  if (open_blocks) {
+    p.add("plane_columns", PlaneColumnsOp{blocks, ray_depth, normals, Image::PlaneColumns});
+    p.add("block_planes",
+          BlockPlanesOp{blocks, ray_depth, normals, Image::PlaneColumns, Image::BlockPlanes});
+  }
+  // The tiles a ray casting samples: the surface tiles, less the open blocks' for its rays.
+  auto rayTilesFor = [&](const char* open_name, const char* tiles_name, const RaycastParams& rays,
+                         Image open, Image ray_tiles) {
+    if (!open_blocks) return tiles;
+    const OpenBlocksParams params{rays, blocks.blocks_x, blocks.blocks_y};
+    p.add(open_name, OpenBlocksOp{params, Image::BlockPlanes, open});
+    p.add(tiles_name, RayTilesOp{params, tiles, open, ray_tiles});
+    return ray_tiles;
+  };
   if (horizon)
     p.add("gtao", GtaoOp{gtaoParams(work, settings, search, vars.r_optimized_ssao != 0, frame.seed),
                          gtaoTables(settings, search), ray_depth, normals, tiles, plan.ao});
-  else
-    p.add("raycast",
-          RaycastOp{raycastParams(work, settings, rays, frame.seed), raycastTables(settings, rays),
-                    ray_depth, normals, tiles, widthsFor(rays), plan.ao});
-  if (detail)
-    p.add("detail",
-          DetailOp{detailParams(work, settings, detail_rays, frame.seed), detailTables(detail_rays),
-                   ray_depth, normals, tiles, widthsFor(detail_rays), plan.ao});
+  else {
+    const RaycastParams params = raycastParams(work, settings, rays, frame.seed);
+    const Image ray_tiles =
+        rayTilesFor("open_blocks", "ray_tiles", params, Image::OpenBlocks, Image::RayTiles);
+    p.add("raycast", RaycastOp{params, raycastTables(settings, rays), ray_depth, normals, ray_tiles,
+                               widthsFor(rays), plan.ao});
+  }
+  if (detail) {
+    const DetailParams params = detailParams(work, settings, detail_rays, frame.seed);
+    const Image ray_tiles = rayTilesFor("detail_open_blocks", "detail_ray_tiles", params.rays,
+                                        Image::DetailOpenBlocks, Image::DetailRayTiles);
+    p.add("detail", DetailOp{params, detailTables(detail_rays), ray_depth, normals, ray_tiles,
+                             widthsFor(detail_rays), plan.ao});
+  }
   return plan;
 }
 
@@ -196,11 +220,15 @@ std::vector<Pass> planBlur(const FramePlan& plan, const SSAOSettings& settings, 
 
 ImageSizes imageSizes(const FramePlan& plan) {
   const SurfaceTilesParams tiles = surfaceTilesParams(plan.full);
+  const BlockPlanesParams blocks = blockPlanesParams(plan.full);
   auto area = [](int width, int height) { return static_cast<size_t>(width) * height; };
-  return {area(plan.full.width, plan.full.height), area(plan.half.width, plan.half.height),
+  return {area(plan.full.width, plan.full.height),
+          area(plan.half.width, plan.half.height),
           area(tiles.tiles_x, tiles.tiles_y),
           SSAO_RAY_DEPTH_COUNT(plan.full.width, plan.full.height),
-          SSAO_RAY_DEPTH_COUNT(plan.half.width, plan.half.height)};
+          SSAO_RAY_DEPTH_COUNT(plan.half.width, plan.half.height),
+          area(blocks.blocks_x, blocks.blocks_y),
+          area(plan.full.width, blocks.blocks_y)};
 }
 
 ScreenParams screenParams(const Camera& camera, int width, int height, float sky_depth) {
@@ -223,6 +251,11 @@ ScreenParams halfScreen(const ScreenParams& full) {
 SurfaceTilesParams surfaceTilesParams(const ScreenParams& screen) {
   return {screen, ssao_tile_count(screen.width, SSAO_TILE_WIDTH),
           ssao_tile_count(screen.height, SSAO_TILE_HEIGHT)};
+}
+
+BlockPlanesParams blockPlanesParams(const ScreenParams& screen) {
+  return {screen, ssao_tile_count(screen.width, SSAO_PLANE_BLOCK),
+          ssao_tile_count(screen.height, SSAO_PLANE_BLOCK)};
 }
 
 NormalsParams normalsParams(const ScreenParams& screen, bool has_input, const glm::mat3& to_view) {

@@ -58,6 +58,7 @@ ScreenParams halfScreen(const ScreenParams& full);
 // validated it.
 NormalsParams normalsParams(const ScreenParams& screen, bool has_input, const glm::mat3& to_view);
 SurfaceTilesParams surfaceTilesParams(const ScreenParams& screen);
+BlockPlanesParams blockPlanesParams(const ScreenParams& screen);
 RaycastParams raycastParams(const ScreenParams& screen, const SSAOSettings& settings,
                             const RayMarch& march, unsigned int seed);
 RaycastTables raycastTables(const SSAOSettings& settings, const RayMarch& march);

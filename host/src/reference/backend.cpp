@@ -24,6 +24,14 @@ constexpr auto kCompute<OccluderWidthOp> = &reference::occluderWidths;
 template <>
 constexpr auto kCompute<RayDepthOp> = &reference::rayDepth;
 template <>
+constexpr auto kCompute<PlaneColumnsOp> = &reference::planeColumns;
+template <>
+constexpr auto kCompute<BlockPlanesOp> = &reference::blockPlanes;
+template <>
+constexpr auto kCompute<OpenBlocksOp> = &reference::openBlocks;
+template <>
+constexpr auto kCompute<RayTilesOp> = &reference::rayTiles;
+template <>
 constexpr auto kCompute<RaycastOp> = &reference::raycast;
 template <>
 constexpr auto kCompute<GtaoOp> = &reference::gtao;
@@ -83,8 +91,9 @@ class ReferenceBackend final : public Backend {
   bool deviceTiming() const override { return false; }
 
  private:
-  // An image as a reference function's argument: floats, or vectors for a 3-channel image; for
-  // an optional image null when it is Image::None.
+  // An image as a reference function's argument: floats (planar where it has channels, as on
+  // OpenCL devices), or vectors for a 3-channel image; for an optional image null when it is
+  // Image::None.
   struct Required {
     ReferenceBackend* backend;
     Image image;
@@ -108,7 +117,8 @@ class ReferenceBackend final : public Backend {
   // The image's storage at its current size (new images start as 0, or as zero vectors).
   std::vector<float>& floats(Image image) {
     std::vector<float>& data = floats_[static_cast<size_t>(image)];
-    data.resize(pixels(image));
+    const int channels = imageShape(image).channels;
+    data.resize(pixels(image) * (channels == 3 ? 1 : channels));
     return data;
   }
   std::vector<glm::vec3>& vectors(Image image) {
@@ -117,7 +127,7 @@ class ReferenceBackend final : public Backend {
     return data;
   }
   float* f(Image image) {
-    checkChannels(image, 1);
+    if (imageShape(image).channels == 3) checkChannels(image, 1);
     return floats(image).data();
   }
   glm::vec3* v(Image image) {

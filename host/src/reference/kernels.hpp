@@ -25,9 +25,23 @@ void occluderWidths(const OccluderWidthParams& p, const float* depth, float* wid
 // (cl/params.h, SSAO_RAY_DEPTH_INDEX).
 void rayDepth(const RayDepthParams& p, const float* depth, float* ray_depth);
 
-// cl/raycast.cl. ray_depth: rayDepth of the depth. tiles: surfaceTiles of the depth; a tile of
-// sky is left open without sampling. widths: occluderWidths of the depth, read when
-// p.thin_width_scale > 0 (else may be null).
+// cl/block_planes.cl: the blocks' summaries (cl/params.h, SSAO_PLANE_*), planar; per column of
+// each row of blocks, then per block.
+void planeColumns(const BlockPlanesParams& p, const float* ray_depth, const glm::vec3* normals,
+                  float* columns);
+void blockPlanes(const BlockPlanesParams& p, const float* ray_depth, const glm::vec3* normals,
+                 const float* columns, float* planes);
+
+// cl/open_blocks.cl: 1 for each block where no ray of p.rays can be blocked, else 0; then
+// the ray tiles: the surface tiles (surfaceTiles) less those within open blocks.
+void openBlocks(const OpenBlocksParams& p, const float* planes, float* open);
+void rayTiles(const OpenBlocksParams& p, const float* surface_tiles, const float* open,
+              float* ray_tiles);
+
+// cl/raycast.cl. ray_depth: rayDepth of the depth. tiles: the tiles to sample, surfaceTiles of
+// the depth or rayTiles: a surface pixel of another tile gets the open AO (tone[0]) without
+// sampling, sky 1. widths: occluderWidths of the depth, read when p.thin_width_scale > 0 (else
+// may be null).
 void raycast(const RaycastParams& p, const RaycastTables& tables, const float* ray_depth,
              const glm::vec3* normals, const float* tiles, const float* widths, float* ao);
 

@@ -100,11 +100,13 @@ void raycast(const RaycastParams& a, const RaycastTables& tables, const float* r
   const ScreenParams& s = a.screen;
   for (int y = 0; y < s.height; ++y) {
     for (int x = 0; x < s.width; ++x) {
-      const bool sky = !tileHasSurface(tiles, s.width, x, y) ||
-                       !isSurface(depthAt(s, ray_depth, x, y), s.sky_depth);
+      const bool surface = isSurface(depthAt(s, ray_depth, x, y), s.sky_depth);
+      const bool sampled = surface && tileHasSurface(tiles, s.width, x, y);
       ao[y * s.width + x] =
-          sky ? 1.0f
-              : tables.tone[blockedRays(a, tables.directions, ray_depth, normals, widths, x, y)];
+          !surface ? 1.0f
+          : sampled
+              ? tables.tone[blockedRays(a, tables.directions, ray_depth, normals, widths, x, y)]
+              : tables.tone[0];
     }
   }
 }
