@@ -47,7 +47,8 @@ __kernel void ssao_open_blocks(__global const float* planes, __global int* open,
     const float occluder_lo = w_lo - thickness;
     // A blocking step's visible point lies on the step's view ray, less than the thickness
     // nearer along the view axis: within reach + thickness * |q| / w of the pixel's point, and
-    // |q| / w <= sqrt(1 + scale_x^2 + scale_y^2) for a step on the screen.
+    // |q| / w <= sqrt(1 + scale_x^2 + scale_y^2) for a step on the screen. A block whose box of
+    // points lies farther than that from this block's holds no such point.
     const float near_points =
         reach + 1.01f * thickness * sqrt(1.0f + scale_x * scale_x + scale_y * scale_y);
     // The reach box, from the points' view-space ranges (x / w is monotonic in each).
@@ -84,10 +85,10 @@ __kernel void ssao_open_blocks(__global const float* planes, __global int* open,
                   hi_y = SSAO_PLANE_OF(SSAO_PLANE_HI_Y, b);
       const float lo_0 = SSAO_PLANE_OF(SSAO_PLANE_LO_0, b),
                   hi_0 = SSAO_PLANE_OF(SSAO_PLANE_HI_0, b);
-      const float tx_lo = SSAO_PLANE_OF(SSAO_PLANE_X_MIN, b) - near_points;
-      const float tx_hi = SSAO_PLANE_OF(SSAO_PLANE_X_MAX, b) + near_points;
-      const float ty_lo = SSAO_PLANE_OF(SSAO_PLANE_Y_MIN, b) - near_points;
-      const float ty_hi = SSAO_PLANE_OF(SSAO_PLANE_Y_MAX, b) + near_points;
+      const float tx_lo = SSAO_PLANE_OF(SSAO_PLANE_X_MIN, b),
+                  tx_hi = SSAO_PLANE_OF(SSAO_PLANE_X_MAX, b);
+      const float ty_lo = SSAO_PLANE_OF(SSAO_PLANE_Y_MIN, b),
+                  ty_hi = SSAO_PLANE_OF(SSAO_PLANE_Y_MAX, b);
       is_open = 1;
       for (int uy = py0 / SSAO_PLANE_BLOCK; uy <= py1 / SSAO_PLANE_BLOCK && is_open; ++uy) {
         for (int ux = px0 / SSAO_PLANE_BLOCK; ux <= px1 / SSAO_PLANE_BLOCK && is_open; ++ux) {
@@ -96,11 +97,13 @@ __kernel void ssao_open_blocks(__global const float* planes, __global int* open,
           const float u_max = SSAO_PLANE_OF(SSAO_PLANE_D_MAX, u);
           // No surface, or none near enough to a step to block it.
           if (!(u_min <= u_max) || u_max <= occluder_lo || u_min >= w_hi) continue;
-          if (SSAO_PLANE_OF(SSAO_PLANE_X_MAX, u) < tx_lo ||
-              SSAO_PLANE_OF(SSAO_PLANE_X_MIN, u) > tx_hi ||
-              SSAO_PLANE_OF(SSAO_PLANE_Y_MAX, u) < ty_lo ||
-              SSAO_PLANE_OF(SSAO_PLANE_Y_MIN, u) > ty_hi)
-            continue;
+          // The gap between the two blocks' boxes of points (view-space x, y and depth).
+          const float gap_x = SSAO_MAX(0.0f, SSAO_MAX(SSAO_PLANE_OF(SSAO_PLANE_X_MIN, u) - tx_hi,
+                                                      tx_lo - SSAO_PLANE_OF(SSAO_PLANE_X_MAX, u)));
+          const float gap_y = SSAO_MAX(0.0f, SSAO_MAX(SSAO_PLANE_OF(SSAO_PLANE_Y_MIN, u) - ty_hi,
+                                                      ty_lo - SSAO_PLANE_OF(SSAO_PLANE_Y_MAX, u)));
+          const float gap_d = SSAO_MAX(0.0f, SSAO_MAX(u_min - d_max, d_min - u_max));
+          if (gap_x * gap_x + gap_y * gap_y + gap_d * gap_d > near_points * near_points) continue;
           const float e = SSAO_PLANE_OF(SSAO_PLANE_E, u);
           const float ux_ = SSAO_PLANE_OF(SSAO_PLANE_P_X, u),
                       uy_ = SSAO_PLANE_OF(SSAO_PLANE_P_Y, u);

@@ -66,11 +66,16 @@ bool isOpen(const OpenBlocksParams& p, const Summary& at, int b) {
       const int u = uy * p.blocks_x + ux;
       const float u_min = at(SSAO_PLANE_D_MIN, u), u_max = at(SSAO_PLANE_D_MAX, u);
       if (!(u_min <= u_max) || u_max <= occluder_lo || u_min >= w_hi) continue;
-      if (at(SSAO_PLANE_X_MAX, u) < at(SSAO_PLANE_X_MIN, b) - near_points ||
-          at(SSAO_PLANE_X_MIN, u) > at(SSAO_PLANE_X_MAX, b) + near_points ||
-          at(SSAO_PLANE_Y_MAX, u) < at(SSAO_PLANE_Y_MIN, b) - near_points ||
-          at(SSAO_PLANE_Y_MIN, u) > at(SSAO_PLANE_Y_MAX, b) + near_points)
-        continue;
+      // The gap between the two blocks' boxes of points (view-space x, y and depth).
+      auto gap = [&](int lo, int hi, float t_lo, float t_hi) {
+        return std::max(0.0f, std::max(at(lo, u) - t_hi, t_lo - at(hi, u)));
+      };
+      const float gap_x =
+          gap(SSAO_PLANE_X_MIN, SSAO_PLANE_X_MAX, at(SSAO_PLANE_X_MIN, b), at(SSAO_PLANE_X_MAX, b));
+      const float gap_y =
+          gap(SSAO_PLANE_Y_MIN, SSAO_PLANE_Y_MAX, at(SSAO_PLANE_Y_MIN, b), at(SSAO_PLANE_Y_MAX, b));
+      const float gap_d = gap(SSAO_PLANE_D_MIN, SSAO_PLANE_D_MAX, d_min, d_max);
+      if (gap_x * gap_x + gap_y * gap_y + gap_d * gap_d > near_points * near_points) continue;
       const float e = at(SSAO_PLANE_E, u);
       const float ux_ = at(SSAO_PLANE_P_X, u), uy_ = at(SSAO_PLANE_P_Y, u),
                   u0 = at(SSAO_PLANE_P_0, u);
