@@ -123,7 +123,7 @@ std::vector<SweepConfig> sweepConfigs(bool quick) {
       for (int steps : {4, 6, 8})
         if (rays != def.rays.ray_count || steps != def.rays.step_count)
           configs.push_back(rayGridConfig(rays, steps));
-    for (int near : {-1, 1, 3})
+    for (int near : {-1, 1, 2, 3})
       if (near != def.rays.near_step_count) configs.push_back(nearStepConfig(near));
   }
   markPresets(configs);

@@ -412,8 +412,8 @@ TEST(SurfaceTiles, AnyWorkGroupShapeGivesTheReferencesAo) {
   }
 }
 
-// SSM_HQ's rays, with the thin-occluder test, then with near steps too (the nearest blocking
-// step may then be a near one).
+// SSM_HQ's rays with the thin-occluder test and their near steps (the nearest blocking step may
+// be a near one), then with the most near steps a ray may take.
 TEST_P(KernelVsReference, RaycastThinOccluders) {
   ConfigVars hq;
   hq.r_ssao_method = SSM_HQ;
@@ -421,8 +421,8 @@ TEST_P(KernelVsReference, RaycastThinOccluders) {
   ASSERT_GT(march.thin_width_scale, 0.0f);
   runRaycastCase(testDevice(), testScreen(w(), h()), neutralSSAOSettings(1.0f), march,
                  structuredRandomDepth(w(), h(), 41));
-  hq.r_ssao_near_step_count = 3;
-  ASSERT_EQ(rayMarchFor(hq).near_step_count, 3);
+  hq.r_ssao_near_step_count = 4;
+  ASSERT_EQ(rayMarchFor(hq).near_step_count, 4);
   runRaycastCase(testDevice(), testScreen(w(), h()), neutralSSAOSettings(1.0f), rayMarchFor(hq),
                  structuredRandomDepth(w(), h(), 43));
 }

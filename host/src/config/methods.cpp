@@ -21,24 +21,26 @@ constexpr RayMarch march(int ray_count, int step_count, float thin_width_scale =
 // 0.0815 -> 0.0390, all 0.0553 -> 0.0540, the solid scenes unchanged; scale 1 gave less. It
 // costs a pass and a gather a ray, which SSM_DEFAULT keeps (docs/ACCURACY.md, fine detail).
 constexpr float kThinWidthScale = 2.0f;
-// The near steps (cl/raycast.cl), two a ray: within 0.1 R for SSM_DEFAULT, 0.07 R for SSM_HQ,
+// The near steps (cl/raycast.cl), three a ray: within 0.1 R for SSM_DEFAULT, 0.06 R for SSM_HQ,
 // none at half scale. Over data/ (ssao_accuracy, mean RMSE, fine scenes / all) Default 0.1272 ->
-// 0.1065 / 0.0608 -> 0.0566 for a third more reads, HQ 0.0988 -> 0.0918 / 0.0540 -> 0.0527, no
-// scene more than 3 % worse (HQ's near_plane 2.9 %). HQ within 0.1 R and half scale with one a ray
-// broke the stability suite's thresholds (near_plane, stairs) or lost a terrain 9 %:
-// docs/ACCURACY.md, near steps, with the other counts, reaches and ways measured.
-constexpr int kNearSteps = 2;
-constexpr float kHQNearReach = 0.07f;
+// 0.1024 / 0.0608 -> 0.0557 for 72 reads a pixel instead of 48 (two a ray: 0.1065 / 0.0566), HQ
+// 0.0988 -> 0.0907 / 0.0540 -> 0.0524 (two within 0.07 R: 0.0918 / 0.0527, and HQ lost the panel to
+// Default's three), no scene more than 3 % worse than before them (Default's fine_legs 1.7 %).
+// HQ within 0.1 R and half scale with one a ray broke the stability suite's thresholds
+// (near_plane, stairs) or lost a terrain 9 %: docs/ACCURACY.md, near steps, with the other
+// counts, reaches and ways measured.
+constexpr int kNearSteps = 3;
+constexpr float kHQNearReach = 0.06f;
 constexpr RayMarch kNone = {0, 0, 0.0f, 0.0f, 0.0f};
 constexpr HorizonSearch kNoHorizon = {0, 0, 0.0f, 0.0f, 0.0f};
 
 // The method table: one row per r_ssao_method value.
 std::vector<Method> methodTable() {
   return {
-      {SSM_DEFAULT, "default", "SSM_DEFAULT", "8 rays x 6 steps + 2 near steps",
+      {SSM_DEFAULT, "default", "SSM_DEFAULT", "8 rays x 6 steps + 3 near steps",
        &kDefaultSSAOSettings, Algorithm::RayCast, march(8, 6, 0.0f, kNearSteps), kNone, kNoHorizon},
       {SSM_HQ, "hq", "SSM_HQ",
-       "16 rays x 8 steps + 2 near steps + the detail path (8 rays x 4 steps), thin occluders by "
+       "16 rays x 8 steps + 3 near steps + the detail path (8 rays x 4 steps), thin occluders by "
        "their width",
        &kHQSSAOSettings, Algorithm::RayCast,
        march(16, 8, kThinWidthScale, kNearSteps, kHQNearReach), march(8, 4, kThinWidthScale),
