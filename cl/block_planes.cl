@@ -100,11 +100,8 @@ __kernel void ssao_block_planes(__global const float* ray_depth, __global const 
   const int x0 = bx * SSAO_PLANE_BLOCK, x1 = min(x0 + SSAO_PLANE_BLOCK, width);
   const int b = by * p.blocks_x + bx;
   const int store = (int)get_global_id(0) < p.blocks_x && (int)get_global_id(1) < p.blocks_y;
-  // Channels alternate between maxima and minima as params.h lists them.
   for (int c = 0; c < SSAO_PLANE_COLUMN_CHANNELS; ++c) {
-    const int is_max = c == SSAO_PLANE_E || c == SSAO_PLANE_D_MAX || c == SSAO_PLANE_HI_X ||
-                       c == SSAO_PLANE_HI_Y || c == SSAO_PLANE_HI_0 || c == SSAO_PLANE_T_MAX ||
-                       c == SSAO_PLANE_X_MAX || c == SSAO_PLANE_Y_MAX;
+    const int is_max = ssao_plane_channel_is_max(c);
     float v = is_max ? -INFINITY : INFINITY;
     for (int x = x0; x < x1; ++x) {
       const float u = columns[c * count + by * width + x];

@@ -105,9 +105,9 @@ __kernel void ssao_open_blocks(__global const float* planes, __global int* open,
           const float gap_d = SSAO_MAX(0.0f, SSAO_MAX(u_min - d_max, d_min - u_max));
           if (gap_x * gap_x + gap_y * gap_y + gap_d * gap_d > near_points * near_points) continue;
           const float e = SSAO_PLANE_OF(SSAO_PLANE_E, u);
-          const float ux_ = SSAO_PLANE_OF(SSAO_PLANE_P_X, u),
-                      uy_ = SSAO_PLANE_OF(SSAO_PLANE_P_Y, u);
-          const float u0 = SSAO_PLANE_OF(SSAO_PLANE_P_0, u);
+          const float upx = SSAO_PLANE_OF(SSAO_PLANE_P_X, u),
+                      upy = SSAO_PLANE_OF(SSAO_PLANE_P_Y, u);
+          const float up0 = SSAO_PLANE_OF(SSAO_PLANE_P_0, u);
           // U's part of the box, in ray_depth's columns and rows.
           const float jx0 = (float)(max(px0, ux * SSAO_PLANE_BLOCK) + 1);
           const float jx1 = (float)(min(px1, ux * SSAO_PLANE_BLOCK + SSAO_PLANE_BLOCK - 1) + 1);
@@ -115,12 +115,12 @@ __kernel void ssao_open_blocks(__global const float* planes, __global int* open,
           const float jy1 = (float)(min(py1, uy * SSAO_PLANE_BLOCK + SSAO_PLANE_BLOCK - 1) + 1);
           for (int corner = 0; corner < 4; ++corner) {
             const float jx = corner & 1 ? jx1 : jx0, jy = corner & 2 ? jy1 : jy0;
-            const float rise = jx * ux_ + jy * uy_ + u0 + e;  // >= 1 / db in U
+            const float rise = jx * upx + jy * upy + up0 + e;  // >= 1 / db in U
             const float delta = SSAO_MAX(-lo_x * jx, -hi_x * jx) +
                                 SSAO_MAX(-lo_y * jy, -hi_y * jy) + SSAO_MAX(-lo_0, -hi_0);
             const float base = jx * px + jy * py + p0 - delta;  // <= P_i(j) for every pixel i
             const float bound = SSAO_MIN((1.0f + mu_min) * base, (1.0f + mu_max) * base);
-            const float size = ssao_abs(jx * ux_) + ssao_abs(jy * uy_) + ssao_abs(u0) +
+            const float size = ssao_abs(jx * upx) + ssao_abs(jy * upy) + ssao_abs(up0) +
                                ssao_abs(e) + ssao_abs(jx * px) + ssao_abs(jy * py) + ssao_abs(p0) +
                                ssao_abs(delta);
             is_open &= rise <= bound - SSAO_OPEN_MARGIN * size;

@@ -116,6 +116,12 @@ enum {
   SSAO_PLANE_P_0,
   SSAO_PLANE_CHANNELS
 };
+// Whether a channel of the first pass is a maximum over the block's pixels (else a minimum).
+static inline int ssao_plane_channel_is_max(int c) {
+  return c == SSAO_PLANE_E || c == SSAO_PLANE_D_MAX || c == SSAO_PLANE_HI_X ||
+         c == SSAO_PLANE_HI_Y || c == SSAO_PLANE_HI_0 || c == SSAO_PLANE_T_MAX ||
+         c == SSAO_PLANE_X_MAX || c == SSAO_PLANE_Y_MAX;
+}
 typedef struct {
   ScreenParams screen;
   int blocks_x, blocks_y;  // ssao_tile_count of the width and the height, SSAO_PLANE_BLOCK

@@ -79,18 +79,17 @@ __kernel void ssao_raycast(__global const float* ray_depth, __global const float
 #endif
   SSAO_SCREEN(p.screen);
   SSAO_PIXEL(width, height);
-#ifdef DETAIL_PATH
-  float factor = 1.0f;  // sky keeps its AO
-#else
-  float ao = 1.0f;  // sky: open, exactly
-#endif
-  // A work-group within a tile of sky, or of surface no ray can be blocked in (the ray tiles of
-  // open_blocks.cl), has nothing to sample (tiles.h): its pixels keep what they have here.
   const float d_raw = ray_depth[SSAO_RAY_DEPTH_PIXEL(width)];
   const int surface = ssao_is_surface(d_raw, sky_depth);
-#ifndef DETAIL_PATH
-  ao = surface ? tone_table[0] : 1.0f;
+  // What a pixel gets unsampled: sky keeps its AO (exactly 1 in the base pass), a surface in a
+  // tile no ray can be blocked in gets what open rays give.
+#ifdef DETAIL_PATH
+  float factor = 1.0f;
+#else
+  float ao = surface ? tone_table[0] : 1.0f;
 #endif
+  // A work-group within a tile of sky, or of surface no ray can be blocked in (the ray tiles of
+  // open_blocks.cl), has nothing to sample (tiles.h).
   if (ssao_group_has_surface(tiles, width)) {
     // ray_depth has a column more on either side and a row more above and below (params.h).
     // The steps index it in 32 bits: AVX-512 gathers half as many values with 64-bit indices.

@@ -9,22 +9,6 @@ namespace {
 
 #include "plane.h"  // the pixels' plane functions, shared verbatim
 
-bool isMaximum(int channel) {
-  switch (channel) {
-    case SSAO_PLANE_E:
-    case SSAO_PLANE_D_MAX:
-    case SSAO_PLANE_HI_X:
-    case SSAO_PLANE_HI_Y:
-    case SSAO_PLANE_HI_0:
-    case SSAO_PLANE_T_MAX:
-    case SSAO_PLANE_X_MAX:
-    case SSAO_PLANE_Y_MAX:
-      return true;
-    default:
-      return false;
-  }
-}
-
 float depthAt(const ScreenParams& s, const float* ray_depth, int x, int y) {
   return ray_depth[SSAO_RAY_DEPTH_INDEX(x, y, s.width)];
 }
@@ -41,7 +25,8 @@ SsaoPlane referencePlane(const ScreenParams& s, const float* ray_depth, const gl
 
 // Per channel, the block's value so far (the start of a maximum or a minimum).
 void startSummary(float* v) {
-  for (int c = 0; c < SSAO_PLANE_COLUMN_CHANNELS; ++c) v[c] = isMaximum(c) ? -INFINITY : INFINITY;
+  for (int c = 0; c < SSAO_PLANE_COLUMN_CHANNELS; ++c)
+    v[c] = ssao_plane_channel_is_max(c) ? -INFINITY : INFINITY;
 }
 
 void addPixel(const ScreenParams& s, const SsaoPlane& ref, const float* ray_depth,
@@ -61,7 +46,7 @@ void addPixel(const ScreenParams& s, const SsaoPlane& ref, const float* ray_dept
   values[SSAO_PLANE_X_MIN] = values[SSAO_PLANE_X_MAX] = point.x;
   values[SSAO_PLANE_Y_MIN] = values[SSAO_PLANE_Y_MAX] = point.y;
   for (int c = 0; c < SSAO_PLANE_COLUMN_CHANNELS; ++c)
-    v[c] = isMaximum(c) ? std::max(v[c], values[c]) : std::min(v[c], values[c]);
+    v[c] = ssao_plane_channel_is_max(c) ? std::max(v[c], values[c]) : std::min(v[c], values[c]);
 }
 
 }  // namespace
@@ -93,10 +78,10 @@ void blockPlanes(const BlockPlanesParams& p, const float* ray_depth, const glm::
       const int b = by * p.blocks_x + bx;
       const int x1 = std::min((bx + 1) * SSAO_PLANE_BLOCK, s.width);
       for (int c = 0; c < SSAO_PLANE_COLUMN_CHANNELS; ++c) {
-        float v = isMaximum(c) ? -INFINITY : INFINITY;
+        float v = ssao_plane_channel_is_max(c) ? -INFINITY : INFINITY;
         for (int x = bx * SSAO_PLANE_BLOCK; x < x1; ++x) {
           const float u = columns[c * count + static_cast<size_t>(by) * s.width + x];
-          v = isMaximum(c) ? std::max(v, u) : std::min(v, u);
+          v = ssao_plane_channel_is_max(c) ? std::max(v, u) : std::min(v, u);
         }
         planes[c * blocks + b] = v;
       }

@@ -77,20 +77,20 @@ bool isOpen(const OpenBlocksParams& p, const Summary& at, int b) {
       const float gap_d = gap(SSAO_PLANE_D_MIN, SSAO_PLANE_D_MAX, d_min, d_max);
       if (gap_x * gap_x + gap_y * gap_y + gap_d * gap_d > near_points * near_points) continue;
       const float e = at(SSAO_PLANE_E, u);
-      const float ux_ = at(SSAO_PLANE_P_X, u), uy_ = at(SSAO_PLANE_P_Y, u),
-                  u0 = at(SSAO_PLANE_P_0, u);
+      const float upx = at(SSAO_PLANE_P_X, u), upy = at(SSAO_PLANE_P_Y, u),
+                  up0 = at(SSAO_PLANE_P_0, u);
       const float jxs[2] = {static_cast<float>(std::max(px0, ux * SSAO_PLANE_BLOCK) + 1),
                             static_cast<float>(std::min(px1, (ux + 1) * SSAO_PLANE_BLOCK - 1) + 1)};
       const float jys[2] = {static_cast<float>(std::max(py0, uy * SSAO_PLANE_BLOCK) + 1),
                             static_cast<float>(std::min(py1, (uy + 1) * SSAO_PLANE_BLOCK - 1) + 1)};
       for (float jy : jys)
         for (float jx : jxs) {
-          const float rise = jx * ux_ + jy * uy_ + u0 + e;
+          const float rise = jx * upx + jy * upy + up0 + e;
           const float delta = std::max(-lo_x * jx, -hi_x * jx) + std::max(-lo_y * jy, -hi_y * jy) +
                               std::max(-lo_0, -hi_0);
           const float base = jx * px + jy * py + p0 - delta;
           const float bound = std::min((1.0f + mu_min) * base, (1.0f + mu_max) * base);
-          const float size = std::fabs(jx * ux_) + std::fabs(jy * uy_) + std::fabs(u0) +
+          const float size = std::fabs(jx * upx) + std::fabs(jy * upy) + std::fabs(up0) +
                              std::fabs(e) + std::fabs(jx * px) + std::fabs(jy * py) +
                              std::fabs(p0) + std::fabs(delta);
           if (!(rise <= bound - kOpenMargin * size)) return false;
