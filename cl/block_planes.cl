@@ -7,23 +7,14 @@
 #include "plane.h"
 #include "screen.h"
 
-#define SSAO_MIN(a, b) ((a) < (b) ? (a) : (b))
-#define SSAO_MAX(a, b) ((a) > (b) ? (a) : (b))
-
 // The reference plane of block (bx, by): its centre pixel's (0 where that is sky).
 static inline SsaoPlane ssao_reference_plane(__global const float* ray_depth,
                                              __global const float* normals, ScreenParams s, int bx,
                                              int by) {
   const int x = ssao_block_centre(bx, s.width), y = ssao_block_centre(by, s.height);
   const int plane = s.width * s.height, i = y * s.width + x;
-  const float d = ray_depth[SSAO_RAY_DEPTH_INDEX(x, y, s.width)];
-  SsaoPlane p =
-      ssao_pixel_plane(s, x, y, d, normals[i], normals[plane + i], normals[2 * plane + i]);
-  const int sky = !(d < INFINITY);
-  p.x = sky ? 0.0f : p.x;
-  p.y = sky ? 0.0f : p.y;
-  p.c = sky ? 0.0f : p.c;
-  return p;
+  return ssao_pixel_plane(s, x, y, ray_depth[SSAO_RAY_DEPTH_INDEX(x, y, s.width)], normals[i],
+                          normals[plane + i], normals[2 * plane + i]);
 }
 
 __kernel void ssao_plane_columns(__global const float* ray_depth, __global const float* normals,
@@ -41,7 +32,6 @@ __kernel void ssao_plane_columns(__global const float* ray_depth, __global const
   float hi_x = -INFINITY, hi_y = -INFINITY, hi_0 = -INFINITY;
   float t_min = INFINITY, t_max = -INFINITY;
   float x_min = INFINITY, x_max = -INFINITY, y_min = INFINITY, y_max = -INFINITY;
-  const float view_x = (2.0f * (x + 0.5f) / width - 1.0f) * scale_x;
 #pragma unroll
   for (int k = 0; k < SSAO_PLANE_BLOCK; ++k) {
     const int y = min(by * SSAO_PLANE_BLOCK + k, height - 1);
@@ -52,8 +42,7 @@ __kernel void ssao_plane_columns(__global const float* ray_depth, __global const
     const SsaoPlane own =
         ssao_pixel_plane(p.screen, x, y, d, normals[i], normals[plane + i], normals[2 * plane + i]);
     const float rise = 1.0f / d - ((float)(x + 1) * ref.x + ((float)(y + 1) * ref.y + ref.c));
-    const float view_y = (1.0f - 2.0f * (y + 0.5f) / height) * scale_y;
-    const float w = ortho ? 1.0f : d;  // screen.h's convention
+    const float view_x = SSAO_VIEW_X(x, d), view_y = SSAO_VIEW_Y(y, d);
     e = surface ? SSAO_MAX(e, rise) : e;
     d_min = surface ? SSAO_MIN(d_min, d) : d_min;
     d_max = surface ? SSAO_MAX(d_max, d) : d_max;
@@ -65,10 +54,10 @@ __kernel void ssao_plane_columns(__global const float* ray_depth, __global const
     hi_0 = surface ? SSAO_MAX(hi_0, own.c - ref.c) : hi_0;
     t_min = surface ? SSAO_MIN(t_min, own.t) : t_min;
     t_max = surface ? SSAO_MAX(t_max, own.t) : t_max;
-    x_min = surface ? SSAO_MIN(x_min, view_x * w) : x_min;
-    x_max = surface ? SSAO_MAX(x_max, view_x * w) : x_max;
-    y_min = surface ? SSAO_MIN(y_min, view_y * w) : y_min;
-    y_max = surface ? SSAO_MAX(y_max, view_y * w) : y_max;
+    x_min = surface ? SSAO_MIN(x_min, view_x) : x_min;
+    x_max = surface ? SSAO_MAX(x_max, view_x) : x_max;
+    y_min = surface ? SSAO_MIN(y_min, view_y) : y_min;
+    y_max = surface ? SSAO_MAX(y_max, view_y) : y_max;
   }
   const int count = width * p.blocks_y, at = by * width + x;
   if (gx < width && (int)get_global_id(1) < p.blocks_y) {

@@ -17,8 +17,6 @@
 #include "plane.h"
 #include "screen.h"
 
-#define SSAO_MIN(a, b) ((a) < (b) ? (a) : (b))
-#define SSAO_MAX(a, b) ((a) > (b) ? (a) : (b))
 #define SSAO_OPEN_MARGIN 1e-5f  // relative to the size of the bounds' terms
 
 __kernel void ssao_open_blocks(__global const float* planes, __global int* open,

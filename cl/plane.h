@@ -13,6 +13,7 @@
 typedef struct {
   float x, y, c;  // P(j) = jx x + jy y + c
   float t;        // depth / -dot(p, n): +infinity where the camera does not see the front
+                  // (and coefficients 0)
 } SsaoPlane;
 
 static inline SsaoPlane ssao_pixel_plane(ScreenParams s, int x, int y, float d, float nx, float ny,
@@ -24,8 +25,9 @@ static inline SsaoPlane ssao_pixel_plane(ScreenParams s, int x, int y, float d, 
   const float py = (1.0f - 2.0f * (y + 0.5f) / s.height) * s.scale_y * d;
   const float k = px * nx + py * ny - d * nz;
   const float ax = cx1 * nx / k, ay = cy1 * ny / k, a0 = (cx0 * nx + cy0 * ny - nz) / k;
-  // x - x is 0 for a finite x alone: a NaN or infinite coefficient makes t infinite.
-  const int usable = k < 0.0f && (ax - ax) + (ay - ay) + (a0 - a0) == 0.0f;
+  // x - x is 0 for a finite x alone: a NaN or infinite coefficient, or sky (ray_depth's
+  // +infinity), gives the plane 0 and t infinite.
+  const int usable = k < 0.0f && d < INFINITY && (ax - ax) + (ay - ay) + (a0 - a0) == 0.0f;
   SsaoPlane plane;
   plane.x = usable ? ax : 0.0f;
   plane.y = usable ? ay : 0.0f;

@@ -58,10 +58,6 @@
 // The direction set (u, v, w per ray, tangent space), from the host as exact literals: constants
 // the compiler folds into the unrolled loop. (Loaded from a buffer, each would be a gather per
 // ray: a load cannot leave PoCL's work-item loop when a store in it may alias the buffer.)
-// One vminps / vmaxps each: (a < b ? a : b) is b when either is NaN (fmin is not one instruction).
-#define SSAO_MIN(a, b) ((a) < (b) ? (a) : (b))
-#define SSAO_MAX(a, b) ((a) > (b) ? (a) : (b))
-
 #ifndef RAY_DIRECTIONS
 #error "RAY_DIRECTIONS: the host passes the direction set"
 #endif

@@ -36,6 +36,10 @@ static inline float ssao_abs(float v) {
   return as_float(as_uint(v) & 0x7fffffffu);
 }
 
+// One vminps / vmaxps each: (a < b ? a : b) is b when either is NaN (fmin is not one instruction).
+#define SSAO_MIN(a, b) ((a) < (b) ? (a) : (b))
+#define SSAO_MAX(a, b) ((a) > (b) ? (a) : (b))
+
 // The screen's fields as locals, the names SSAO_VIEW_X/Y read.
 #define SSAO_SCREEN(s)                                                 \
   const int width = (s).width, height = (s).height, ortho = (s).ortho; \

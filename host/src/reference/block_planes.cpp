@@ -17,10 +17,8 @@ float depthAt(const ScreenParams& s, const float* ray_depth, int x, int y) {
 SsaoPlane referencePlane(const ScreenParams& s, const float* ray_depth, const glm::vec3* normals,
                          int bx, int by) {
   const int x = ssao_block_centre(bx, s.width), y = ssao_block_centre(by, s.height);
-  const float d = depthAt(s, ray_depth, x, y);
   const glm::vec3 n = normals[y * s.width + x];
-  if (!(d < INFINITY)) return {0.0f, 0.0f, 0.0f, INFINITY};
-  return ssao_pixel_plane(s, x, y, d, n.x, n.y, n.z);
+  return ssao_pixel_plane(s, x, y, depthAt(s, ray_depth, x, y), n.x, n.y, n.z);
 }
 
 // Per channel, the block's value so far (the start of a maximum or a minimum).
