@@ -19,21 +19,26 @@ __kernel void ssao_downsample(__global const float* depth, __global const float*
   const int gx = get_global_id(0);
   const int gy = get_global_id(1);
   const int hx = SSAO_COLUMN(gx, half_width), hy = min(gy, half_height - 1);
-  // size_t columns from get_global_id (see screen.h): the pairs of columns load as vectors and
-  // shuffles. ODD_WIDTH (build option): the last half column sees the last full column only.
-  const size_t x0 = 2 * SSAO_COLUMN_INDEX(half_width);
-#ifdef ODD_WIDTH
-  const size_t x1 = min(x0 + 1, (size_t)width - 1);
-#else
-  const size_t x1 = x0 + 1;
-#endif
+  // ODD_WIDTH (build option): the last half column sees the last full column only. Otherwise a
+  // pair of columns is one 64-bit word, loaded as a vector (two loads at stride 2 gather).
+  const size_t column = SSAO_COLUMN_INDEX(half_width);
   const size_t row0 = (size_t)(2 * hy) * width;
   const size_t row1 = (size_t)min(2 * hy + 1, height - 1) * width;
-  const size_t i00 = row0 + x0, i10 = row0 + x1, i01 = row1 + x0, i11 = row1 + x1;
+#ifdef ODD_WIDTH
+  const size_t x0 = 2 * column, x1 = min(x0 + 1, (size_t)width - 1);
+#define SSAO_PAIR(buffer, row, a, b)    \
+  const float a = (buffer)[(row) + x0]; \
+  const float b = (buffer)[(row) + x1]
+#else
+#define SSAO_PAIR(buffer, row, a, b)                                           \
+  const ulong a##b = ((__global const ulong*)(buffer))[((row) >> 1) + column]; \
+  const float a = as_float((uint)a##b), b = as_float((uint)(a##b >> 32))
+#endif
   // Key to maximise: depth for "farthest", -depth for "nearest"; sky is -infinity, so a
   // surface wins. (Arithmetic sign rather than nested selects, which stop PoCL vectorising.)
   const float sign = ((hx + hy) & 1) ? 1.0f : -1.0f;
-  const float d00 = depth[i00], d10 = depth[i10], d01 = depth[i01], d11 = depth[i11];
+  SSAO_PAIR(depth, row0, d00, d10);
+  SSAO_PAIR(depth, row1, d01, d11);
   const float k00 = ssao_is_surface(d00, sky_depth) ? sign * d00 : -INFINITY;
   const float k10 = ssao_is_surface(d10, sky_depth) ? sign * d10 : -INFINITY;
   const float k01 = ssao_is_surface(d01, sky_depth) ? sign * d01 : -INFINITY;
@@ -55,40 +60,26 @@ __kernel void ssao_downsample(__global const float* depth, __global const float*
 #pragma unroll
   for (int c = 0; c < 3; ++c) {
     __global const float* n = normals_in + c * plane;
-    const float picked = SSAO_PICK(n[i00], n[i10], n[i01], n[i11]);
+    SSAO_PAIR(n, row0, n00, n10);
+    SSAO_PAIR(n, row1, n01, n11);
+    const float picked = SSAO_PICK(n00, n10, n01, n11);
     if (store) half_normals[c * half_plane + out] = picked;
   }
 #endif
 #undef SSAO_PICK
+#undef SSAO_PAIR
 }
 
 // Full-resolution AO from the half-resolution one. Of the 2x2 half-resolution samples around
 // the pixel, those whose depth is within `tolerance` (relative) of the pixel's own are blended
 // bilinearly; when none is, the sample nearest in depth is taken alone. So a pixel never takes
 // AO from another surface: no white or dark rims along silhouettes. Sky pixels are exactly 1.
-__kernel void ssao_upsample(__global const float* half_ao, __global const float* half_depth,
-                            __global const float* depth, __global float* ao, ResampleParams p) {
-  const int width = p.full.width, height = p.full.height;
-  const int half_width = p.half_width, half_height = p.half_height;
-  const float sky_depth = p.full.sky_depth, tolerance = p.tolerance;
-  const int gx = get_global_id(0);
-  const int gy = get_global_id(1);
-  const int x = SSAO_COLUMN(gx, width), y = min(gy, height - 1);
-  const float d = depth[y * width + x];
+// (tu, tv): the pixel's bilinear position between the samples (h00, a00) and (h11, a11).
+static inline __attribute__((always_inline)) float ssao_upsample_pixel(
+    float d, float tu, float tv, float h00, float h10, float h01, float h11, float a00, float a10,
+    float a01, float a11, float sky_depth, float tolerance) {
   const int surface = ssao_is_surface(d, sky_depth);
   const float dd = surface ? d : 1.0f;
-
-  // Position in the half-resolution grid (sample centres at integer + 0.5).
-  const float u = 0.5f * (x + 0.5f) - 0.5f, v = 0.5f * (y + 0.5f) - 0.5f;
-  // floor() for u, v >= -0.5 without a builtin call (calls stop PoCL vectorising).
-  const int iu = (int)(u + 1.0f) - 1, iv = (int)(v + 1.0f) - 1;
-  const float tu = u - (float)iu, tv = v - (float)iv;
-  const int ux0 = max(iu, 0), ux1 = min(iu + 1, half_width - 1);
-  const int vy0 = max(iv, 0), vy1 = min(iv + 1, half_height - 1);
-  const int j00 = vy0 * half_width + ux0, j10 = vy0 * half_width + ux1;
-  const int j01 = vy1 * half_width + ux0, j11 = vy1 * half_width + ux1;
-  const float h00 = half_depth[j00], h10 = half_depth[j10];
-  const float h01 = half_depth[j01], h11 = half_depth[j11];
   // Relative depth difference; sky samples are infinitely far from any surface.
   const float r00 = ssao_is_surface(h00, sky_depth) ? (h00 - dd) * (h00 - dd) : INFINITY;
   const float r10 = ssao_is_surface(h10, sky_depth) ? (h10 - dd) * (h10 - dd) : INFINITY;
@@ -100,7 +91,6 @@ __kernel void ssao_upsample(__global const float* half_ao, __global const float*
   const float w01 = (1.0f - tu) * tv * (r01 <= tol2);
   const float w11 = tu * tv * (r11 <= tol2);
   const float w = w00 + w10 + w01 + w11;
-  const float a00 = half_ao[j00], a10 = half_ao[j10], a01 = half_ao[j01], a11 = half_ao[j11];
   const float blended = (w00 * a00 + w10 * a10 + w01 * a01 + w11 * a11) / fmax(w, 1e-20f);
   // Nearest in depth, for pixels with no matching sample (first minimum wins on ties).
   float nearest = a00, best = r00;
@@ -110,6 +100,76 @@ __kernel void ssao_upsample(__global const float* half_ao, __global const float*
   best = fmin(best, r01);
   nearest = r11 < best ? a11 : nearest;
   best = fmin(best, r11);
-  const float out = !surface ? 1.0f : (w > 0.0f ? blended : (best < INFINITY ? nearest : 1.0f));
-  if (gx < width && gy < height) ao[y * width + x] = out;
+  return !surface ? 1.0f : (w > 0.0f ? blended : (best < INFINITY ? nearest : 1.0f));
+}
+
+// One work-item per half-resolution pixel (hx, hy), writing the full pixels (2 hx + i, 2 hy + j),
+// so that the half-resolution samples (the 3 x 3 around it) are loads at constant offsets and
+// the full pixels' pairs are 64-bit words (ODD_WIDTH: single floats, the last one masked): vector
+// loads and stores, where a work-item per full pixel gathers at x / 2. Half-resolution sample
+// centres sit at full-resolution 2 h + 0.5, so pixel 2 hx lies between samples hx - 1 and hx at
+// 3/4 of the way (tu = 0.75), pixel 2 hx + 1 between hx and hx + 1 at 1/4; samples off the
+// half-resolution image are replaced by the edge's.
+__kernel void ssao_upsample(__global const float* half_ao, __global const float* half_depth,
+                            __global const float* depth, __global float* ao, ResampleParams p) {
+  const int width = p.full.width, height = p.full.height;
+  const int half_width = p.half_width, half_height = p.half_height;
+  const float sky_depth = p.full.sky_depth, tolerance = p.tolerance;
+  const int gx = get_global_id(0);
+  const int gy = get_global_id(1);
+  const int hx = SSAO_COLUMN(gx, half_width), hy = min(gy, half_height - 1);
+  const size_t column = SSAO_COLUMN_INDEX(half_width);
+  // The three half-resolution rows (uniform across the work-group row) and columns.
+  const size_t up = (size_t)max(hy - 1, 0) * half_width + column;
+  const size_t mid = (size_t)hy * half_width + column;
+  const size_t down = (size_t)min(hy + 1, half_height - 1) * half_width + column;
+  const int has_left = hx > 0, has_right = hx + 1 < half_width;
+#define SSAO_HALF_ROW(buffer, row, prefix)                         \
+  const float prefix##c = (buffer)[row];                           \
+  const float prefix##l_ = has_left ? (buffer)[(row)-1] : 0.0f;    \
+  const float prefix##r_ = has_right ? (buffer)[(row) + 1] : 0.0f; \
+  const float prefix##l = has_left ? prefix##l_ : prefix##c;       \
+  const float prefix##r = has_right ? prefix##r_ : prefix##c
+  SSAO_HALF_ROW(half_depth, up, hu);
+  SSAO_HALF_ROW(half_depth, mid, hm);
+  SSAO_HALF_ROW(half_depth, down, hd);
+  SSAO_HALF_ROW(half_ao, up, au);
+  SSAO_HALF_ROW(half_ao, mid, am);
+  SSAO_HALF_ROW(half_ao, down, ad);
+#undef SSAO_HALF_ROW
+
+  // The full pixels' rows; the second does not exist on the last half row of an odd height.
+  const size_t row0 = (size_t)(2 * hy) * width;
+  const size_t row1 = (size_t)min(2 * hy + 1, height - 1) * width;
+  const int store = gx < half_width && gy < half_height;
+  const int store_row1 = store && 2 * hy + 1 < height;
+#ifdef ODD_WIDTH
+  const size_t x0 = 2 * column, x1 = min(x0 + 1, (size_t)width - 1);
+  const int store_x1 = 2 * hx + 1 < width;
+  const float d00 = depth[row0 + x0], d10 = depth[row0 + x1];
+  const float d01 = depth[row1 + x0], d11 = depth[row1 + x1];
+#else
+  const ulong pair0 = ((__global const ulong*)depth)[(row0 >> 1) + column];
+  const ulong pair1 = ((__global const ulong*)depth)[(row1 >> 1) + column];
+  const float d00 = as_float((uint)pair0), d10 = as_float((uint)(pair0 >> 32));
+  const float d01 = as_float((uint)pair1), d11 = as_float((uint)(pair1 >> 32));
+#endif
+  const float o00 = ssao_upsample_pixel(d00, 0.75f, 0.75f, hul, huc, hml, hmc, aul, auc, aml, amc,
+                                        sky_depth, tolerance);
+  const float o10 = ssao_upsample_pixel(d10, 0.25f, 0.75f, huc, hur, hmc, hmr, auc, aur, amc, amr,
+                                        sky_depth, tolerance);
+  const float o01 = ssao_upsample_pixel(d01, 0.75f, 0.25f, hml, hmc, hdl, hdc, aml, amc, adl, adc,
+                                        sky_depth, tolerance);
+  const float o11 = ssao_upsample_pixel(d11, 0.25f, 0.25f, hmc, hmr, hdc, hdr, amc, amr, adc, adr,
+                                        sky_depth, tolerance);
+#ifdef ODD_WIDTH
+  if (store) ao[row0 + x0] = o00;
+  if (store && store_x1) ao[row0 + x1] = o10;
+  if (store_row1) ao[row1 + x0] = o01;
+  if (store_row1 && store_x1) ao[row1 + x1] = o11;
+#else
+  if (store) ((__global ulong*)ao)[(row0 >> 1) + column] = as_uint(o00) | (ulong)as_uint(o10) << 32;
+  if (store_row1)
+    ((__global ulong*)ao)[(row1 >> 1) + column] = as_uint(o01) | (ulong)as_uint(o11) << 32;
+#endif
 }

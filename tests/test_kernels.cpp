@@ -911,8 +911,11 @@ TEST_P(ResampleVsReference, TerrainAoBlur) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Sizes, ResampleVsReference,
+                         // Odd and even widths: the resampling's columns come in pairs
+                         // (ODD_WIDTH); 256 is a whole number of work-groups at half width.
                          ::testing::Values(std::pair{1, 1}, std::pair{2, 1}, std::pair{1, 2},
-                                           std::pair{7, 5}, std::pair{64, 32}, std::pair{333, 177},
+                                           std::pair{7, 5}, std::pair{64, 32}, std::pair{256, 10},
+                                           std::pair{333, 177}, std::pair{334, 177},
                                            std::pair{1921, 1081}),
                          [](const auto& info) {
                            return std::to_string(info.param.first) + "x" +

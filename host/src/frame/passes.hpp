@@ -61,7 +61,8 @@ inline double pixels(int width, int height) {
 }
 
 // The pixels a kernel is launched over, one work-item each: its screen, the half-resolution
-// screen of a ResampleParams or TerrainAoParams, or the full one.
+// screen of a ResampleParams or TerrainAoParams, or the full one. (The upsample's work-item
+// writes the four full pixels of its half-resolution one.)
 struct LaunchGrid {
   int width, height;
 };
@@ -368,8 +369,10 @@ struct PassInfo<UpsampleOp> {
   static auto images(const UpsampleOp& o) {
     return std::tuple(in(o.half_ao), in(o.half_depth), in(o.depth), out(o.ao));
   }
-  static std::string defines(const UpsampleOp&) { return {}; }
-  static LaunchGrid grid(const UpsampleOp& o) { return gridOf(o.params.full); }
+  static std::string defines(const UpsampleOp& o) {
+    return defineIf("ODD_WIDTH", o.params.full.width % 2);
+  }
+  static LaunchGrid grid(const UpsampleOp& o) { return halfGrid(o.params); }
   static PassCost cost(const UpsampleOp& o) {  // half ao + depth, depth -> ao
     return {2 * pixels(o.params.half_width, o.params.half_height) + 2 * pixels(o.params.full)};
   }
