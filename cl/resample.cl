@@ -2,6 +2,13 @@
 // the ray casting and the AO upsampled back after the blur, both depth-aware.
 #include "screen.h"
 
+// Where the width is even (no ODD_WIDTH, a build option) and the device little-endian, full
+// columns 2 hx and 2 hx + 1 are one 64-bit word, the first in its low half: one vector load or
+// store, where two accesses at stride 2 gather and scatter.
+#if !defined(ODD_WIDTH) && defined(__ENDIAN_LITTLE__)
+#define COLUMN_PAIRS
+#endif
+
 // Each half-resolution pixel takes one of its (up to) 2x2 full-resolution pixels whole: its
 // depth and its input normal, never an average (an average of two surfaces is neither). Which
 // one alternates in a checkerboard: the nearest depth on even pixels, the farthest on odd ones,
@@ -19,12 +26,11 @@ __kernel void ssao_downsample(__global const float* depth, __global const float*
   const int gx = get_global_id(0);
   const int gy = get_global_id(1);
   const int hx = SSAO_COLUMN(gx, half_width), hy = min(gy, half_height - 1);
-  // ODD_WIDTH (build option): the last half column sees the last full column only. Otherwise a
-  // pair of columns is one 64-bit word, loaded as a vector (two loads at stride 2 gather).
+  // ODD_WIDTH: the last half column sees the last full column only.
   const size_t column = SSAO_COLUMN_INDEX(half_width);
   const size_t row0 = (size_t)(2 * hy) * width;
   const size_t row1 = (size_t)min(2 * hy + 1, height - 1) * width;
-#ifdef ODD_WIDTH
+#ifndef COLUMN_PAIRS
   const size_t x0 = 2 * column, x1 = min(x0 + 1, (size_t)width - 1);
 #define SSAO_PAIR(buffer, row, a, b)    \
   const float a = (buffer)[(row) + x0]; \
@@ -103,13 +109,13 @@ static inline __attribute__((always_inline)) float ssao_upsample_pixel(
   return !surface ? 1.0f : (w > 0.0f ? blended : (best < INFINITY ? nearest : 1.0f));
 }
 
-// One work-item per half-resolution pixel (hx, hy), writing the full pixels (2 hx + i, 2 hy + j),
-// so that the half-resolution samples (the 3 x 3 around it) are loads at constant offsets and
-// the full pixels' pairs are 64-bit words (ODD_WIDTH: single floats, the last one masked): vector
-// loads and stores, where a work-item per full pixel gathers at x / 2. Half-resolution sample
-// centres sit at full-resolution 2 h + 0.5, so pixel 2 hx lies between samples hx - 1 and hx at
-// 3/4 of the way (tu = 0.75), pixel 2 hx + 1 between hx and hx + 1 at 1/4; samples off the
-// half-resolution image are replaced by the edge's.
+// One work-item per half-resolution pixel (hx, hy), writing the full pixels (2 hx + i, 2 hy + j):
+// its 3 x 3 half-resolution samples are loads at constant offsets, its full pixels two column
+// pairs (COLUMN_PAIRS; else single floats, on an odd width the last one masked), where a
+// work-item per full pixel gathers at x / 2. Half-resolution sample centres sit at full
+// resolution 2 h + 0.5, so pixel 2 hx lies between samples hx - 1 and hx at 3/4 of the way
+// (tu = 0.75), pixel 2 hx + 1 between hx and hx + 1 at 1/4; samples off the half-resolution
+// image are replaced by the edge's.
 __kernel void ssao_upsample(__global const float* half_ao, __global const float* half_depth,
                             __global const float* depth, __global float* ao, ResampleParams p) {
   const int width = p.full.width, height = p.full.height;
@@ -143,7 +149,7 @@ __kernel void ssao_upsample(__global const float* half_ao, __global const float*
   const size_t row1 = (size_t)min(2 * hy + 1, height - 1) * width;
   const int store = gx < half_width && gy < half_height;
   const int store_row1 = store && 2 * hy + 1 < height;
-#ifdef ODD_WIDTH
+#ifndef COLUMN_PAIRS
   const size_t x0 = 2 * column, x1 = min(x0 + 1, (size_t)width - 1);
   const int store_x1 = 2 * hx + 1 < width;
   const float d00 = depth[row0 + x0], d10 = depth[row0 + x1];
@@ -162,7 +168,7 @@ __kernel void ssao_upsample(__global const float* half_ao, __global const float*
                                         sky_depth, tolerance);
   const float o11 = ssao_upsample_pixel(d11, 0.25f, 0.25f, hmc, hmr, hdc, hdr, amc, amr, adc, adr,
                                         sky_depth, tolerance);
-#ifdef ODD_WIDTH
+#ifndef COLUMN_PAIRS
   if (store) ao[row0 + x0] = o00;
   if (store && store_x1) ao[row0 + x1] = o10;
   if (store_row1) ao[row1 + x0] = o01;
