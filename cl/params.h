@@ -43,6 +43,13 @@ typedef struct {
   int tiles_x, tiles_y;  // ssao_tile_count of the width and the height
 } SurfaceTilesParams;
 
+// blur_tiles.cl, ssao_blur_tiles: the tiles one blur pass works on. reach_x, reach_y: how many
+// tiles on either side the pass's taps reach into (along its direction; 0 across it).
+typedef struct {
+  SurfaceTilesParams tiles;
+  int reach_x, reach_y;
+} BlurTilesParams;
+
 // The tiles of `tile` pixels that cover `pixels` (the last one may be partly off the screen).
 static inline int ssao_tile_count(int pixels, int tile) {
   return (pixels + tile - 1) / tile;

@@ -657,6 +657,79 @@ TEST_P(KernelVsReference, BlurBothDirections) {
   }
 }
 
+// The blur's tiles (cl/blur_tiles.cl) against the reference, and what they rest on: a pass over
+// the blur tiles alone writes what a pass over every surface tile writes.
+TEST_P(KernelVsReference, BlurTilesSkipOnlyWhereTheBlurKeepsOne) {
+  Device& dev = testDevice();
+  Kernels kernels(dev);
+  const ScreenParams s = testScreen(w(), h());
+  const auto depth = h() % 2 ? skyWithIslands(w(), h(), 5) : structuredRandomDepth(w(), h(), 5);
+  std::vector<glm::vec3> normals(n());
+  reference::normals(normalsParams(s, false, glm::mat3(1.0f)), depth.data(), nullptr,
+                     surfaceTilesOf(s, depth).data(), normals.data());
+  const auto normals_planar = planarNormals(normals.data(), n());
+  // AO 1 (open) on the top third and the left half, shaded elsewhere.
+  std::vector<float> ao(n());
+  for (int y = 0; y < h(); ++y)
+    for (int x = 0; x < w(); ++x) {
+      const size_t i = static_cast<size_t>(y) * w() + x;
+      ao[i] =
+          y < h() / 3 || x < w() / 2 ? 1.0f : static_cast<float>((i * 2654435761u) % 1000) / 999.0f;
+    }
+  const std::vector<float> tiles = surfaceTilesOf(s, depth);
+  const std::vector<float> ray_depth = rayDepthOf(s, depth);
+  GuardedBuffer<float> d_ao(dev, n(), ao.data()), d_depth(dev, n(), depth.data());
+  GuardedBuffer<float> d_normals(dev, 3 * n(), normals_planar.data());
+  GuardedBuffer<int> d_tiles = deviceTiles(dev, kernels, s, d_depth);
+  GuardedBuffer<float> d_ray_depth = deviceRayDepth(dev, kernels, s, d_depth);
+  size_t skipped = 0;
+  for (const int taps : {1, 4, 16}) {
+    for (const int horizontal : {1, 0}) {
+      SSAOSettings settings = kDefaultSSAOSettings;
+      settings.BlurTapCount = taps;
+      const BlurParams args = blurParams(s, settings, horizontal);
+      const BlurTilesParams tp = blurTilesParams(args);
+      const std::string where = "taps " + std::to_string(taps) + (horizontal ? " h" : " v");
+      GuardedBuffer<int> d_shaded(dev, tiles.size()), d_blur_tiles(dev, tiles.size());
+      kernels.run(ShadedTilesOp{tp.tiles, Image::Ao, Image::ShadedTiles},
+                  {&d_ao.buffer(), &d_shaded.buffer()});
+      kernels.run(BlurTilesOp{tp, Image::SurfaceTiles, Image::ShadedTiles, Image::BlurTiles},
+                  {&d_tiles.buffer(), &d_shaded.buffer(), &d_blur_tiles.buffer()});
+      std::vector<float> shaded(tiles.size()), blur_tiles(tiles.size());
+      reference::shadedTiles(tp.tiles, ao.data(), shaded.data());
+      reference::blurTiles(tp, tiles.data(), shaded.data(), blur_tiles.data());
+      const std::vector<int> got_shaded = d_shaded.read(), got_blur = d_blur_tiles.read();
+      EXPECT_TRUE(d_shaded.intact() && d_blur_tiles.intact()) << where;
+      for (size_t t = 0; t < tiles.size(); ++t) {
+        ASSERT_EQ(got_shaded[t], static_cast<int>(shaded[t])) << where << " tile " << t;
+        ASSERT_EQ(got_blur[t], static_cast<int>(blur_tiles[t])) << where << " tile " << t;
+        skipped += tiles[t] != 0.0f && blur_tiles[t] == 0.0f;
+      }
+      // The pass over the blur tiles against the pass over every surface tile: the same floats.
+      auto deviceBlur = [&](GuardedBuffer<int>& d_which) {
+        GuardedBuffer<float> d_out(dev, n());
+        kernels.run(BlurOp{args, Image::Ao, Image::RayDepth, Image::Normals, Image::SurfaceTiles,
+                           Image::AoScratch},
+                    {&d_ao.buffer(), &d_ray_depth.buffer(), &d_normals.buffer(), &d_which.buffer(),
+                     &d_out.buffer()});
+        return d_out.read();
+      };
+      const std::vector<float> all = deviceBlur(d_tiles), some = deviceBlur(d_blur_tiles);
+      EXPECT_EQ(std::memcmp(all.data(), some.data(), n() * sizeof(float)), 0) << where;
+      std::vector<float> want_all(n()), want_some(n());
+      reference::blur(args, ao.data(), ray_depth.data(), normals.data(), tiles.data(),
+                      want_all.data());
+      reference::blur(args, ao.data(), ray_depth.data(), normals.data(), blur_tiles.data(),
+                      want_some.data());
+      EXPECT_EQ(std::memcmp(want_all.data(), want_some.data(), n() * sizeof(float)), 0) << where;
+    }
+  }
+  // Where whole tiles of the open third fit, some are skipped.
+  if (w() >= 64 && h() >= 32) {
+    EXPECT_GT(skipped, 0u);
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Sizes, KernelVsReference,
                          ::testing::Values(Size{1, 1}, Size{7, 5}, Size{2, 1}, Size{1, 9},
                                            Size{64, 32}, Size{333, 177}, Size{1921, 1081}),

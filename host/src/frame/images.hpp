@@ -42,6 +42,8 @@ enum class Image {
   DetailOpenBlocks,  // the same for the detail path's rays
   RayTiles,          // the surface tiles less the open blocks': what the ray casting samples
   DetailRayTiles,
+  ShadedTiles,  // the tiles of a blur pass's input with an AO other than 1 (cl/blur_tiles.cl)
+  BlurTiles,    // the surface tiles with a shaded tile within its reach: what the pass blurs
   Count
 };
 
@@ -88,6 +90,8 @@ constexpr ImageShape kImageShapes[] = {
     {false, 1, false, false, true},                                  // DetailOpenBlocks
     {false, 1, true},                                                // RayTiles
     {false, 1, true},                                                // DetailRayTiles
+    {false, 1, true},                                                // ShadedTiles
+    {false, 1, true},                                                // BlurTiles
 };
 static_assert(std::size(kImageShapes) == static_cast<size_t>(Image::Count),
               "kImageShapes has one row per Image");

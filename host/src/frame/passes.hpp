@@ -241,6 +241,38 @@ struct PassInfo<RayTilesOp> {
   static PassCost cost(const RayTilesOp&) { return {}; }
 };
 
+// The tiles of a blur pass's input holding an AO other than 1, then the tiles the pass blurs:
+// the surface tiles with such a tile within its reach (cl/blur_tiles.cl).
+struct ShadedTilesOp {
+  SurfaceTilesParams params;
+  Image ao, shaded;
+};
+template <>
+struct PassInfo<ShadedTilesOp> {
+  static constexpr KernelName kernel{"blur_tiles", "ssao_shaded_tiles"};
+  static auto images(const ShadedTilesOp& o) { return std::tuple(in(o.ao), out(o.shaded)); }
+  static std::string defines(const ShadedTilesOp&) { return {}; }
+  static LaunchGrid grid(const ShadedTilesOp& o) { return {o.params.tiles_x, o.params.tiles_y}; }
+  static PassCost cost(const ShadedTilesOp& o) { return {pixels(o.params.screen)}; }
+};
+
+struct BlurTilesOp {
+  BlurTilesParams params;
+  Image surface_tiles, shaded, blur_tiles;
+};
+template <>
+struct PassInfo<BlurTilesOp> {
+  static constexpr KernelName kernel{"blur_tiles", "ssao_blur_tiles"};
+  static auto images(const BlurTilesOp& o) {
+    return std::tuple(in(o.surface_tiles), in(o.shaded), out(o.blur_tiles));
+  }
+  static std::string defines(const BlurTilesOp&) { return {}; }
+  static LaunchGrid grid(const BlurTilesOp& o) {
+    return {o.params.tiles.tiles_x, o.params.tiles.tiles_y};
+  }
+  static PassCost cost(const BlurTilesOp&) { return {}; }
+};
+
 // The normals, the ray casting, the horizon search and the blur read the surface tiles
 // (SurfaceTilesOp) of their depth, to skip work-groups of sky.
 struct RaycastOp {
@@ -475,11 +507,11 @@ struct PassInfo<TerrainAoUpOp> {
 };
 
 // Every pass; a backend that cannot run one of them does not build.
-using Operation =
-    std::variant<LinearizeDepthOp, NormalsOp, SurfaceTilesOp, OccluderWidthOp, RayDepthOp,
-                 PlaneColumnsOp, BlockPlanesOp, OpenBlocksOp, RayTilesOp, RaycastOp, GtaoOp,
-                 DetailOp, BlurOp, DownsampleOp, UpsampleOp, TerrainDownsampleOp, TerrainBlurOp,
-                 CombineTerrainOp, TerrainAoDownOp, TerrainAoBlurOp, TerrainAoUpOp>;
+using Operation = std::variant<LinearizeDepthOp, NormalsOp, SurfaceTilesOp, OccluderWidthOp,
+                               RayDepthOp, PlaneColumnsOp, BlockPlanesOp, OpenBlocksOp, RayTilesOp,
+                               RaycastOp, GtaoOp, DetailOp, ShadedTilesOp, BlurTilesOp, BlurOp,
+                               DownsampleOp, UpsampleOp, TerrainDownsampleOp, TerrainBlurOp,
+                               CombineTerrainOp, TerrainAoDownOp, TerrainAoBlurOp, TerrainAoUpOp>;
 
 struct Pass {
   const char* name;  // its name in timings and reports

@@ -205,11 +205,19 @@ std::vector<Pass> planBlur(const FramePlan& plan, const SSAOSettings& settings, 
   std::vector<Pass> passes;
   if (plan.off) return passes;
   const ScreenParams& work = plan.half_scale ? plan.half : plan.full;
+  // Each pass blurs the tiles with an AO other than 1 within its reach (cl/blur_tiles.cl).
+  auto blur = [&](const char* name, bool horizontal, Image in, Image out) {
+    const BlurParams params = blurParams(work, settings, horizontal);
+    passes.push_back(
+        {"shaded_tiles", ShadedTilesOp{surfaceTilesParams(work), in, Image::ShadedTiles}});
+    passes.push_back({"blur_tiles", BlurTilesOp{blurTilesParams(params), plan.tiles,
+                                                Image::ShadedTiles, Image::BlurTiles}});
+    passes.push_back(
+        {name, BlurOp{params, in, plan.ray_depth, plan.normals, Image::BlurTiles, out}});
+  };
   for (int pass = 0; pass < pass_count; ++pass) {
-    passes.push_back({"blur_h", BlurOp{blurParams(work, settings, true), plan.ao, plan.ray_depth,
-                                       plan.normals, plan.tiles, plan.scratch}});
-    passes.push_back({"blur_v", BlurOp{blurParams(work, settings, false), plan.scratch,
-                                       plan.ray_depth, plan.normals, plan.tiles, plan.ao}});
+    blur("blur_h", true, plan.ao, plan.scratch);
+    blur("blur_v", false, plan.scratch, plan.ao);
   }
   if (plan.half_scale)
     passes.push_back({"upsample", UpsampleOp{resampleParams(plan.full, false), plan.ao, plan.depth,
@@ -251,6 +259,13 @@ ScreenParams halfScreen(const ScreenParams& full) {
 SurfaceTilesParams surfaceTilesParams(const ScreenParams& screen) {
   return {screen, ssao_tile_count(screen.width, SSAO_TILE_WIDTH),
           ssao_tile_count(screen.height, SSAO_TILE_HEIGHT)};
+}
+
+BlurTilesParams blurTilesParams(const BlurParams& blur) {
+  const int taps = blur.taps;
+  return {surfaceTilesParams(blur.screen),
+          blur.horizontal ? ssao_tile_count(taps, SSAO_TILE_WIDTH) : 0,
+          blur.horizontal ? 0 : ssao_tile_count(taps, SSAO_TILE_HEIGHT)};
 }
 
 BlockPlanesParams blockPlanesParams(const ScreenParams& screen) {

@@ -69,6 +69,7 @@ GtaoParams gtaoParams(const ScreenParams& screen, const SSAOSettings& settings,
                       const HorizonSearch& search, bool tiled, unsigned int seed);
 GtaoTables gtaoTables(const SSAOSettings& settings, const HorizonSearch& search);
 BlurParams blurParams(const ScreenParams& screen, const SSAOSettings& settings, bool horizontal);
+BlurTilesParams blurTilesParams(const BlurParams& blur);
 LinearizeDepthParams linearizeDepthParams(const ScreenParams& screen, const Camera& camera,
                                           DepthEncoding encoding);
 ResampleParams resampleParams(const ScreenParams& full, bool has_normals);

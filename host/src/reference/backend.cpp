@@ -38,6 +38,10 @@ constexpr auto kCompute<GtaoOp> = &reference::gtao;
 template <>
 constexpr auto kCompute<DetailOp> = &reference::detail;
 template <>
+constexpr auto kCompute<ShadedTilesOp> = &reference::shadedTiles;
+template <>
+constexpr auto kCompute<BlurTilesOp> = &reference::blurTiles;
+template <>
 constexpr auto kCompute<BlurOp> = &reference::blur;
 template <>
 constexpr auto kCompute<DownsampleOp> = &reference::downsample;
