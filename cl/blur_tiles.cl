@@ -1,15 +1,17 @@
-// The tiles one pass of the blur works on (tiles.h): those holding a surface with an AO other
-// than exactly 1 within the pass's reach. Where every tap's AO is 1, the pass writes 1 (the sum
-// of the weighted taps is the sum of the weights, term by term, since w * 1 is w), so a tile
-// whose taps all read 1 keeps its AO unblurred and the output is the same. Open surfaces (the
-// open blocks, rays that find nothing) and the sky are such tiles. Two kernels, one work-item
-// per tile each, as tiles.cl: ssao_shaded_tiles marks the tiles of the pass's input with an AO
-// other than 1 (NaN included); ssao_blur_tiles takes the surface tiles with a shaded tile within
-// the pass's reach.
+// The tiles one pass of the blur works on (tiles.h): those holding a surface with an AO below
+// 1 - open_tolerance (ShadedTilesParams) within the pass's reach. Where every tap's AO is 1, the
+// pass writes 1 (the sum of the weighted taps is the sum of the weights, term by term, since
+// w * 1 is w); within the tolerance of 1, a value as near. Such tiles keep their AO unblurred:
+// with a tolerance of 0 the output is the same. Open surfaces (the open blocks, rays that find
+// nothing) and the sky are such tiles. Two kernels, one work-item per tile each, as tiles.cl:
+// ssao_shaded_tiles marks the tiles of the pass's input with an AO below that (NaN included);
+// ssao_blur_tiles takes the surface tiles with a shaded tile within the pass's reach.
 #include "screen.h"
 
 __kernel void ssao_shaded_tiles(__global const float* ao, __global int* shaded,
-                                SurfaceTilesParams p) {
+                                ShadedTilesParams sp) {
+  const SurfaceTilesParams p = sp.tiles;
+  const float open = 1.0f - sp.open_tolerance;
   const int tx = get_global_id(0), ty = get_global_id(1);
   const int width = p.screen.width, height = p.screen.height;
   const int x0 = min(tx, p.tiles_x - 1) * SSAO_TILE_WIDTH;
@@ -17,7 +19,7 @@ __kernel void ssao_shaded_tiles(__global const float* ao, __global int* shaded,
   const int x1 = min(x0 + SSAO_TILE_WIDTH, width), y1 = min(y0 + SSAO_TILE_HEIGHT, height);
   int other = 0;
   for (int y = y0; y < y1; ++y)
-    for (int x = x0; x < x1; ++x) other |= !(ao[y * width + x] == 1.0f);
+    for (int x = x0; x < x1; ++x) other |= !(ao[y * width + x] >= open);
   if (tx < p.tiles_x && ty < p.tiles_y) shaded[ty * p.tiles_x + tx] = other;
 }
 

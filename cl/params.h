@@ -43,6 +43,13 @@ typedef struct {
   int tiles_x, tiles_y;  // ssao_tile_count of the width and the height
 } SurfaceTilesParams;
 
+// blur_tiles.cl, ssao_shaded_tiles: which tiles of a blur pass's input hold an AO below
+// 1 - open_tolerance (0 for exactly 1; frame/plan.cpp says why SSM_GTAO takes more).
+typedef struct {
+  SurfaceTilesParams tiles;
+  float open_tolerance;
+} ShadedTilesParams;
+
 // blur_tiles.cl, ssao_blur_tiles: the tiles one blur pass works on. reach_x, reach_y: how many
 // tiles on either side the pass's taps reach into (along its direction; 0 across it).
 typedef struct {

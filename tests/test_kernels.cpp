@@ -668,13 +668,15 @@ TEST_P(KernelVsReference, BlurTilesSkipOnlyWhereTheBlurKeepsOne) {
   reference::normals(normalsParams(s, false, glm::mat3(1.0f)), depth.data(), nullptr,
                      surfaceTilesOf(s, depth).data(), normals.data());
   const auto normals_planar = planarNormals(normals.data(), n());
-  // AO 1 (open) on the top third and the left half, shaded elsewhere.
+  // AO 1 (open) on the top third, within kOpen of 1 on the left half, shaded elsewhere.
+  constexpr float kOpen = 1e-4f;
   std::vector<float> ao(n());
   for (int y = 0; y < h(); ++y)
     for (int x = 0; x < w(); ++x) {
       const size_t i = static_cast<size_t>(y) * w() + x;
-      ao[i] =
-          y < h() / 3 || x < w() / 2 ? 1.0f : static_cast<float>((i * 2654435761u) % 1000) / 999.0f;
+      ao[i] = y < h() / 3   ? 1.0f
+              : x < w() / 2 ? 1.0f - 0.5f * kOpen * static_cast<float>(i % 3)
+                            : static_cast<float>((i * 2654435761u) % 1000) / 999.0f;
     }
   const std::vector<float> tiles = surfaceTilesOf(s, depth);
   const std::vector<float> ray_depth = rayDepthOf(s, depth);
@@ -683,20 +685,23 @@ TEST_P(KernelVsReference, BlurTilesSkipOnlyWhereTheBlurKeepsOne) {
   GuardedBuffer<int> d_tiles = deviceTiles(dev, kernels, s, d_depth);
   GuardedBuffer<float> d_ray_depth = deviceRayDepth(dev, kernels, s, d_depth);
   size_t skipped = 0;
-  for (const int taps : {1, 4, 16}) {
+  for (const auto& [taps, tolerance] :
+       {std::pair{1, 0.0f}, std::pair{4, 0.0f}, std::pair{4, kOpen}, std::pair{16, kOpen}}) {
     for (const int horizontal : {1, 0}) {
       SSAOSettings settings = kDefaultSSAOSettings;
       settings.BlurTapCount = taps;
       const BlurParams args = blurParams(s, settings, horizontal);
       const BlurTilesParams tp = blurTilesParams(args);
-      const std::string where = "taps " + std::to_string(taps) + (horizontal ? " h" : " v");
+      const ShadedTilesParams sp{tp.tiles, tolerance};
+      const std::string where = "taps " + std::to_string(taps) + (horizontal ? " h" : " v") +
+                                " tolerance " + std::to_string(tolerance);
       GuardedBuffer<int> d_shaded(dev, tiles.size()), d_blur_tiles(dev, tiles.size());
-      kernels.run(ShadedTilesOp{tp.tiles, Image::Ao, Image::ShadedTiles},
+      kernels.run(ShadedTilesOp{sp, Image::Ao, Image::ShadedTiles},
                   {&d_ao.buffer(), &d_shaded.buffer()});
       kernels.run(BlurTilesOp{tp, Image::SurfaceTiles, Image::ShadedTiles, Image::BlurTiles},
                   {&d_tiles.buffer(), &d_shaded.buffer(), &d_blur_tiles.buffer()});
       std::vector<float> shaded(tiles.size()), blur_tiles(tiles.size());
-      reference::shadedTiles(tp.tiles, ao.data(), shaded.data());
+      reference::shadedTiles(sp, ao.data(), shaded.data());
       reference::blurTiles(tp, tiles.data(), shaded.data(), blur_tiles.data());
       const std::vector<int> got_shaded = d_shaded.read(), got_blur = d_blur_tiles.read();
       EXPECT_TRUE(d_shaded.intact() && d_blur_tiles.intact()) << where;
@@ -705,7 +710,16 @@ TEST_P(KernelVsReference, BlurTilesSkipOnlyWhereTheBlurKeepsOne) {
         ASSERT_EQ(got_blur[t], static_cast<int>(blur_tiles[t])) << where << " tile " << t;
         skipped += tiles[t] != 0.0f && blur_tiles[t] == 0.0f;
       }
-      // The pass over the blur tiles against the pass over every surface tile: the same floats.
+      // The pass over the blur tiles against the pass over every surface tile: the same floats
+      // with a tolerance of 0, within the tolerance else.
+      auto expectSame = [&](const std::vector<float>& all, const std::vector<float>& some,
+                            const char* which) {
+        size_t bad = 0;
+        for (size_t i = 0; i < n(); ++i)
+          bad += tolerance == 0.0f ? std::memcmp(&all[i], &some[i], sizeof(float)) != 0
+                                   : !(std::fabs(some[i] - all[i]) <= tolerance);
+        EXPECT_EQ(bad, 0u) << where << " " << which;
+      };
       auto deviceBlur = [&](GuardedBuffer<int>& d_which) {
         GuardedBuffer<float> d_out(dev, n());
         kernels.run(BlurOp{args, Image::Ao, Image::RayDepth, Image::Normals, Image::SurfaceTiles,
@@ -714,17 +728,16 @@ TEST_P(KernelVsReference, BlurTilesSkipOnlyWhereTheBlurKeepsOne) {
                      &d_out.buffer()});
         return d_out.read();
       };
-      const std::vector<float> all = deviceBlur(d_tiles), some = deviceBlur(d_blur_tiles);
-      EXPECT_EQ(std::memcmp(all.data(), some.data(), n() * sizeof(float)), 0) << where;
+      expectSame(deviceBlur(d_tiles), deviceBlur(d_blur_tiles), "device");
       std::vector<float> want_all(n()), want_some(n());
       reference::blur(args, ao.data(), ray_depth.data(), normals.data(), tiles.data(),
                       want_all.data());
       reference::blur(args, ao.data(), ray_depth.data(), normals.data(), blur_tiles.data(),
                       want_some.data());
-      EXPECT_EQ(std::memcmp(want_all.data(), want_some.data(), n() * sizeof(float)), 0) << where;
+      expectSame(want_all, want_some, "reference");
     }
   }
-  // Where whole tiles of the open third fit, some are skipped.
+  // Where whole tiles of the open parts fit, some are skipped.
   if (w() >= 64 && h() >= 32) {
     EXPECT_GT(skipped, 0u);
   }

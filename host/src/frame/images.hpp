@@ -42,7 +42,7 @@ enum class Image {
   DetailOpenBlocks,  // the same for the detail path's rays
   RayTiles,          // the surface tiles less the open blocks': what the ray casting samples
   DetailRayTiles,
-  ShadedTiles,  // the tiles of a blur pass's input with an AO other than 1 (cl/blur_tiles.cl)
+  ShadedTiles,  // the tiles of a blur pass's input with an AO below 1 (cl/blur_tiles.cl)
   BlurTiles,    // the surface tiles with a shaded tile within its reach: what the pass blurs
   Count
 };

@@ -241,10 +241,10 @@ struct PassInfo<RayTilesOp> {
   static PassCost cost(const RayTilesOp&) { return {}; }
 };
 
-// The tiles of a blur pass's input holding an AO other than 1, then the tiles the pass blurs:
+// The tiles of a blur pass's input holding an AO below 1, then the tiles the pass blurs:
 // the surface tiles with such a tile within its reach (cl/blur_tiles.cl).
 struct ShadedTilesOp {
-  SurfaceTilesParams params;
+  ShadedTilesParams params;
   Image ao, shaded;
 };
 template <>
@@ -252,8 +252,10 @@ struct PassInfo<ShadedTilesOp> {
   static constexpr KernelName kernel{"blur_tiles", "ssao_shaded_tiles"};
   static auto images(const ShadedTilesOp& o) { return std::tuple(in(o.ao), out(o.shaded)); }
   static std::string defines(const ShadedTilesOp&) { return {}; }
-  static LaunchGrid grid(const ShadedTilesOp& o) { return {o.params.tiles_x, o.params.tiles_y}; }
-  static PassCost cost(const ShadedTilesOp& o) { return {pixels(o.params.screen)}; }
+  static LaunchGrid grid(const ShadedTilesOp& o) {
+    return {o.params.tiles.tiles_x, o.params.tiles.tiles_y};
+  }
+  static PassCost cost(const ShadedTilesOp& o) { return {pixels(o.params.tiles.screen)}; }
 };
 
 struct BlurTilesOp {

@@ -37,6 +37,13 @@ constexpr float kTerrainEpsilon = 1e-3f;
 // loses more of that contact.
 constexpr float kTerrainAoObjectScale = 0.25f;
 
+// The blur leaves tiles whose taps all read AO 1 unblurred (cl/blur_tiles.cl): exactly so for
+// the ray casting, whose AO is a count of rays. SSM_GTAO's open surfaces come out short of 1 by
+// up to about 1e-4 (its polynomial acos, cl/horizon.h: 6.8e-5 rad a call), so for it a tile
+// within kHorizonOpenTolerance of 1 counts as open, and its AO differs from the blurred one by
+// less than that.
+constexpr float kHorizonOpenTolerance = 1e-4f;
+
 struct Planner {
   FramePlan& plan;
   void add(const char* name, Operation op) { plan.render.push_back({name, std::move(op)}); }
@@ -87,6 +94,7 @@ FramePlan planFrame(const FrameInput& frame, const FrameInputs& inputs,
   plan.off = vars.r_ssao_quality == kQualityOff;
   plan.full = screenParams(frame.camera, width, height, frame.sky_depth);
   plan.half = halfScreen(plan.full);
+  plan.blur_open_tolerance = horizon ? kHorizonOpenTolerance : 0.0f;
   if (plan.off) return plan;
   Planner p{plan};
   if (frame.depth_encoding != DepthEncoding::Linear) {
@@ -205,11 +213,13 @@ std::vector<Pass> planBlur(const FramePlan& plan, const SSAOSettings& settings, 
   std::vector<Pass> passes;
   if (plan.off) return passes;
   const ScreenParams& work = plan.half_scale ? plan.half : plan.full;
-  // Each pass blurs the tiles with an AO other than 1 within its reach (cl/blur_tiles.cl).
+  // Each pass blurs the tiles with an AO below 1 within its reach (cl/blur_tiles.cl).
   auto blur = [&](const char* name, bool horizontal, Image in, Image out) {
     const BlurParams params = blurParams(work, settings, horizontal);
     passes.push_back(
-        {"shaded_tiles", ShadedTilesOp{surfaceTilesParams(work), in, Image::ShadedTiles}});
+        {"shaded_tiles",
+         ShadedTilesOp{
+             {surfaceTilesParams(work), plan.blur_open_tolerance}, in, Image::ShadedTiles}});
     passes.push_back({"blur_tiles", BlurTilesOp{blurTilesParams(params), plan.tiles,
                                                 Image::ShadedTiles, Image::BlurTiles}});
     passes.push_back(

@@ -28,6 +28,7 @@ struct FramePlan {
   Image ray_depth = Image::RayDepth;  // its depth with a border (cl/ray_depth.cl)
   Image output = Image::Ao;           // where the frame's AO ends up
   bool half_scale = false;
+  float blur_open_tolerance = 0.0f;  // the blur keeps tiles of AO within this of 1 (plan.cpp)
 };
 
 // Which of a frame's inputs it has (host arrays or device buffers).

@@ -4,12 +4,14 @@
 
 namespace ssao::reference {
 
-void shadedTiles(const SurfaceTilesParams& p, const float* ao, float* shaded) {
+void shadedTiles(const ShadedTilesParams& sp, const float* ao, float* shaded) {
+  const SurfaceTilesParams& p = sp.tiles;
   const ScreenParams& s = p.screen;
+  const float open = 1.0f - sp.open_tolerance;
   std::fill(shaded, shaded + p.tiles_x * p.tiles_y, 0.0f);
   for (int y = 0; y < s.height; ++y)
     for (int x = 0; x < s.width; ++x)
-      if (!(ao[y * s.width + x] == 1.0f))
+      if (!(ao[y * s.width + x] >= open))
         shaded[(y / SSAO_TILE_HEIGHT) * p.tiles_x + x / SSAO_TILE_WIDTH] = 1.0f;
 }
 

@@ -54,9 +54,9 @@ void gtao(const GtaoParams& p, const GtaoTables& tables, const float* ray_depth,
 void detail(const DetailParams& p, const DetailTables& tables, const float* ray_depth,
             const glm::vec3* normals, const float* tiles, const float* widths, float* ao);
 
-// cl/blur_tiles.cl: 1 for each tile of ao with a value other than exactly 1 (NaN included);
+// cl/blur_tiles.cl: 1 for each tile of ao with a value below 1 - p.open_tolerance (NaN included);
 // then the tiles one blur pass blurs: the surface tiles with a shaded tile within p's reach.
-void shadedTiles(const SurfaceTilesParams& p, const float* ao, float* shaded);
+void shadedTiles(const ShadedTilesParams& p, const float* ao, float* shaded);
 void blurTiles(const BlurTilesParams& p, const float* surface_tiles, const float* shaded,
                float* blur_tiles);
 
