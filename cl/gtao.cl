@@ -9,7 +9,8 @@
 // integral of the pixel's slices over their unoccluded integral, |n_p| (cos n + n sin n) each,
 // rather than their plain mean: the mean is right only on average over slice angles, and at a
 // grazing angle a single slice ranges from cos(angle) to about pi/2, which a few slices per
-// pixel turn into heavy noise on open surfaces. The ratio is exactly 1 there.
+// pixel turn into heavy noise on open surfaces. The ratio is 1 there, to the polynomial acos's
+// error (short of it by up to about 1e-4: the blur tiles allow for that, frame/plan.cpp).
 //
 // A depth buffer has no back faces, so a horizon method assumes everything below the horizon
 // is solid. Two heuristics keep thin occluders from casting halos:
