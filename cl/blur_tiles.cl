@@ -7,19 +7,17 @@
 // ssao_shaded_tiles marks the tiles of the pass's input with an AO below that (NaN included);
 // ssao_blur_tiles takes the surface tiles with a shaded tile within the pass's reach.
 #include "screen.h"
+#include "tiles.h"
 
 __kernel void ssao_shaded_tiles(__global const float* ao, __global int* shaded,
                                 ShadedTilesParams sp) {
   const SurfaceTilesParams p = sp.tiles;
   const float open = 1.0f - sp.open_tolerance;
-  const int tx = get_global_id(0), ty = get_global_id(1);
-  const int width = p.screen.width, height = p.screen.height;
-  const int x0 = min(tx, p.tiles_x - 1) * SSAO_TILE_WIDTH;
-  const int y0 = min(ty, p.tiles_y - 1) * SSAO_TILE_HEIGHT;
-  const int x1 = min(x0 + SSAO_TILE_WIDTH, width), y1 = min(y0 + SSAO_TILE_HEIGHT, height);
+  const int tx = get_global_id(0), ty = get_global_id(1), width = p.screen.width;
+  const SsaoTilePixels t = ssao_work_item_tile(p);
   int other = 0;
-  for (int y = y0; y < y1; ++y)
-    for (int x = x0; x < x1; ++x) other |= !(ao[y * width + x] >= open);
+  for (int y = t.y0; y < t.y1; ++y)
+    for (int x = t.x0; x < t.x1; ++x) other |= !(ao[y * width + x] >= open);
   if (tx < p.tiles_x && ty < p.tiles_y) shaded[ty * p.tiles_x + tx] = other;
 }
 

@@ -49,6 +49,14 @@ GuardedBuffer<int> deviceTiles(Device& dev, Kernels& kernels, const ScreenParams
   return d_tiles;
 }
 
+// The normals the reference reconstructs from the depth (no input normals).
+std::vector<glm::vec3> referenceNormals(const ScreenParams& s, const std::vector<float>& depth) {
+  std::vector<glm::vec3> normals(depth.size());
+  reference::normals(normalsParams(s, false, glm::mat3(1.0f)), depth.data(), nullptr,
+                     surfaceTilesOf(s, depth).data(), normals.data());
+  return normals;
+}
+
 // The object widths of the depth in `d_depth`, by the kernel (KernelVsReference.OccluderWidths
 // compares it with the reference).
 GuardedBuffer<float> deviceWidths(Device& dev, Kernels& kernels, const ScreenParams& s,
@@ -272,9 +280,7 @@ double runRaycastCase(Device& dev, const ScreenParams& s, const SSAOSettings& se
   const RaycastTables tables = raycastTables(settings, march);
   Kernels kernels(dev);
   const size_t n = static_cast<size_t>(s.width) * s.height;
-  std::vector<glm::vec3> normals(n);
-  reference::normals(normalsParams(s, false, glm::mat3(1.0f)), depth.data(), nullptr,
-                     surfaceTilesOf(s, depth).data(), normals.data());
+  const std::vector<glm::vec3> normals = referenceNormals(s, depth);
   const auto normals_planar = planarNormals(normals.data(), n);
 
   GuardedBuffer<float> d_depth(dev, n, depth.data());
@@ -509,9 +515,7 @@ TEST_P(KernelVsReference, DetailPath) {
   const ScreenParams s = testScreen(w(), h());
   // Sky with islands on odd heights: work-groups of sky skip the pass, the others do not.
   const auto depth = h() % 2 ? skyWithIslands(w(), h(), 13) : structuredRandomDepth(w(), h(), 13);
-  std::vector<glm::vec3> normals(n());
-  reference::normals(normalsParams(s, false, glm::mat3(1.0f)), depth.data(), nullptr,
-                     surfaceTilesOf(s, depth).data(), normals.data());
+  const std::vector<glm::vec3> normals = referenceNormals(s, depth);
   const auto normals_planar = planarNormals(normals.data(), n());
   std::vector<float> base(n());
   for (size_t i = 0; i < n(); ++i) base[i] = 0.5f + 0.5f * static_cast<float>(i % 7) / 6.0f;
@@ -567,9 +571,7 @@ TEST_P(KernelVsReference, GtaoEveryQualityAndTiled) {
   for (int quality = 0; quality <= kGtaoQualityCount; ++quality) {
     const bool ortho = quality == kGtaoQualityCount;
     const ScreenParams s = ortho ? orthographicScreen(w(), h()) : testScreen(w(), h());
-    std::vector<glm::vec3> normals(n());
-    reference::normals(normalsParams(s, false, glm::mat3(1.0f)), depth.data(), nullptr,
-                       surfaceTilesOf(s, depth).data(), normals.data());
+    const std::vector<glm::vec3> normals = referenceNormals(s, depth);
     const auto normals_planar = planarNormals(normals.data(), n());
     for (const bool tiled : {false, true}) {
       vars.r_gtao_quality = ortho ? 1 : quality;
@@ -617,9 +619,7 @@ TEST_P(KernelVsReference, BlurBothDirections) {
   Kernels kernels(dev);
   const ScreenParams s = testScreen(w(), h());
   const auto depth = h() % 2 ? skyWithIslands(w(), h(), 5) : structuredRandomDepth(w(), h(), 5);
-  std::vector<glm::vec3> normals(n());
-  reference::normals(normalsParams(s, false, glm::mat3(1.0f)), depth.data(), nullptr,
-                     surfaceTilesOf(s, depth).data(), normals.data());
+  const std::vector<glm::vec3> normals = referenceNormals(s, depth);
   const auto normals_planar = planarNormals(normals.data(), n());
   std::vector<float> ao(n());
   for (size_t i = 0; i < n(); ++i) ao[i] = static_cast<float>((i * 2654435761u) % 1000) / 999.0f;
@@ -664,9 +664,7 @@ TEST_P(KernelVsReference, BlurTilesSkipOnlyWhereTheBlurKeepsOne) {
   Kernels kernels(dev);
   const ScreenParams s = testScreen(w(), h());
   const auto depth = h() % 2 ? skyWithIslands(w(), h(), 5) : structuredRandomDepth(w(), h(), 5);
-  std::vector<glm::vec3> normals(n());
-  reference::normals(normalsParams(s, false, glm::mat3(1.0f)), depth.data(), nullptr,
-                     surfaceTilesOf(s, depth).data(), normals.data());
+  const std::vector<glm::vec3> normals = referenceNormals(s, depth);
   const auto normals_planar = planarNormals(normals.data(), n());
   // AO 1 (open) on the top third, within kOpen of 1 on the left half, shaded elsewhere.
   constexpr float kOpen = 1e-4f;
