@@ -142,8 +142,13 @@ __kernel void ssao_gtao(__global const float* ray_depth, __global const float* n
           // At a depth of +infinity (sky, the border) len2 is infinite or NaN.
           const int valid = len2 > 0.0f && len2 < INFINITY;
           const int raises = valid && above > plane_epsilon;
-          const float shc_raw = (sx * vx + sy * vy + sz * vz) / sqrt(valid ? len2 : 1.0f);
+          const float len = sqrt(valid ? len2 : 1.0f);
+          const float shc_raw = (sx * vx + sy * vy + sz * vz) / len;
+#ifdef UNIT_DEPTH_RANGE  // a build option: DepthRange 1, the distance is the length (if valid)
+          const float dist = len;
+#else
           const float dist = sqrt(sx * sx + sy * sy + sz * sz * inv_depth_range2);
+#endif
           const float w = valid ? fmin(1.0f, fmax(0.0f, (r - dist) * falloff_mul)) : 0.0f;
           const float low = side == 0 ? low0 : low1;
           // A sample on or below the tangent plane stands at the lowest horizon: it cannot raise

@@ -320,6 +320,7 @@ struct PassInfo<GtaoOp> {
     return define("SLICE_COUNT", p.slice_count) + define("STEP_COUNT", p.step_count) +
            defineIf("TILED_RANDOMIZATION", p.tiled) +
            defineIf("ORTHOGRAPHIC", p.screen.ortho != 0) +
+           defineIf("UNIT_DEPTH_RANGE", p.hemisphere.depth_range == 1.0f) +
            defineFloats("SLICE_ROTATIONS", o.tables.rotations);
   }
   static LaunchGrid grid(const GtaoOp& o) { return gridOf(o.params.screen); }
