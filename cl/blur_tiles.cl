@@ -7,7 +7,7 @@
 // ssao_shaded_tiles marks the tiles of the pass's input with an AO below that (NaN included);
 // ssao_blur_tiles takes the surface tiles with a shaded tile within the pass's reach.
 #include "screen.h"
-#include "tiles.h"
+#include "tile_pixels.h"
 
 __kernel void ssao_shaded_tiles(__global const float* ao, __global int* shaded,
                                 ShadedTilesParams sp) {

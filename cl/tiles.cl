@@ -2,7 +2,7 @@
 // that holds at least one surface pixel, 0 for a tile of sky alone (sky.h), as ints (tiles.h
 // says why). One work-item per tile, its rows read in order.
 #include "screen.h"
-#include "tiles.h"
+#include "tile_pixels.h"
 
 __kernel void ssao_surface_tiles(__global const float* depth, __global int* tiles,
                                  SurfaceTilesParams p) {

@@ -10,20 +10,6 @@
 
 #include "params.h"
 
-// The pixels [x0, x1) x [y0, y1) of the tile of a kernel with one work-item per tile (tiles.cl,
-// blur_tiles.cl), its id clamped into the grid.
-typedef struct {
-  int x0, y0, x1, y1;
-} SsaoTilePixels;
-static inline SsaoTilePixels ssao_work_item_tile(SurfaceTilesParams p) {
-  SsaoTilePixels t;
-  t.x0 = min((int)get_global_id(0), p.tiles_x - 1) * SSAO_TILE_WIDTH;
-  t.y0 = min((int)get_global_id(1), p.tiles_y - 1) * SSAO_TILE_HEIGHT;
-  t.x1 = min(t.x0 + SSAO_TILE_WIDTH, p.screen.width);
-  t.y1 = min(t.y0 + SSAO_TILE_HEIGHT, p.screen.height);
-  return t;
-}
-
 static inline int ssao_group_has_surface(__global const int* tiles, int width) {
   const int lx = (int)get_local_size(0), ly = (int)get_local_size(1);
   const int within_one = SSAO_TILE_WIDTH % lx == 0 && SSAO_TILE_HEIGHT % ly == 0;
