@@ -8,6 +8,17 @@
 #if !defined(ODD_WIDTH) && defined(__ENDIAN_LITTLE__)
 #define COLUMN_PAIRS
 #endif
+// a, b: full columns 2 column and 2 column + 1 (the last one on an odd width) of the full row
+// that starts at `row`, for the kernel's locals `column` (its half-resolution column) and `width`.
+#ifdef COLUMN_PAIRS
+#define SSAO_PAIR(buffer, row, a, b)                                           \
+  const ulong a##b = ((__global const ulong*)(buffer))[((row) >> 1) + column]; \
+  const float a = as_float((uint)a##b), b = as_float((uint)(a##b >> 32))
+#else
+#define SSAO_PAIR(buffer, row, a, b)            \
+  const float a = (buffer)[(row) + 2 * column]; \
+  const float b = (buffer)[(row) + min(2 * column + 1, (size_t)width - 1)]
+#endif
 
 // Each half-resolution pixel takes one of its (up to) 2x2 full-resolution pixels whole: its
 // depth and its input normal, never an average (an average of two surfaces is neither). Which
@@ -30,16 +41,6 @@ __kernel void ssao_downsample(__global const float* depth, __global const float*
   const size_t column = SSAO_COLUMN_INDEX(half_width);
   const size_t row0 = (size_t)(2 * hy) * width;
   const size_t row1 = (size_t)min(2 * hy + 1, height - 1) * width;
-#ifndef COLUMN_PAIRS
-  const size_t x0 = 2 * column, x1 = min(x0 + 1, (size_t)width - 1);
-#define SSAO_PAIR(buffer, row, a, b)    \
-  const float a = (buffer)[(row) + x0]; \
-  const float b = (buffer)[(row) + x1]
-#else
-#define SSAO_PAIR(buffer, row, a, b)                                           \
-  const ulong a##b = ((__global const ulong*)(buffer))[((row) >> 1) + column]; \
-  const float a = as_float((uint)a##b), b = as_float((uint)(a##b >> 32))
-#endif
   // Key to maximise: depth for "farthest", -depth for "nearest"; sky is -infinity, so a
   // surface wins. (Arithmetic sign rather than nested selects, which stop PoCL vectorising.)
   const float sign = ((hx + hy) & 1) ? 1.0f : -1.0f;
@@ -58,7 +59,7 @@ __kernel void ssao_downsample(__global const float* depth, __global const float*
   const int take11 = k11 > key2;
 #define SSAO_PICK(v00, v10, v01, v11) (take11 ? (v11) : (take01 ? (v01) : (take10 ? (v10) : (v00))))
 
-  const size_t out = (size_t)hy * half_width + SSAO_COLUMN_INDEX(half_width);
+  const size_t out = (size_t)hy * half_width + column;
   const int store = gx < half_width && gy < half_height;
   if (store) half_depth[out] = SSAO_PICK(d00, d10, d01, d11);
 #ifdef HAS_NORMALS
@@ -73,7 +74,6 @@ __kernel void ssao_downsample(__global const float* depth, __global const float*
   }
 #endif
 #undef SSAO_PICK
-#undef SSAO_PAIR
 }
 
 // Full-resolution AO from the half-resolution one. Of the 2x2 half-resolution samples around
@@ -149,17 +149,8 @@ __kernel void ssao_upsample(__global const float* half_ao, __global const float*
   const size_t row1 = (size_t)min(2 * hy + 1, height - 1) * width;
   const int store = gx < half_width && gy < half_height;
   const int store_row1 = store && 2 * hy + 1 < height;
-#ifndef COLUMN_PAIRS
-  const size_t x0 = 2 * column, x1 = min(x0 + 1, (size_t)width - 1);
-  const int store_x1 = 2 * hx + 1 < width;
-  const float d00 = depth[row0 + x0], d10 = depth[row0 + x1];
-  const float d01 = depth[row1 + x0], d11 = depth[row1 + x1];
-#else
-  const ulong pair0 = ((__global const ulong*)depth)[(row0 >> 1) + column];
-  const ulong pair1 = ((__global const ulong*)depth)[(row1 >> 1) + column];
-  const float d00 = as_float((uint)pair0), d10 = as_float((uint)(pair0 >> 32));
-  const float d01 = as_float((uint)pair1), d11 = as_float((uint)(pair1 >> 32));
-#endif
+  SSAO_PAIR(depth, row0, d00, d10);
+  SSAO_PAIR(depth, row1, d01, d11);
   const float o00 = ssao_upsample_pixel(d00, 0.75f, 0.75f, hul, huc, hml, hmc, aul, auc, aml, amc,
                                         sky_depth, tolerance);
   const float o10 = ssao_upsample_pixel(d10, 0.25f, 0.75f, huc, hur, hmc, hmr, auc, aur, amc, amr,
@@ -169,6 +160,8 @@ __kernel void ssao_upsample(__global const float* half_ao, __global const float*
   const float o11 = ssao_upsample_pixel(d11, 0.25f, 0.25f, hmc, hmr, hdc, hdr, amc, amr, adc, adr,
                                         sky_depth, tolerance);
 #ifndef COLUMN_PAIRS
+  const size_t x0 = 2 * column, x1 = min(x0 + 1, (size_t)width - 1);
+  const int store_x1 = 2 * hx + 1 < width;
   if (store) ao[row0 + x0] = o00;
   if (store && store_x1) ao[row0 + x1] = o10;
   if (store_row1) ao[row1 + x0] = o01;

@@ -216,12 +216,12 @@ std::vector<Pass> planBlur(const FramePlan& plan, const SSAOSettings& settings, 
   // Each pass blurs the tiles with an AO below 1 within its reach (cl/blur_tiles.cl).
   auto blur = [&](const char* name, bool horizontal, Image in, Image out) {
     const BlurParams params = blurParams(work, settings, horizontal);
+    const BlurTilesParams tiles = blurTilesParams(params);
     passes.push_back(
         {"shaded_tiles",
-         ShadedTilesOp{
-             {surfaceTilesParams(work), plan.blur_open_tolerance}, in, Image::ShadedTiles}});
-    passes.push_back({"blur_tiles", BlurTilesOp{blurTilesParams(params), plan.tiles,
-                                                Image::ShadedTiles, Image::BlurTiles}});
+         ShadedTilesOp{{tiles.tiles, plan.blur_open_tolerance}, in, Image::ShadedTiles}});
+    passes.push_back(
+        {"blur_tiles", BlurTilesOp{tiles, plan.tiles, Image::ShadedTiles, Image::BlurTiles}});
     passes.push_back(
         {name, BlurOp{params, in, plan.ray_depth, plan.normals, Image::BlurTiles, out}});
   };
