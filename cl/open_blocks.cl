@@ -33,8 +33,11 @@ __kernel void ssao_open_blocks(__global const float* planes, __global int* open,
   const float t_min = SSAO_PLANE_OF(SSAO_PLANE_T_MIN, b),
               t_max = SSAO_PLANE_OF(SSAO_PLANE_T_MAX, b);
   int is_open = !(d_min <= d_max);  // no surface: nothing to sample
+  // A work-item past the grid's edge (the launch rounds it up to whole work-groups) stores
+  // nothing and scans nothing.
+  const int in_grid = (int)get_global_id(0) < p.blocks_x && (int)get_global_id(1) < p.blocks_y;
   // Every pixel must see its plane's front with the epsilon taken off (mu finite).
-  if (!is_open && !ortho && eps * t_max < 1.0f) {
+  if (in_grid && !is_open && !ortho && eps * t_max < 1.0f) {
     const float mu_min = eps * t_min / (1.0f - eps * t_min);
     const float mu_max = eps * t_max / (1.0f - eps * t_max);
     const float radius = ssao_hemisphere_radius(r.hemisphere, d_max);
@@ -128,7 +131,7 @@ __kernel void ssao_open_blocks(__global const float* planes, __global int* open,
     }
   }
 #undef SSAO_PLANE_OF
-  if ((int)get_global_id(0) < p.blocks_x && (int)get_global_id(1) < p.blocks_y) open[b] = is_open;
+  if (in_grid) open[b] = is_open;
 }
 
 // ssao_ray_tiles: the tiles the ray casting samples (tiles.h): those of tiles.cl with a surface,
