@@ -14,7 +14,8 @@
 // radius jump over gaps much narrower than it (fins, slats, the foot of a thin leg), and a near
 // step as thick as a far one would take the surface beside a crease for an occluder.
 // The tiles it reads are the ray tiles (open_blocks.cl): a tile of sky, or one within blocks
-// where no ray can be blocked, is not sampled, and its pixels get what unblocked rays give.
+// where no ray can be blocked, is not sampled, and its pixels get what unblocked rays give; after
+// a first look (frame/plan.cpp), also a tile where that look found no ray blocked near it.
 // Sky stays exactly 1 in both. Built with -D TILED_RANDOMIZATION (r_optimized_ssao), the
 // rotation and jitter come from a 4x4 tile (rotation.h) and the host halves RAY_COUNT: each
 // pixel casts half the rays, the 16 rotations of a tile together cover the circle, and the blur
@@ -207,6 +208,12 @@ __kernel void ssao_raycast(__global const float* ray_depth, __global const float
 #endif
       blocked += hit > 0.0f;
     }
+#ifndef SSAO_GROUP_IN_TILE
+    // A work-group across tiles sampled them all: a pixel of one that is off gets the open AO.
+    // (Under the build option the source is left as it is: PoCL's code for this kernel moves with
+    // any change, 12-20 % slower with this test compiled in and never taken.)
+    blocked = ssao_pixel_tile_on(tiles, width, x, y) ? blocked : 0;
+#endif
 #ifdef DETAIL_PATH
     const float occlusion = (float)blocked * (1.0f / RAY_COUNT);
     const float fade = fmax(0.0f, 1.0f - dp.fade_out * d);

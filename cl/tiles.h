@@ -19,4 +19,14 @@ static inline int ssao_group_has_surface(__global const int* tiles, int width) {
   return !within_one || tiles[ty * tiles_x + tx] != 0;
 }
 
+// Whether pixel (x, y)'s own tile is on, for a work-group the test above could not tell about
+// (one across tiles: the host builds with SSAO_GROUP_IN_TILE when the work-group shape divides
+// the tile, and a kernel calls this only without it). A kernel whose tiles are not exact (the ray
+// casting's after a first look, frame/plan.cpp) keeps its output the same for any work-group
+// shape with it.
+static inline int ssao_pixel_tile_on(__global const int* tiles, int width, int x, int y) {
+  const int tiles_x = ssao_tile_count(width, SSAO_TILE_WIDTH);
+  return tiles[(y / SSAO_TILE_HEIGHT) * tiles_x + x / SSAO_TILE_WIDTH] != 0;
+}
+
 #endif

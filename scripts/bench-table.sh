@@ -23,11 +23,14 @@ configs=(
   "double depth|--set r_double_depth_ssao=1"
   "GTAO medium (r_ssao_method=3)|--set r_ssao_method=3"
 )
-# One row's figure: the total, or one kernel's time (blur: both directions and their tiles).
+# One row's figure: the total, or one kernel's time (blur: both directions and their tiles;
+# raycast: with its first look and the look's tiles).
+sum() { awk -v k="$2" '$1 ~ k {s += $2} END {if (NR) printf "%.2f\n", s}' <<<"$1"; }
 figure() {  # figure OUTPUT WHAT
   case $2 in
     total) awk '/^  total/ {print $2}' <<<"$1" ;;
-    blur) awk '$1 ~ /^(blur_h|blur_v|shaded_tiles|blur_tiles)$/ {s += $2} END {if (NR) printf "%.2f\n", s}' <<<"$1" ;;
+    blur) sum "$1" '^(blur_h|blur_v|shaded_tiles|blur_tiles)$' ;;
+    raycast) sum "$1" '^(raycast|look|look_tiles|sample_tiles)$' ;;
     *) awk -v k="$2" '$1 == k {print $2}' <<<"$1" ;;
   esac
 }

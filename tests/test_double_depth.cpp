@@ -64,8 +64,11 @@ Masks masks(const SceneRender& r) {
 
 // Neutral settings with Radius = the scene's AO distance and one blur pass (ray noise down, so
 // what remains is the geometry's error), double depth off and on, and no AO at all.
+// Double depth is measured against the rays alone (r_ssao_first_look off on both sides, so
+// that its figures are the terrain treatment's, not the sampling's); terrain_look: double depth
+// on with the first look, the presets' own sampling.
 struct SceneFigures {
-  Errors terrain_off, terrain_on, terrain_none, objects_off, objects_on;
+  Errors terrain_off, terrain_on, terrain_none, objects_off, objects_on, terrain_look;
 };
 
 SceneFigures sceneFigures(const std::string& name, bool smooth_terrain) {
@@ -74,21 +77,25 @@ SceneFigures sceneFigures(const std::string& name, bool smooth_terrain) {
   const Masks m = masks(r);
   SSAOSettings settings = neutralSSAOSettings(r.ao_distance);
   settings.BlurPassCount = 1;
-  ConfigVars dd;
-  dd.r_double_depth_ssao = 1;
-  const auto off = runEffect(s.input(true), settings, ConfigVars{});
+  ConfigVars rays, dd, dd_look;
+  rays.r_ssao_first_look = 0;
+  dd.r_double_depth_ssao = dd_look.r_double_depth_ssao = 1;
+  dd.r_ssao_first_look = 0;
+  const auto off = runEffect(s.input(true), settings, rays);
   const auto on = runEffect(s.input(true), settings, dd);
+  const auto look = runEffect(s.input(true), settings, dd_look);
   const std::vector<float> none(r.depth.size(), 1.0f);
-  const SceneFigures f = {errors(r, off, m.terrain), errors(r, on, m.terrain),
+  const SceneFigures f = {errors(r, off, m.terrain),  errors(r, on, m.terrain),
                           errors(r, none, m.terrain), errors(r, off, m.objects),
-                          errors(r, on, m.objects)};
+                          errors(r, on, m.objects),   errors(r, look, m.terrain)};
   std::printf(
       "%-18s %-6s terrain (n=%zu, open %zu): RMSE off %.5f on %.5f none %.5f | MAE_open off %.5f "
-      "on %.5f | bias off %+.4f on %+.4f | objects (n=%zu): RMSE off %.5f on %.5f\n",
+      "on %.5f | bias off %+.4f on %+.4f | objects (n=%zu): RMSE off %.5f on %.5f | first look: "
+      "RMSE %.5f MAE_open %.5f\n",
       name.c_str(), smooth_terrain ? "smooth" : "coarse", f.terrain_on.n, f.terrain_on.n_open,
       f.terrain_off.rmse, f.terrain_on.rmse, f.terrain_none.rmse, f.terrain_off.mae_open,
       f.terrain_on.mae_open, f.terrain_off.bias, f.terrain_on.bias, f.objects_on.n,
-      f.objects_off.rmse, f.objects_on.rmse);
+      f.objects_off.rmse, f.objects_on.rmse, f.terrain_look.rmse, f.terrain_look.mae_open);
   return f;
 }
 
@@ -122,6 +129,10 @@ TEST_P(TerrainScene, DoubleDepthStandsForTheSmoothTerrain) {
   if (c.open_vs_off) {
     EXPECT_LE(f.terrain_on.mae_open, 0.8 * f.terrain_off.mae_open);
   }
+  // The first look keeps double depth's error within the margins of a sampling change: RMSE at
+  // most 2 % higher, MAE_open at most 0.0005 (it was lower on every scene when measured).
+  EXPECT_LE(f.terrain_look.rmse, 1.02 * f.terrain_on.rmse);
+  EXPECT_LE(f.terrain_look.mae_open, f.terrain_on.mae_open + 0.0005);
 }
 
 // On the same scene without facets, double depth may cost at most this fraction of the

@@ -9,6 +9,7 @@
 #include <cstdio>
 
 #include "analytic_scene.hpp"
+#include "frame/params.hpp"  // cl/params.h: the tiles' size
 #include "scene_frame.hpp"
 #include "ssao/compare.hpp"
 
@@ -244,6 +245,49 @@ TEST(NearSteps, DarkenNarrowGapsAndNeverOpenAPixel) {
   for (size_t i = 0; i < ao_on.size(); ++i)
     mean_abs += std::fabs(ao_on[i] - want[i]) / ao_on.size();
   EXPECT_LT(mean_abs, 5e-3);
+}
+
+// The first look (r_ssao_first_look, beyond the specification) only ever turns whole tiles open:
+// each pixel keeps its rays' AO, or its tile (64 x 4, cl/params.h) came out open as a whole,
+// where the rays found little. On the contact scene's open floor it finds such tiles, and its
+// error against the truth stays within the margins of a sampling change (2 % RMSE, 0.0005
+// MAE_open). Neutral settings without blur: the AO of the rays themselves.
+TEST(FirstLook, OpensOnlyWholeTilesWhereTheRaysFoundLittle) {
+  const SceneFrame& s = sceneFrame("contact", 320, 180, 16);
+  SSAOSettings neutral = neutralSSAOSettings(s.render.ao_distance);
+  neutral.BlurPassCount = 0;
+  ConfigVars off, on;
+  off.r_ssao_first_look = 0;
+  ASSERT_TRUE(rayMarchFor(on).first_look);
+  ASSERT_FALSE(rayMarchFor(off).first_look);
+  const auto ao_off = runEffect(s.input(), neutral, off);
+  const auto ao_on = runEffect(s.input(), neutral, on);
+  const int w = s.render.width, h = s.render.height;
+  int opened_tiles = 0, shaded_before = 0;
+  for (int ty = 0; ty * SSAO_TILE_HEIGHT < h; ++ty)
+    for (int tx = 0; tx * SSAO_TILE_WIDTH < w; ++tx) {
+      bool differs = false, all_open = true, shaded = false;
+      for (int y = ty * SSAO_TILE_HEIGHT; y < std::min(h, (ty + 1) * SSAO_TILE_HEIGHT); ++y)
+        for (int x = tx * SSAO_TILE_WIDTH; x < std::min(w, (tx + 1) * SSAO_TILE_WIDTH); ++x) {
+          const size_t i = static_cast<size_t>(y) * w + x;
+          differs |= ao_on[i] != ao_off[i];
+          all_open &= ao_on[i] == 1.0f;
+          shaded |= ao_off[i] < 1.0f;
+        }
+      EXPECT_TRUE(!differs || all_open) << "tile " << tx << ", " << ty;
+      opened_tiles += differs;
+      shaded_before += shaded;
+    }
+  EXPECT_GT(opened_tiles, 0) << "the first look skipped no tile with a blocked ray";
+  EXPECT_LT(opened_tiles, shaded_before / 4) << "it skipped most of the shaded tiles";
+  const AOMetrics e_off = compareAO(w, h, ao_off, s.render.ao, s.render.depth).interior;
+  const AOMetrics e_on = compareAO(w, h, ao_on, s.render.ao, s.render.depth).interior;
+  ASSERT_TRUE(e_off.rmse && e_on.rmse && e_off.mae_open && e_on.mae_open);
+  std::printf(
+      "first look: %d of %d shaded tiles opened; RMSE %.5f -> %.5f, MAE_open %.5f -> %.5f\n",
+      opened_tiles, shaded_before, *e_off.rmse, *e_on.rmse, *e_off.mae_open, *e_on.mae_open);
+  EXPECT_LE(*e_on.rmse, 1.02 * *e_off.rmse);
+  EXPECT_LE(*e_on.mae_open, *e_off.mae_open + 0.0005);
 }
 
 }  // namespace

@@ -6,6 +6,9 @@
 
 #include <set>
 #include <string>
+#include <utility>
+#include <variant>
+#include <vector>
 
 #include "frame/plan.hpp"
 #include "ssao/method.hpp"
@@ -92,6 +95,43 @@ TEST_P(EveryPlan, PassesReadOnlyWhatIsThereAndNeverTheirOwnOutput) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Plan, EveryPlan, ::testing::ValuesIn(allCases()), caseName);
+
+// The first look (r_ssao_first_look): one ray a pixel over the ray tiles, then the ray casting
+// over the tiles near a ray it found blocked; where the rays are few enough that one costs as
+// much as it saves (the optimized pattern's four, SSM_GTAO's slices), and when it is off, none.
+TEST(FirstLook, LooksBeforeTheRayCastingWhereItPays) {
+  constexpr int kWidth = 200, kHeight = 120;
+  const std::vector<float> depth(kWidth * kHeight, 5.0f);
+  FrameInput frame;
+  frame.width = kWidth;
+  frame.height = kHeight;
+  frame.depth = depth.data();
+  auto raycasts = [&](const ConfigVars& vars) {
+    std::vector<std::pair<std::string, RaycastOp>> found;
+    for (const Pass& pass : planFrame(frame, settingsFor(vars), vars, kWidth, kHeight).render)
+      if (const auto* op = std::get_if<RaycastOp>(&pass.op)) found.emplace_back(pass.name, *op);
+    return found;
+  };
+  const ConfigVars defaults;
+  const auto looked = raycasts(defaults);
+  ASSERT_EQ(looked.size(), 2u);
+  EXPECT_EQ(looked[0].first, "look");
+  EXPECT_EQ(looked[0].second.params.ray_count, 1);
+  EXPECT_EQ(looked[1].first, "raycast");
+  EXPECT_EQ(looked[1].second.params.ray_count, rayMarchFor(defaults).ray_count);
+  EXPECT_EQ(looked[1].second.tiles, Image::LookTiles);
+  EXPECT_EQ(looked[0].second.tiles, Image::RayTiles);  // the look samples what the rays would
+
+  ConfigVars off, optimized, hq;
+  off.r_ssao_first_look = 0;
+  optimized.r_optimized_ssao = 1;
+  hq.r_ssao_method = SSM_HQ;
+  EXPECT_EQ(raycasts(off).size(), 1u);
+  EXPECT_EQ(raycasts(off)[0].second.tiles, Image::RayTiles);
+  ASSERT_LT(rayMarchFor(optimized).ray_count, kFirstLookMinRays);
+  EXPECT_EQ(raycasts(optimized).size(), 1u);
+  EXPECT_EQ(raycasts(hq).front().first, "look");
+}
 
 // Every image has its row, and the half-resolution ones are the Half* and terrain images.
 TEST(ImageShapes, NormalsHaveThreeChannelsTheBlockSummariesTheirsAndTheRestOne) {

@@ -122,14 +122,17 @@ TEST(ConfigVars, DefaultsAndNames) {
   const ConfigVars v;
   EXPECT_EQ(v.r_ssao_method, SSM_DEFAULT);
   const auto values = configVarValues(v);
-  // The specification's five, r_gtao_quality and the ray, step and near step count overrides.
-  ASSERT_EQ(values.size(), 9u);
+  // The specification's five, r_gtao_quality, the ray, step and near step count overrides and
+  // the first look.
+  ASSERT_EQ(values.size(), 10u);
   EXPECT_EQ(values[0].name, "r_ssao_method");
   EXPECT_EQ(values[5].name, "r_gtao_quality");
   EXPECT_EQ(values[6].name, "r_ssao_ray_count");
   EXPECT_EQ(values[7].name, "r_ssao_step_count");
   EXPECT_EQ(values[8].name, "r_ssao_near_step_count");
+  EXPECT_EQ(values[9].name, "r_ssao_first_look");
   EXPECT_EQ(v.r_ssao_near_step_count, 0);
+  EXPECT_EQ(v.r_ssao_first_look, 1);
   EXPECT_EQ(v.r_ssao_ray_count, 0);
   EXPECT_EQ(v.r_ssao_step_count, 0);
   EXPECT_EQ(SSM_DEFAULT, 1);

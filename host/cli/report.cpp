@@ -50,7 +50,8 @@ std::string reportJson(const RenderRecord& r) {
                                   {"tiled", m.tiled},
                                   {"thin_width_scale", m.thin_width_scale},
                                   {"near_step_count", m.near_step_count},
-                                  {"near_reach", m.near_reach}};
+                                  {"near_reach", m.near_reach},
+                                  {"first_look", m.first_look}};
   };
   if (method.algorithm == Algorithm::Horizon) {
     const HorizonSearch h = horizonSearchFor(vars);

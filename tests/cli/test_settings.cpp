@@ -98,6 +98,17 @@ TEST_F(CliSettings, RayAndStepCountOverridesShowInTheReport) {
   const json no_near = rayMarch({"--set", "r_ssao_near_step_count=-1"});
   EXPECT_EQ(no_near["ray_march"]["near_step_count"], 0);
   EXPECT_EQ(no_near["config_vars"]["r_ssao_near_step_count"], -1);
+  // The first look: on by default where the rays are many enough, off on request or with the
+  // optimized pattern's four.
+  EXPECT_EQ(own["ray_march"]["first_look"], true);
+  EXPECT_EQ(own["config_vars"]["r_ssao_first_look"], 1);
+  const json no_look = rayMarch({"--set", "r_ssao_first_look=0"});
+  EXPECT_EQ(no_look["ray_march"]["first_look"], false);
+  EXPECT_EQ(no_look["config_vars"]["r_ssao_first_look"], 0);
+  EXPECT_EQ(rayMarch({"--set", "r_optimized_ssao=1"})["ray_march"]["first_look"], false);
+  expectError(ssao({"render", kBlenderExr.string(), "-o", p("bad_look.exr"), "--set",
+                    "r_ssao_first_look=x"}),
+              2, "r_ssao_first_look", {"bad_look.exr"});
   expectError(ssao({"render", kBlenderExr.string(), "-o", p("bad_near.exr"), "--set",
                     "r_ssao_near_step_count=" + std::to_string(kMaxNearStepCount + 1)}),
               2, "r_ssao_near_step_count", {"bad_near.exr"});

@@ -28,7 +28,13 @@ struct RayMarch {
   // scaled by near_reach too (cl/raycast.cl): they find gaps much narrower than the radius.
   int near_step_count = 0;
   float near_reach = 0.1f;
+  // A first look (r_ssao_first_look): one ray a pixel first, and the full ray count only in
+  // the tiles with a ray it found blocked within a tile of them (frame/plan.cpp).
+  bool first_look = false;
 };
+
+// The first look pays where it saves more rays than its own one costs: from this many rays.
+constexpr int kFirstLookMinRays = 6;
 
 constexpr int kMaxNearStepCount = 4;
 

@@ -121,7 +121,10 @@ RayMarch rayMarchFor(const ConfigVars& user_vars) {
     m.near_step_count = std::max(0, countOverride(vars.r_ssao_near_step_count, own_near, -1,
                                                   kMaxNearStepCount, "r_ssao_near_step_count"));
   }
-  return vars.r_optimized_ssao && method.algorithm == Algorithm::RayCast ? optimized(m) : m;
+  if (vars.r_optimized_ssao && method.algorithm == Algorithm::RayCast) m = optimized(m);
+  m.first_look = method.algorithm == Algorithm::RayCast && vars.r_ssao_first_look != 0 &&
+                 m.ray_count >= kFirstLookMinRays;
+  return m;
 }
 
 RayMarch detailRayMarchFor(const ConfigVars& user_vars) {

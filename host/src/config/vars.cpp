@@ -30,6 +30,7 @@ const std::vector<ConfigVarSpec>& configVarSpecs() {
       {"r_ssao_ray_count", &ConfigVars::r_ssao_ray_count, 0, kMaxRayCount},
       {"r_ssao_step_count", &ConfigVars::r_ssao_step_count, 0, kMaxStepCount},
       {"r_ssao_near_step_count", &ConfigVars::r_ssao_near_step_count, -1, kMaxNearStepCount},
+      {"r_ssao_first_look", &ConfigVars::r_ssao_first_look, 0, 1},
   };
   return specs;
 }

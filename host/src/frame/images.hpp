@@ -44,6 +44,7 @@ enum class Image {
   DetailRayTiles,
   ShadedTiles,  // the tiles of a blur pass's input with an AO below 1 (cl/blur_tiles.cl)
   BlurTiles,    // the surface tiles with a shaded tile within its reach: what the pass blurs
+  LookTiles,    // the ray tiles with a ray the first look found blocked within a tile of them
   Count
 };
 
@@ -92,6 +93,7 @@ constexpr ImageShape kImageShapes[] = {
     {false, 1, true},                                                // DetailRayTiles
     {false, 1, true},                                                // ShadedTiles
     {false, 1, true},                                                // BlurTiles
+    {false, 1, true},                                                // LookTiles
 };
 static_assert(std::size(kImageShapes) == static_cast<size_t>(Image::Count),
               "kImageShapes has one row per Image");

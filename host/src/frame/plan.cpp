@@ -189,13 +189,34 @@ FramePlan planFrame(const FrameInput& frame, const FrameInputs& inputs,
     p.add(tiles_name, RayTilesOp{params, tiles, open, ray_tiles});
     return ray_tiles;
   };
+  // The first look (RayMarch::first_look): one ray a pixel over the ray tiles, into the scratch
+  // image (unused until the blur), with neutral tones (1 exactly where it found nothing); then
+  // the ray casting samples only the ray tiles with a shaded tile of the look within one tile.
+  // Elsewhere its pixels get what open rays give: a tile where none of its 256 look rays, nor
+  // of its neighbours', was blocked holds little occlusion (docs/PERFORMANCE.md, first look).
+  auto firstLook = [&](Image ray_tiles) {
+    RayMarch look = rays;
+    look.ray_count = 1;
+    look.first_look = false;
+    SSAOSettings neutral = settings;
+    neutral.Brightness = neutral.Contrast = 1.0f;
+    p.add("look",
+          RaycastOp{raycastParams(work, settings, look, frame.seed), raycastTables(neutral, look),
+                    ray_depth, normals, ray_tiles, widthsFor(look), plan.scratch});
+    const SurfaceTilesParams tiles_params = surfaceTilesParams(work);
+    p.add("look_tiles", ShadedTilesOp{{tiles_params, 0.0f}, plan.scratch, Image::ShadedTiles});
+    p.add("sample_tiles",
+          BlurTilesOp{{tiles_params, 1, 1}, ray_tiles, Image::ShadedTiles, Image::LookTiles});
+    return Image::LookTiles;
+  };
   if (horizon)
     p.add("gtao", GtaoOp{gtaoParams(work, settings, search, vars.r_optimized_ssao != 0, frame.seed),
                          gtaoTables(settings, search), ray_depth, normals, tiles, plan.ao});
   else {
     const RaycastParams params = raycastParams(work, settings, rays, frame.seed);
-    const Image ray_tiles =
+    Image ray_tiles =
         rayTilesFor("open_blocks", "ray_tiles", params, Image::OpenBlocks, Image::RayTiles);
+    if (rays.first_look) ray_tiles = firstLook(ray_tiles);
     p.add("raycast", RaycastOp{params, raycastTables(settings, rays), ray_depth, normals, ray_tiles,
                                widthsFor(rays), plan.ao});
   }

@@ -44,14 +44,19 @@ cl::Event Kernels::enqueue(const Op& op, const std::vector<const cl::Buffer*>& i
   const auto uses = Info::images(op);
   assert(images.size() == std::tuple_size_v<decltype(uses)>);
   const LaunchGrid grid = Info::grid(op);
-  cl::Kernel& k = kernel(Info::kernel, Info::defines(op), grid.width);
+  const std::string defines = Info::defines(op);
+  cl::Kernel& k = kernel(Info::kernel, defines, grid.width);
   // The images are the first arguments: image i is argument i.
   cl_uint arg = 0;
   const auto set = [&](const auto& value) { k.setArg(arg++, value); };
   std::apply([&](const auto&... use) { (set(bound(use, images[arg], dummy_image_)), ...); }, uses);
   set(op.params);
   if constexpr (HasTables<Op>::value) {
-    const auto slot = [&] { return std::string(Info::kernel.entry) + "/" + std::to_string(arg); };
+    // A slot per variant: two passes of one kernel (the first look's ray casting and the full
+    // one) keep their own tables, uploaded once.
+    const auto slot = [&] {
+      return std::string(Info::kernel.entry) + defines + "/" + std::to_string(arg);
+    };
     std::apply([&](const auto&... values) { (set(table(slot(), values)), ...); },
                Info::tableArguments(op));
   }
@@ -62,6 +67,10 @@ cl::Kernel& Kernels::kernel(const KernelName& name, std::string defines, int lau
   // Rows of whole work-groups need no clamp of the column: the EXACT_WIDTH variant's loads
   // stay affine in the work-item id (see cl/screen.h).
   if (launch_width % device_.tuning().local_x == 0) defines += " -D EXACT_WIDTH";
+  // A work-group within one tile (cl/tiles.h).
+  if (SSAO_TILE_WIDTH % device_.tuning().local_x == 0 &&
+      SSAO_TILE_HEIGHT % device_.tuning().local_y == 0)
+    defines += " -D SSAO_GROUP_IN_TILE";
   const std::string key = std::string(name.file) + "|" + name.entry + "|" + defines;
   auto it = kernels_.find(key);
   if (it == kernels_.end())
