@@ -44,6 +44,14 @@ constexpr float kTerrainAoObjectScale = 0.25f;
 // less than that.
 constexpr float kHorizonOpenTolerance = 1e-4f;
 
+// The first look (RayMarch::first_look) samples a tile fully when its look rays, or those of a
+// tile within kFirstLookReachX tiles across and kFirstLookReachY up or down (64 and 16 pixels),
+// found one blocked. Over data/ one tile up and down (4 pixels) lost HQ 0.0006 of MAE_open on
+// fine_gears, two 0.00052, four 0.00032 (its truth slightly occluded next to small occluders,
+// which a single look ray a pixel misses); four cost the Default frame about 4 ms of the 10 the
+// look saves.
+constexpr int kFirstLookReachX = 1, kFirstLookReachY = 4;
+
 struct Planner {
   FramePlan& plan;
   void add(const char* name, Operation op) { plan.render.push_back({name, std::move(op)}); }
@@ -191,9 +199,10 @@ FramePlan planFrame(const FrameInput& frame, const FrameInputs& inputs,
   };
   // The first look (RayMarch::first_look): one ray a pixel over the ray tiles, into the scratch
   // image (unused until the blur), with neutral tones (1 exactly where it found nothing); then
-  // the ray casting samples only the ray tiles with a shaded tile of the look within one tile.
-  // Elsewhere its pixels get what open rays give: a tile where none of its 256 look rays, nor
-  // of its neighbours', was blocked holds little occlusion (docs/PERFORMANCE.md, first look).
+  // the ray casting samples only the ray tiles with a shaded tile of the look within reach
+  // (kFirstLookReachX, _Y). Elsewhere its pixels get what open rays give: a tile where none of
+  // its 256 look rays, nor its neighbours', was blocked holds little occlusion
+  // (docs/PERFORMANCE.md, first look).
   auto firstLook = [&](Image ray_tiles) {
     RayMarch look = rays;
     look.ray_count = 1;
@@ -205,8 +214,10 @@ FramePlan planFrame(const FrameInput& frame, const FrameInputs& inputs,
                     ray_depth, normals, ray_tiles, widthsFor(look), plan.scratch});
     const SurfaceTilesParams tiles_params = surfaceTilesParams(work);
     p.add("look_tiles", ShadedTilesOp{{tiles_params, 0.0f}, plan.scratch, Image::ShadedTiles});
-    p.add("sample_tiles",
-          BlurTilesOp{{tiles_params, 1, 1}, ray_tiles, Image::ShadedTiles, Image::LookTiles});
+    p.add("sample_tiles", BlurTilesOp{{tiles_params, kFirstLookReachX, kFirstLookReachY},
+                                      ray_tiles,
+                                      Image::ShadedTiles,
+                                      Image::LookTiles});
     return Image::LookTiles;
   };
   if (horizon)
