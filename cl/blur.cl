@@ -25,103 +25,69 @@
 #define TAPS 4
 #endif
 
-// The taps at offset i along the pass: of the depth, in ray_depth's layout (params.h), and of a
-// buffer of the image's layout. Along a row, a tap off the image is loaded under a mask (reading
-// +infinity and 0; ray_depth's border is one pixel wide, and a tap further off would read the
-// next row); only the first and last work-groups of a row have such taps, so the others are
-// compiled without the mask (`masked` 0: their loads are plain vector loads, a quarter of the
-// pass's time). Along a column, the depth tap off the image reads the border row, and
-// SSAO_PASS_TAP (screen.h) the nearest row: the same for the whole work-group row.
+// A tap of the depth, at offset i along the pass in ray_depth's layout (params.h): along a row
+// loaded under a mask as SSAO_PASS_TAP (its border is one pixel wide; a tap further off the image
+// would read the next row), along a column from the border row where it is off the image.
 #ifdef HORIZONTAL
-#define SSAO_ON_ROW(i) (!masked || (x + (i) >= 0 && x + (i) < width))
-#define SSAO_DEPTH_TAP(i) (SSAO_ON_ROW(i) ? ray_depth[ridx + (i)] : INFINITY)
-#define SSAO_TAP(buffer, i) (SSAO_ON_ROW(i) ? (buffer)[idx + (i)] : 0.0f)
+#define SSAO_DEPTH_TAP(i) ((uint)(x + (i)) < (uint)width ? ray_depth[ridx + (i)] : INFINITY)
 #else
 #define SSAO_DEPTH_TAP(i) ray_depth[ridx + (long)(clamp(y + (i), -1, height) - y) * stride]
-#define SSAO_TAP(buffer, i) SSAO_PASS_TAP(buffer, i)
 #endif
-
-// Whether every tap of the work-group lies on the image (along a column, the taps need no mask).
-static inline int ssao_group_taps_on_image(int width) {
-#ifdef HORIZONTAL
-  const int x0 = (int)(get_group_id(0) * get_local_size(0));
-  return x0 >= TAPS && x0 + (int)get_local_size(0) + TAPS <= width;
-#else
-  return 1;
-#endif
-}
-
-// The blurred AO of the work-item's pixel. Inlined with `masked` a constant, each call compiles
-// to its own loads (PoCL runs each side of the kernel's group-uniform branch as its own
-// work-item loop).
-static inline __attribute__((always_inline)) float ssao_blur_pixel(__global const float* ao_in,
-                                                                   __global const float* ray_depth,
-                                                                   __global const float* normals,
-                                                                   const BlurParams p,
-                                                                   const int masked) {
-  const int width = p.screen.width, height = p.screen.height;
-  const float sky_depth = p.screen.sky_depth;
-  SSAO_PIXEL(width, height);
-  const float a0 = ao_in[idx];
-  const uint stride = SSAO_RAY_DEPTH_STRIDE(width);
-  const size_t ridx = SSAO_RAY_DEPTH_PIXEL(width);
-  const float d_raw = ray_depth[ridx];
-  const int surface = ssao_is_surface(d_raw, sky_depth);
-  const float d0 = surface ? d_raw : 1.0f;
-
-  const float d_lo = SSAO_DEPTH_TAP(-1), d_hi = SSAO_DEPTH_TAP(1);
-  const int use_lo = ssao_is_surface(d_lo, sky_depth);
-  const int use_hi = ssao_is_surface(d_hi, sky_depth);
-  const float g_lo = d0 - d_lo, g_hi = d_hi - d0;
-  const int hi = use_hi & (!use_lo | (g_hi * g_hi < g_lo * g_lo));
-  const float slope = hi ? g_hi : (use_lo ? g_lo : 0.0f);
-
-  const float sensitivity = p.depth_sensitivity / d0;
-  // The normals are planar (x, then y, then z): the component along the pass is one plane.
-#ifdef HORIZONTAL
-  __global const float* normal_along = normals;
-#else
-  __global const float* normal_along = normals + (size_t)width * height;
-#endif
-  const float n0 = normal_along[idx];
-  // The weights copied out of the argument first: Mesa's rusticl 22.3 (llvmpipe) crashes while
-  // compiling reads of p.spatial[10] and beyond inside the tap loop. Unrolled, the copy is
-  // the same registers on every driver.
-  float spatial[TAPS + 1];
-#pragma unroll
-  for (int k = 0; k <= TAPS; ++k) spatial[k] = p.spatial[k];
-  float sum = a0 * spatial[0], weight_sum = spatial[0];
-#pragma unroll
-  for (int i = -TAPS; i <= TAPS; ++i) {
-    if (i == 0) continue;  // resolved at compile time: the loop is unrolled
-    const float di = SSAO_DEPTH_TAP(i);
-    const float ai = SSAO_TAP(ao_in, i);
-    const float off = di - (d0 + slope * (float)i);
-    const float off_plane = ssao_abs(off);
-    const float dn = SSAO_TAP(normal_along, i) - n0;
-    // SSAO_MAX(v, 0) is 0 for a NaN v (a depth sensitivity of 0 at an infinite depth).
-    const float w_surface =
-        SSAO_MAX(1.0f - sensitivity * off_plane, 0.0f) *
-        SSAO_MIN(SSAO_MAX(1.0f + p.normal_tolerance - ssao_abs(dn), 0.0f), 1.0f);
-    const float w = spatial[i < 0 ? -i : i] * w_surface;  // 0 off the image and on sky
-    sum += w * ai;
-    weight_sum += w;
-  }
-  return surface ? a0 + (sum / weight_sum - a0) * p.strength : a0;  // sky keeps its AO
-}
 
 __kernel void ssao_blur(__global const float* ao_in, __global const float* ray_depth,
                         __global const float* normals, __global const int* tiles,
                         __global float* ao_out, BlurParams p) {
   const int width = p.screen.width, height = p.screen.height;
+  const float sky_depth = p.screen.sky_depth;
   SSAO_PIXEL(width, height);
-  float out;
+  const float a0 = ao_in[idx];
+  float out = a0;  // sky keeps its AO
   // A work-group within a tile of sky has nothing to blur (tiles.h).
-  if (!ssao_group_has_surface(tiles, width))
-    out = ao_in[idx];
-  else if (ssao_group_taps_on_image(width))
-    out = ssao_blur_pixel(ao_in, ray_depth, normals, p, 0);
-  else
-    out = ssao_blur_pixel(ao_in, ray_depth, normals, p, 1);
+  if (ssao_group_has_surface(tiles, width)) {
+    const uint stride = SSAO_RAY_DEPTH_STRIDE(width);
+    const size_t ridx = SSAO_RAY_DEPTH_PIXEL(width);
+    const float d_raw = ray_depth[ridx];
+    const int surface = ssao_is_surface(d_raw, sky_depth);
+    const float d0 = surface ? d_raw : 1.0f;
+
+    const float d_lo = SSAO_DEPTH_TAP(-1), d_hi = SSAO_DEPTH_TAP(1);
+    const int use_lo = ssao_is_surface(d_lo, sky_depth);
+    const int use_hi = ssao_is_surface(d_hi, sky_depth);
+    const float g_lo = d0 - d_lo, g_hi = d_hi - d0;
+    const int hi = use_hi & (!use_lo | (g_hi * g_hi < g_lo * g_lo));
+    const float slope = hi ? g_hi : (use_lo ? g_lo : 0.0f);
+
+    const float sensitivity = p.depth_sensitivity / d0;
+    // The normals are planar (x, then y, then z): the component along the pass is one plane.
+#ifdef HORIZONTAL
+    __global const float* normal_along = normals;
+#else
+    __global const float* normal_along = normals + (size_t)width * height;
+#endif
+    const float n0 = normal_along[idx];
+    // The weights copied out of the argument first: Mesa's rusticl 22.3 (llvmpipe) crashes while
+    // compiling reads of p.spatial[10] and beyond inside the tap loop. Unrolled, the copy is
+    // the same registers on every driver.
+    float spatial[TAPS + 1];
+#pragma unroll
+    for (int k = 0; k <= TAPS; ++k) spatial[k] = p.spatial[k];
+    float sum = a0 * spatial[0], weight_sum = spatial[0];
+#pragma unroll
+    for (int i = -TAPS; i <= TAPS; ++i) {
+      if (i == 0) continue;  // resolved at compile time: the loop is unrolled
+      const float di = SSAO_DEPTH_TAP(i);
+      const float ai = SSAO_PASS_TAP(ao_in, i);
+      const float off = di - (d0 + slope * (float)i);
+      const float off_plane = ssao_abs(off);
+      const float dn = SSAO_PASS_TAP(normal_along, i) - n0;
+      const float w_surface =
+          SSAO_MAX(1.0f - sensitivity * off_plane, 0.0f) *
+          SSAO_MIN(SSAO_MAX(1.0f + p.normal_tolerance - ssao_abs(dn), 0.0f), 1.0f);
+      const float w = spatial[i < 0 ? -i : i] * w_surface;  // 0 off the image and on sky
+      sum += w * ai;
+      weight_sum += w;
+    }
+    out = surface ? a0 + (sum / weight_sum - a0) * p.strength : a0;
+  }
   if (gx < width && gy < height) ao_out[idx] = out;
 }

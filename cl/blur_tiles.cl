@@ -5,7 +5,9 @@
 // with a tolerance of 0 the output is the same. Open surfaces (the open blocks, rays that find
 // nothing) and the sky are such tiles. Two kernels, one work-item per tile each, as tiles.cl:
 // ssao_shaded_tiles marks the tiles of the pass's input with an AO below that (NaN included);
-// ssao_blur_tiles takes the surface tiles with a shaded tile within the pass's reach.
+// ssao_blur_tiles takes the surface tiles with a shaded tile within the pass's reach. The first
+// look (frame/plan.cpp) runs the same two over its one-ray AO, with the ray tiles for the
+// surface tiles: what the full ray casting then samples.
 #include "screen.h"
 #include "tile_pixels.h"
 

@@ -70,8 +70,10 @@ static inline float ssao_abs(float v) {
 // own. Along a column, it reads the nearest row on the image (the same for the whole work-group
 // row, so the load stays a vector load), and SSAO_PASS_ON_IMAGE(i) (uniform across the row)
 // zeroes it.
+// The row's test is one unsigned comparison (a column left of the image wraps past the width):
+// written as two signed ones, it compiled to 64-bit compares, a quarter of a blur pass's time.
 #ifdef HORIZONTAL
-#define SSAO_PASS_TAP(buffer, i) (x + (i) >= 0 && x + (i) < width ? (buffer)[idx + (i)] : 0.0f)
+#define SSAO_PASS_TAP(buffer, i) ((uint)(x + (i)) < (uint)width ? (buffer)[idx + (i)] : 0.0f)
 #define SSAO_PASS_ON_IMAGE(i) 1
 #else
 #define SSAO_PASS_TAP(buffer, i) (buffer)[idx + (long)(clamp(y + (i), 0, height - 1) - y) * width]

@@ -742,8 +742,7 @@ TEST_P(KernelVsReference, BlurTilesSkipOnlyWhereTheBlurKeepsOne) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Sizes, KernelVsReference,
-                         // 256 x 10: whole work-groups (EXACT_WIDTH), some of them away from the
-                         // image's sides (the blur's unmasked taps).
+                         // 256 x 10: a row of whole work-groups (EXACT_WIDTH), several of them.
                          ::testing::Values(Size{1, 1}, Size{7, 5}, Size{2, 1}, Size{1, 9},
                                            Size{64, 32}, Size{256, 10}, Size{333, 177},
                                            Size{1921, 1081}),

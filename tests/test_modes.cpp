@@ -251,9 +251,10 @@ TEST(NearSteps, DarkenNarrowGapsAndNeverOpenAPixel) {
 // each pixel keeps its rays' AO, or its tile (64 x 4, cl/params.h) came out open as a whole,
 // where the rays found little. On the contact scene's open floor it finds such tiles, and its
 // error against the truth stays within the margins of a sampling change (2 % RMSE, 0.0005
-// MAE_open). Neutral settings without blur: the AO of the rays themselves.
+// MAE_open). Neutral settings without blur: the AO of the rays themselves; 640 x 360, where the
+// look's reach (16 pixels up and down) leaves open floor beyond it.
 TEST(FirstLook, OpensOnlyWholeTilesWhereTheRaysFoundLittle) {
-  const SceneFrame& s = sceneFrame("contact", 320, 180, 16);
+  const SceneFrame& s = sceneFrame("contact", 640, 360, 16);
   SSAOSettings neutral = neutralSSAOSettings(s.render.ao_distance);
   neutral.BlurPassCount = 0;
   ConfigVars off, on;
