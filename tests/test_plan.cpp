@@ -97,8 +97,9 @@ TEST_P(EveryPlan, PassesReadOnlyWhatIsThereAndNeverTheirOwnOutput) {
 INSTANTIATE_TEST_SUITE_P(Plan, EveryPlan, ::testing::ValuesIn(allCases()), caseName);
 
 // The first look (r_ssao_first_look): one ray a pixel over the ray tiles, then the ray casting
-// over the tiles near a ray it found blocked; where the rays are few enough that one costs as
-// much as it saves (the optimized pattern's four, SSM_GTAO's slices), and when it is off, none.
+// over the tiles near a ray it found blocked, for the base pass and the detail path alike; where
+// the rays are few enough that one costs as much as it saves (the optimized pattern's four,
+// SSM_GTAO's slices), and when it is off, none.
 TEST(FirstLook, LooksBeforeTheRayCastingWhereItPays) {
   constexpr int kWidth = 200, kHeight = 120;
   const std::vector<float> depth(kWidth * kHeight, 5.0f);
@@ -131,6 +132,21 @@ TEST(FirstLook, LooksBeforeTheRayCastingWhereItPays) {
   ASSERT_LT(rayMarchFor(optimized).ray_count, kFirstLookMinRays);
   EXPECT_EQ(raycasts(optimized).size(), 1u);
   EXPECT_EQ(raycasts(hq).front().first, "look");
+  // HQ's detail path looks first too (its eight rays), over its own ray tiles.
+  const FramePlan hq_plan = planFrame(frame, settingsFor(hq), hq, kWidth, kHeight);
+  bool detail_looked = false;
+  for (const Pass& pass : hq_plan.render) {
+    if (const auto* op = std::get_if<RaycastOp>(&pass.op);
+        op && std::string(pass.name) == "detail_look") {
+      EXPECT_EQ(op->params.ray_count, 1);
+      EXPECT_EQ(op->tiles, Image::DetailRayTiles);
+      detail_looked = true;
+    }
+    if (const auto* op = std::get_if<DetailOp>(&pass.op)) {
+      EXPECT_EQ(op->tiles, Image::DetailLookTiles);
+    }
+  }
+  EXPECT_TRUE(detail_looked);
 }
 
 // Every image has its row, and the half-resolution ones are the Half* and terrain images.

@@ -62,9 +62,10 @@ struct ConfigVars {
   // Beyond the specification: the base pass's near steps per ray (RayMarch::near_step_count),
   // 0 = the method's own (two for SSM_DEFAULT and SSM_HQ, none at half scale), -1 = none.
   int r_ssao_near_step_count = 0;
-  // Beyond the specification: non-zero: the base ray casting of kFirstLookMinRays rays or more
-  // first casts one ray a pixel, and casts its own only in the tiles with a ray that look found
-  // blocked within a tile of them; the others get what open rays give (RayMarch::first_look).
+  // Beyond the specification: non-zero: a ray casting of kFirstLookMinRays rays or more (the
+  // base pass, the detail path) first casts one ray a pixel, and casts its own only in the tiles
+  // with a ray that look found blocked near them; the others get what open rays give
+  // (RayMarch::first_look).
   // 0: every tile is sampled that no bound proves open, and the output is that of the rays alone.
   int r_ssao_first_look = 1;
 

@@ -129,8 +129,10 @@ RayMarch rayMarchFor(const ConfigVars& user_vars) {
 
 RayMarch detailRayMarchFor(const ConfigVars& user_vars) {
   const ConfigVars vars = resolved(user_vars);
-  const RayMarch& m = methodFor(vars.r_ssao_method).detail;
-  return vars.r_optimized_ssao && m.ray_count > 0 ? optimized(m) : m;
+  RayMarch m = methodFor(vars.r_ssao_method).detail;
+  if (vars.r_optimized_ssao && m.ray_count > 0) m = optimized(m);
+  m.first_look = vars.r_ssao_first_look != 0 && m.ray_count >= kFirstLookMinRays;
+  return m;
 }
 
 bool usesDetailPath(const ConfigVars& vars, const SSAOSettings& settings) {

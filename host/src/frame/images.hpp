@@ -42,9 +42,10 @@ enum class Image {
   DetailOpenBlocks,  // the same for the detail path's rays
   RayTiles,          // the surface tiles less the open blocks': what the ray casting samples
   DetailRayTiles,
-  ShadedTiles,  // the tiles of a blur pass's input with an AO below 1 (cl/blur_tiles.cl)
-  BlurTiles,    // the surface tiles with a shaded tile within its reach: what the pass blurs
-  LookTiles,    // the ray tiles with a ray the first look found blocked within a tile of them
+  ShadedTiles,      // the tiles of a blur pass's input with an AO below 1 (cl/blur_tiles.cl)
+  BlurTiles,        // the surface tiles with a shaded tile within its reach: what the pass blurs
+  LookTiles,        // the ray tiles with a ray the first look found blocked within reach of them
+  DetailLookTiles,  // the same for the detail path's rays
   Count
 };
 
@@ -94,6 +95,7 @@ constexpr ImageShape kImageShapes[] = {
     {false, 1, true},                                                // ShadedTiles
     {false, 1, true},                                                // BlurTiles
     {false, 1, true},                                                // LookTiles
+    {false, 1, true},                                                // DetailLookTiles
 };
 static_assert(std::size(kImageShapes) == static_cast<size_t>(Image::Count),
               "kImageShapes has one row per Image");

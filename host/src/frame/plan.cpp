@@ -202,23 +202,30 @@ FramePlan planFrame(const FrameInput& frame, const FrameInputs& inputs,
   // the ray casting samples only the ray tiles with a shaded tile of the look within reach
   // (kFirstLookReachX, _Y). Elsewhere its pixels get what open rays give: a tile where none of
   // its 256 look rays, nor its neighbours', was blocked holds little occlusion
-  // (docs/PERFORMANCE.md, first look).
-  auto firstLook = [&](Image ray_tiles) {
-    RayMarch look = rays;
-    look.ray_count = 1;
-    look.first_look = false;
+  // (docs/PERFORMANCE.md, first look). `look` is the pass's own parameters with one ray.
+  struct LookNames {
+    const char *look, *shaded, *sample;
+  };
+  auto firstLook = [&](const LookNames& names, const RaycastParams& look, Image ray_tiles,
+                       Image look_tiles) {
+    RayMarch one = rays;
+    one.ray_count = 1;
     SSAOSettings neutral = settings;
     neutral.Brightness = neutral.Contrast = 1.0f;
-    p.add("look",
-          RaycastOp{raycastParams(work, settings, look, frame.seed), raycastTables(neutral, look),
-                    ray_depth, normals, ray_tiles, widthsFor(look), plan.scratch});
+    p.add(names.look, RaycastOp{look, raycastTables(neutral, one), ray_depth, normals, ray_tiles,
+                                look.thin_width_scale > 0.0f ? widths : Image::None, plan.scratch});
     const SurfaceTilesParams tiles_params = surfaceTilesParams(work);
-    p.add("look_tiles", ShadedTilesOp{{tiles_params, 0.0f}, plan.scratch, Image::ShadedTiles});
-    p.add("sample_tiles", BlurTilesOp{{tiles_params, kFirstLookReachX, kFirstLookReachY},
-                                      ray_tiles,
-                                      Image::ShadedTiles,
-                                      Image::LookTiles});
-    return Image::LookTiles;
+    p.add(names.shaded, ShadedTilesOp{{tiles_params, 0.0f}, plan.scratch, Image::ShadedTiles});
+    p.add(names.sample, BlurTilesOp{{tiles_params, kFirstLookReachX, kFirstLookReachY},
+                                    ray_tiles,
+                                    Image::ShadedTiles,
+                                    look_tiles});
+    return look_tiles;
+  };
+  auto oneRay = [](RayMarch m) {
+    m.ray_count = 1;
+    m.first_look = false;
+    return m;
   };
   if (horizon)
     p.add("gtao", GtaoOp{gtaoParams(work, settings, search, vars.r_optimized_ssao != 0, frame.seed),
@@ -227,14 +234,21 @@ FramePlan planFrame(const FrameInput& frame, const FrameInputs& inputs,
     const RaycastParams params = raycastParams(work, settings, rays, frame.seed);
     Image ray_tiles =
         rayTilesFor("open_blocks", "ray_tiles", params, Image::OpenBlocks, Image::RayTiles);
-    if (rays.first_look) ray_tiles = firstLook(ray_tiles);
+    if (rays.first_look)
+      ray_tiles = firstLook({"look", "look_tiles", "sample_tiles"},
+                            raycastParams(work, settings, oneRay(rays), frame.seed), ray_tiles,
+                            Image::LookTiles);
     p.add("raycast", RaycastOp{params, raycastTables(settings, rays), ray_depth, normals, ray_tiles,
                                widthsFor(rays), plan.ao});
   }
   if (detail) {
     const DetailParams params = detailParams(work, settings, detail_rays, frame.seed);
-    const Image ray_tiles = rayTilesFor("detail_open_blocks", "detail_ray_tiles", params.rays,
-                                        Image::DetailOpenBlocks, Image::DetailRayTiles);
+    Image ray_tiles = rayTilesFor("detail_open_blocks", "detail_ray_tiles", params.rays,
+                                  Image::DetailOpenBlocks, Image::DetailRayTiles);
+    if (detail_rays.first_look)
+      ray_tiles = firstLook({"detail_look", "detail_look_tiles", "detail_sample_tiles"},
+                            detailParams(work, settings, oneRay(detail_rays), frame.seed).rays,
+                            ray_tiles, Image::DetailLookTiles);
     p.add("detail", DetailOp{params, detailTables(detail_rays), ray_depth, normals, ray_tiles,
                              widthsFor(detail_rays), plan.ao});
   }
