@@ -202,18 +202,22 @@ FramePlan planFrame(const FrameInput& frame, const FrameInputs& inputs,
   // the ray casting samples only the ray tiles with a shaded tile of the look within reach
   // (kFirstLookReachX, _Y). Elsewhere its pixels get what open rays give: a tile where none of
   // its 256 look rays, nor its neighbours', was blocked holds little occlusion
-  // (docs/PERFORMANCE.md, first look). `look` is the pass's own parameters with one ray.
+  // (docs/PERFORMANCE.md, first look). `one`: the pass's march with one ray (oneRay), `look`
+  // the pass's parameters for it.
   struct LookNames {
     const char *look, *shaded, *sample;
   };
-  auto firstLook = [&](const LookNames& names, const RaycastParams& look, Image ray_tiles,
-                       Image look_tiles) {
-    RayMarch one = rays;
-    one.ray_count = 1;
+  auto oneRay = [](RayMarch m) {
+    m.ray_count = 1;
+    m.first_look = false;
+    return m;
+  };
+  auto firstLook = [&](const LookNames& names, const RayMarch& one, const RaycastParams& look,
+                       Image ray_tiles, Image look_tiles) {
     SSAOSettings neutral = settings;
     neutral.Brightness = neutral.Contrast = 1.0f;
     p.add(names.look, RaycastOp{look, raycastTables(neutral, one), ray_depth, normals, ray_tiles,
-                                look.thin_width_scale > 0.0f ? widths : Image::None, plan.scratch});
+                                widthsFor(one), plan.scratch});
     const SurfaceTilesParams tiles_params = surfaceTilesParams(work);
     p.add(names.shaded, ShadedTilesOp{{tiles_params, 0.0f}, plan.scratch, Image::ShadedTiles});
     p.add(names.sample, BlurTilesOp{{tiles_params, kFirstLookReachX, kFirstLookReachY},
@@ -222,11 +226,6 @@ FramePlan planFrame(const FrameInput& frame, const FrameInputs& inputs,
                                     look_tiles});
     return look_tiles;
   };
-  auto oneRay = [](RayMarch m) {
-    m.ray_count = 1;
-    m.first_look = false;
-    return m;
-  };
   if (horizon)
     p.add("gtao", GtaoOp{gtaoParams(work, settings, search, vars.r_optimized_ssao != 0, frame.seed),
                          gtaoTables(settings, search), ray_depth, normals, tiles, plan.ao});
@@ -234,10 +233,12 @@ FramePlan planFrame(const FrameInput& frame, const FrameInputs& inputs,
     const RaycastParams params = raycastParams(work, settings, rays, frame.seed);
     Image ray_tiles =
         rayTilesFor("open_blocks", "ray_tiles", params, Image::OpenBlocks, Image::RayTiles);
-    if (rays.first_look)
-      ray_tiles = firstLook({"look", "look_tiles", "sample_tiles"},
-                            raycastParams(work, settings, oneRay(rays), frame.seed), ray_tiles,
-                            Image::LookTiles);
+    if (rays.first_look) {
+      const RayMarch one = oneRay(rays);
+      ray_tiles =
+          firstLook({"look", "look_tiles", "sample_tiles"}, one,
+                    raycastParams(work, settings, one, frame.seed), ray_tiles, Image::LookTiles);
+    }
     p.add("raycast", RaycastOp{params, raycastTables(settings, rays), ray_depth, normals, ray_tiles,
                                widthsFor(rays), plan.ao});
   }
@@ -245,10 +246,12 @@ FramePlan planFrame(const FrameInput& frame, const FrameInputs& inputs,
     const DetailParams params = detailParams(work, settings, detail_rays, frame.seed);
     Image ray_tiles = rayTilesFor("detail_open_blocks", "detail_ray_tiles", params.rays,
                                   Image::DetailOpenBlocks, Image::DetailRayTiles);
-    if (detail_rays.first_look)
-      ray_tiles = firstLook({"detail_look", "detail_look_tiles", "detail_sample_tiles"},
-                            detailParams(work, settings, oneRay(detail_rays), frame.seed).rays,
-                            ray_tiles, Image::DetailLookTiles);
+    if (detail_rays.first_look) {
+      const RayMarch one = oneRay(detail_rays);
+      ray_tiles = firstLook({"detail_look", "detail_look_tiles", "detail_sample_tiles"}, one,
+                            detailParams(work, settings, one, frame.seed).rays, ray_tiles,
+                            Image::DetailLookTiles);
+    }
     p.add("detail", DetailOp{params, detailTables(detail_rays), ray_depth, normals, ray_tiles,
                              widthsFor(detail_rays), plan.ao});
   }
